@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.18)
+project(kinhls C CXX)
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(KH_WITH_RTL "Build the Verilator cosimulation (needs verilator)" ON)
+option(KH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# The HLS subset's warning flags: the same set as C99 and as C++17.
+set(KH_STRICT_FLAGS -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label)
+if(KH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
+find_package(GTest REQUIRED)
+enable_testing()
+
+set(KH_GEN_DIR ${CMAKE_BINARY_DIR}/gen)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+include(cmake/rtl_gen.cmake)
+include(cmake/hls.cmake)
+include(tests/tests.cmake)

@@ -1,0 +1,69 @@
+# kinhls top-level Makefile. `make test` is what CI runs (.ci/run).
+#   make          build everything (generated RTL, C model, cosimulation, tools); runs nothing
+#   make run      set-up, build, then the main job (report of every core)
+#   make test     set-up, build, then the whole test suite (incl. ASan+UBSan unit tests)
+#   make rtl      generate the RTL and constant headers only (build/gen)
+#   make lint     verilator --lint-only -Wall on all generated RTL; hls/ as C99 and C++17, -Werror
+#   make synth    CORE=<core> [VARIANT=pipe|fold]: Yosys gate count and ECP5 P&R -> build/synth
+#   make test-long  the cosimulations with 10x the vectors
+SHELL := /bin/bash
+BUILD ?= build
+JOBS ?= $(shell nproc)
+PY ?= python3
+CORE ?= cv32
+VARIANT ?= pipe
+
+DEPS_STAMP := $(BUILD)/.deps-ok
+STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
+
+.PHONY: all build run test test-unit test-cosim test-sanitize test-long rtl lint synth synth-all deps clean
+
+all: build
+
+$(DEPS_STAMP): scripts/deps.sh
+	scripts/deps.sh
+
+deps: $(DEPS_STAMP)
+
+$(BUILD)/release/CMakeCache.txt: $(DEPS_STAMP)
+	cmake -S . -B $(BUILD)/release -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+build: $(BUILD)/release/CMakeCache.txt
+	cmake --build $(BUILD)/release -j $(JOBS)
+	@mkdir -p $(BUILD)/bin && cp -f $(BUILD)/release/bin/* $(BUILD)/bin/ 2>/dev/null || true
+
+$(BUILD)/asan/CMakeCache.txt: $(DEPS_STAMP)
+	cmake -S . -B $(BUILD)/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DKH_SANITIZE=ON -DKH_WITH_RTL=OFF
+
+rtl: $(DEPS_STAMP)
+	$(PY) -m rtl_gen cordic specs/cordic/*.json --out $(BUILD)/gen/cordic
+
+test: build test-sanitize
+	cd $(BUILD)/release && ctest --output-on-failure -j $(JOBS)
+
+test-sanitize: $(BUILD)/asan/CMakeCache.txt
+	cmake --build $(BUILD)/asan -j $(JOBS)
+	cd $(BUILD)/asan && ctest --output-on-failure -j $(JOBS) -L unit
+
+test-long: build
+	for t in $(BUILD)/release/bin/cosim_*; do $$t --vectors 10000000 || exit 1; done
+
+run: build
+	scripts/report_cores.py --build $(BUILD)
+
+lint: rtl
+	@set -e; n=0; for f in $(BUILD)/gen/cordic/*/*.v; do \
+	  verilator --lint-only -Wall $$f; n=$$((n+1)); done; echo "lint: $$n Verilog files clean (verilator -Wall)"
+	@set -e; for f in hls/primitives/*.c; do \
+	  gcc -std=c99 $(STRICT) -Ihls/primitives -c $$f -o /dev/null; \
+	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -c $$f -o /dev/null; done; \
+	  echo "lint: hls/ clean as C99 and C++17 ($(STRICT))"
+
+synth: rtl
+	$(PY) scripts/synth.py --core $(CORE) --variant $(VARIANT) --build $(BUILD)
+
+synth-all: rtl
+	$(PY) scripts/synth.py --all --build $(BUILD)
+
+clean:
+	rm -rf $(BUILD)/release $(BUILD)/asan $(BUILD)/gen $(BUILD)/bin $(BUILD)/synth

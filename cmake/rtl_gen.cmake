@@ -1,0 +1,20 @@
+# Runs rtl_gen on every CORDIC spec at configure time: verilate() reads the generated Verilog when
+# CMake configures. A change of a spec or of the generator re-runs the configuration (and so the
+# generation) through CMAKE_CONFIGURE_DEPENDS. Output: ${KH_GEN_DIR}/cordic/<core>/.
+file(GLOB KH_CORDIC_SPECS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/specs/cordic/*.json)
+file(GLOB KH_RTL_GEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl_gen/*.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KH_CORDIC_SPECS} ${KH_RTL_GEN_SOURCES})
+
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -m rtl_gen cordic ${KH_CORDIC_SPECS} --out ${KH_GEN_DIR}/cordic
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "rtl_gen failed (${rc})")
+endif()
+
+set(KH_CORDIC_CORES "")
+foreach(spec ${KH_CORDIC_SPECS})
+  get_filename_component(core ${spec} NAME_WE)
+  list(APPEND KH_CORDIC_CORES ${core})
+endforeach()

@@ -1,0 +1,183 @@
+// cosim.h - drives a Verilated valid/ready core with random input gaps and output stalls and
+// compares every result bit-exact with the C model. Reused by every streaming core.
+//
+// A core plugs in through an adapter:
+//   struct Adapter {
+//     using Top = V...;                       // the Verilated module
+//     struct In { ... };  struct Out { ... bool operator==; };
+//     static void drive(Top&, const In&);     // put In on the s_* ports
+//     static Out read(const Top&);            // read the m_* ports
+//     static Out model(const In&);            // the C model's answer
+//     static std::string show(const In&), show(const Out&);
+//   };
+#pragma once
+
+#include <verilated.h>
+#include <verilated_vcd_c.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace kh::cosim {
+
+struct Options {
+    uint64_t seed = 1;
+    double gap_prob = 0.0;    // probability that the source holds s_valid low in a cycle
+    double stall_prob = 0.0;  // probability that the sink holds m_ready low in a cycle
+    uint64_t max_idle_cycles = 10000;  // no output for this long while results are due: a hang
+    std::string trace_file;   // VCD when not empty
+};
+
+struct Result {
+    uint64_t sent = 0, received = 0, mismatches = 0, cycles = 0;
+    uint64_t first_latency = 0;  // cycles from the first input handshake to its output handshake
+    bool hung = false;
+    std::string first_mismatch;
+    double seconds = 0;
+};
+
+// Global trace request (set from the command line by cosim_main.h).
+inline std::string& trace_request()
+{
+    static std::string f;
+    return f;
+}
+
+template <class A>
+class Harness {
+public:
+    using Top = typename A::Top;
+
+    Harness() : ctx_(std::make_unique<VerilatedContext>()), top_(std::make_unique<Top>(ctx_.get()))
+    {
+    }
+
+    ~Harness()
+    {
+        if (vcd_) vcd_->close();
+        top_->final();
+    }
+
+    Top& top() { return *top_; }
+
+    void open_trace(const std::string& file)
+    {
+        if (file.empty() || vcd_) return;
+        ctx_->traceEverOn(true);
+        vcd_ = std::make_unique<VerilatedVcdC>();
+        top_->trace(vcd_.get(), 99);
+        vcd_->open(file.c_str());
+    }
+
+    void reset()
+    {
+        top_->rst = 1;
+        top_->s_valid = 0;
+        top_->m_ready = 0;
+        for (int i = 0; i < 4; i++) tick();
+        top_->rst = 0;
+        tick();
+    }
+
+    // One clock: inputs must be set before; evaluates the falling edge, then the rising edge.
+    void tick()
+    {
+        top_->clk = 0;
+        top_->eval();
+        if (vcd_) vcd_->dump(time_++);
+        top_->clk = 1;
+        top_->eval();
+        if (vcd_) vcd_->dump(time_++);
+        cycles_++;
+    }
+
+    uint64_t cycles() const { return cycles_; }
+
+    // Streams all inputs through the core under the given handshake randomness.
+    Result run(const std::vector<typename A::In>& ins, const Options& opt)
+    {
+        Result r;
+        std::mt19937_64 rng(opt.seed);
+        std::bernoulli_distribution gap(opt.gap_prob), stall(opt.stall_prob);
+        std::deque<std::pair<typename A::Out, size_t>> expected;
+        std::vector<uint64_t> sent_at(ins.size(), 0);
+        open_trace(opt.trace_file.empty() ? trace_request() : opt.trace_file);
+        const auto t0 = std::chrono::steady_clock::now();
+        const uint64_t c0 = cycles_;
+        size_t next = 0;
+        uint64_t idle = 0;
+        bool src_valid = false;
+        while (r.received < ins.size()) {
+            // source: once valid is raised it stays up with stable data until accepted (AXIS rule)
+            if (!src_valid && next < ins.size() && !gap(rng)) {
+                A::drive(*top_, ins[next]);
+                src_valid = true;
+            }
+            top_->s_valid = src_valid;
+            top_->m_ready = !stall(rng);
+            top_->clk = 0;
+            top_->eval();
+            const bool in_fire = src_valid && top_->s_ready;
+            const bool out_fire = top_->m_valid && top_->m_ready;
+            typename A::Out got{};
+            if (out_fire) got = A::read(*top_);
+            tick();
+            if (in_fire) {
+                expected.emplace_back(A::model(ins[next]), next);
+                sent_at[next] = cycles_;
+                next++;
+                r.sent++;
+                src_valid = false;
+            }
+            if (out_fire) {
+                idle = 0;
+                if (expected.empty()) {
+                    r.mismatches++;
+                    if (r.first_mismatch.empty()) r.first_mismatch = "output without input";
+                    break;
+                }
+                auto [want, idx] = expected.front();
+                expected.pop_front();
+                if (idx == 0) r.first_latency = cycles_ - sent_at[0];
+                if (!(got == want)) {
+                    if (r.mismatches == 0)
+                        r.first_mismatch = "vector " + std::to_string(idx) + " in " +
+                                           A::show(ins[idx]) + ": rtl " + A::show(got) +
+                                           ", model " + A::show(want);
+                    r.mismatches++;
+                }
+                r.received++;
+            } else if (!expected.empty() && ++idle > opt.max_idle_cycles) {
+                r.hung = true;
+                break;
+            }
+        }
+        top_->s_valid = 0;
+        r.cycles = cycles_ - c0;
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return r;
+    }
+
+private:
+    std::unique_ptr<VerilatedContext> ctx_;
+    std::unique_ptr<Top> top_;
+    std::unique_ptr<VerilatedVcdC> vcd_;
+    uint64_t cycles_ = 0;
+    uint64_t time_ = 0;
+};
+
+inline void print_rate(const char* what, const Result& r)
+{
+    std::printf("[cosim] %s: %llu vectors, %llu cycles, %llu mismatches, %.0f vectors/s\n", what,
+                (unsigned long long)r.received, (unsigned long long)r.cycles,
+                (unsigned long long)r.mismatches, r.seconds > 0 ? r.received / r.seconds : 0.0);
+}
+
+}  // namespace kh::cosim

@@ -1,0 +1,48 @@
+# Tests: C model vs double (accuracy), and generated RTL vs C model (cosim, Verilator).
+include(GoogleTest)
+
+add_executable(test_cordic_accuracy ${CMAKE_SOURCE_DIR}/tests/accuracy/test_cordic_accuracy.cpp)
+target_link_libraries(test_cordic_accuracy PRIVATE kh_hls GTest::gtest_main)
+gtest_discover_tests(test_cordic_accuracy PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+if(KH_WITH_RTL)
+  find_package(verilator REQUIRED HINTS /usr/share/verilator)
+  foreach(core ${KH_CORDIC_CORES})
+    set(d ${KH_GEN_DIR}/cordic/${core})
+    string(TOUPPER ${core} CORE)
+    # mode from the spec: the CMake JSON reader needs 3.19; read the field with a regex instead
+    file(READ ${CMAKE_SOURCE_DIR}/specs/cordic/${core}.json spec_text)
+    string(REGEX MATCH "\"mode\"[ \t]*:[ \t]*\"([a-z]+)\"" _m "${spec_text}")
+    set(mode ${CMAKE_MATCH_1})
+    if(mode STREQUAL "cv")
+      set(mode_id 0)
+    elseif(mode STREQUAL "cr")
+      set(mode_id 1)
+    else()
+      set(mode_id 2)
+    endif()
+    foreach(variant pipe fold)
+      set(t cosim_cordic_${core}_${variant})
+      set(top kh_cordic_${core}_${variant})
+      add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_cordic_cosim.cpp)
+      if(variant STREQUAL "pipe")
+        set(pipe 1)
+        set(cycles KH_CORDIC_${CORE}_PIPE_LATENCY)
+      else()
+        set(pipe 0)
+        set(cycles KH_CORDIC_${CORE}_FOLD_CYCLES)
+      endif()
+      string(REPLACE "_" "" tname "Cordic_${core}_${variant}")
+      target_compile_definitions(${t} PRIVATE
+        KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_CFG=KH_CORDIC_${CORE}
+        KH_CFG_H="kh_cordic_${core}.h" KH_MODE=${mode_id} KH_PIPE=${pipe} KH_CYCLES=${cycles}
+        KH_TEST_NAME=${tname})
+      target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
+      target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
+      verilate(${t} SOURCES ${d}/${top}.v TOP_MODULE ${top} PREFIX V${top} TRACE
+               VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
+      add_test(NAME ${t} COMMAND ${t})
+      set_tests_properties(${t} PROPERTIES LABELS "cosim")
+    endforeach()
+  endforeach()
+endif()
