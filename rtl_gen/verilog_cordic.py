@@ -121,8 +121,18 @@ def _pre_cr(c: Cordic, x: str, y: str, th: str, X: str, Y: str, Z: str, L: list[
              f"(pre_lo ? pre_z + {_lit(ZW, c.pi_z)} : pre_z);")
 
 
+def _addsub(L: list[str], out: str, a: str, b: str, sub: str, width: int):
+    """out = sub ? a - b : a + b on one carry chain: {a, 1} + {b ^ sub, sub} (the carry-in rides
+    on an extra low bit), instead of two adders and a multiplexer."""
+    L.append("    /* verilator lint_off UNUSEDSIGNAL */  // bit 0 only carries the carry-in")
+    L.append(f"    wire [{width}:0] {out}_c = {{{a}, 1'b1}} + {{{b} ^ {{{width}{{{sub}}}}}, {sub}}};")
+    L.append("    /* verilator lint_on UNUSEDSIGNAL */")
+    L.append(f"    wire signed [{width - 1}:0] {out} = {out}_c[{width}:1];")
+
+
 def _iter_expr(c: Cordic, X: str, Y: str, Z: str | None, s, binom, atan,
-               oX: str, oY: str | None, oZ: str | None, L: list[str], tag: str):
+               oX: str, oY: str | None, oZ: str | None, L: list[str], tag: str,
+               dreg: str | None = None):
     """One iteration; s is an int (wired shift) or a signal name (barrel shift); binom is 0/1 or
     (flag signal, shift signal). oY / oZ None: not needed downstream, so not built."""
     IW, ZW = c.IW, c.ZW
@@ -130,19 +140,23 @@ def _iter_expr(c: Cordic, X: str, Y: str, Z: str | None, s, binom, atan,
     if oY is not None:
         L.append(f"    {w} {tag}_xs = {X} >>> {s};")
     L.append(f"    {w} {tag}_ys = {Y} >>> {s};")
-    if c.mode == "cr":
+    if dreg is not None:  # direction registered by the previous stage (saves a LUT and its fan-out)
+        L.append(f"    wire {tag}_d = {dreg};")
+    elif c.mode == "cr":
         L.append(f"    wire {tag}_d = !{Z}[{ZW - 1}];  // z >= 0: rotate counter-clockwise")
     else:
         L.append(f"    wire {tag}_d = !{Y}[{IW - 1}];  // y >= 0: rotate towards y = 0")
     # (x op_x y>>s, y op_y x>>s) for d = 1; the opposite signs for d = 0
     ox, oy = {"cv": ("+", "-"), "cr": ("-", "+"), "hv": ("-", "-")}[c.mode]
     inv = {"+": "-", "-": "+"}
-    L.append(f"    {w} {tag}_x = {tag}_d ? {X} {ox} {tag}_ys : {X} {inv[ox]} {tag}_ys;")
+    # subtract when d selects '-'
+    sub = {"+": f"!{tag}_d", "-": f"{tag}_d"}
+    _addsub(L, f"{tag}_x", X, f"{tag}_ys", sub[ox], IW)
     if oY is not None:
-        L.append(f"    {w} {tag}_y = {tag}_d ? {Y} {oy} {tag}_xs : {Y} {inv[oy]} {tag}_xs;")
+        _addsub(L, f"{tag}_y", Y, f"{tag}_xs", sub[oy], IW)
     if oZ is not None:
         oz = "+" if c.mode == "cv" else "-"
-        L.append(f"    wire signed [{ZW - 1}:0] {oZ} = {tag}_d ? {Z} {oz} {atan} : {Z} {inv[oz]} {atan};")
+        _addsub(L, oZ, Z, atan, sub[oz], ZW)
     op = "+" if c.mode == "hv" else "-"
     outs = [("x", oX)] + ([("y", oY)] if oY is not None else [])
     for v, o in outs:
@@ -152,7 +166,8 @@ def _iter_expr(c: Cordic, X: str, Y: str, Z: str | None, s, binom, atan,
             L.append(f"    {w} {o} = {tag}_{v} {op} ({tag}_{v} >>> {2 * s + 1});")
         else:
             bflag, bsh = binom
-            L.append(f"    {w} {o} = {bflag} ? {tag}_{v} {op} ({tag}_{v} >>> {bsh}) : {tag}_{v};")
+            L.append(f"    {w} {o}_t = {tag}_{v} >>> {bsh};")
+            L.append(f"    {w} {o} = {tag}_{v} {op} ({bflag} ? {o}_t : {IW}'sd0);")
 
 
 def _round_expr(c: Cordic, M: str, mw: int, shift, ow: int, out: str, L: list[str], tag: str):
@@ -229,7 +244,7 @@ class _Pipe:
         self.c = c
         self.body: list[str] = []
         self.regs: list[tuple[str, int]] = []  # (name, width) to declare
-        self.sign_only: set[str] = set()       # registers of which only the sign bit is read
+
         self.assigns: list[str] = []           # nonblocking assignments under en
         self.stages = 0
 
@@ -237,8 +252,17 @@ class _Pipe:
         self.regs.append((name, width, signed))
         self.assigns.append(f"            {name} <= {src};")
 
-    def next_stage(self):
-        self.stages += 1
+    def prune(self, body: list[str], keep: set[str]):
+        """Drop registers that nothing reads (e.g. an angle no later iteration needs)."""
+        import re
+        while True:
+            text = "\n".join(body) + "\n" + "\n".join(a.split("<=", 1)[1] for a in self.assigns)
+            used = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text)) | keep
+            dead = {n for n, _, _ in self.regs if n not in used}
+            if not dead:
+                return
+            self.regs = [r for r in self.regs if r[0] not in dead]
+            self.assigns = [a for a in self.assigns if a.split("<=", 1)[0].strip() not in dead]
 
 
 def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
@@ -257,12 +281,14 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
     if c.mode == "cv":
         _pre_cv(c, "s_x", "s_y", "pre_X", "pre_Y", "pre_Z", B)
         P.reg(R(st, "x"), IW, "pre_X"); P.reg(R(st, "y"), IW, "pre_Y"); P.reg(R(st, "z"), ZW, "pre_Z")
+        P.reg(R(st, "d"), 1, f"!pre_Y[{IW - 1}]", signed=False)
         # atan2(0, 0) is defined as 0: the iterations alone would sum the whole atan table
         P.reg(R(st, "zin"), 1, f"(s_x == {c.W}'d0) && (s_y == {c.W}'d0)", signed=False)
         st += 1
     elif c.mode == "cr":
         _pre_cr(c, "s_x", "s_y", "s_theta", "pre_X", "pre_Y", "pre_Z", B)
         P.reg(R(st, "x"), IW, "pre_X"); P.reg(R(st, "y"), IW, "pre_Y"); P.reg(R(st, "z"), ZW, "pre_Z")
+        P.reg(R(st, "d"), 1, f"!pre_Z[{ZW - 1}]", signed=False)
         st += 1
     else:
         W = c.W
@@ -292,6 +318,7 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
         B.append(f"    wire signed [{IW - 1}:0] h_x0 = $signed({{{IW - W}'d0, r1_u}} + {{{IW - W}'d0, h_vs}}) <<< {G};")
         B.append(f"    wire signed [{IW - 1}:0] h_y0 = $signed({{{IW - W}'d0, r1_u}} - {{{IW - W}'d0, h_vs}}) <<< {G};")
         P.reg(R(2, "x"), IW, "h_x0"); P.reg(R(2, "y"), IW, "h_y0")
+        P.reg(R(2, "d"), 1, f"!h_y0[{IW - 1}]", signed=False)
         P.reg(R(2, "k"), KW, "r1_k", signed=False)
         P.reg(R(2, "zero"), 1, "r1_zero", signed=False)
         P.reg(R(2, "ok"), 1, "r1_ok", signed=False)
@@ -308,6 +335,7 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
     j = 0
     while j < c.N:
         X, Y, Z = R(st - 1, "x"), R(st - 1, "y"), R(st - 1, "z") if has_z else None
+        dreg = R(st - 1, "d")
         for _ in range(c.ips):
             if j >= c.N:
                 break
@@ -315,15 +343,21 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
             atan = _lit(ZW, c.atan[j]) if has_z else None
             tag = f"it{j}"
             last_it = j == c.N - 1
-            if last_it and c.mode == "cr" and Z.startswith("r"):
-                P.sign_only.add(Z)
             need_y = not last_it or c.mode == "cr"
             need_z = has_z and (not last_it or c.mode == "cv")
+            sign_only = c.mode == "cr" and j == c.N - 2  # the last rotation reads only its sign
             _iter_expr(c, X, Y, Z, s, c.binom[j], atan, f"{tag}_X", f"{tag}_Y" if need_y else None,
-                       f"{tag}_Z" if need_z else None, B, tag)
+                       f"{tag}_Z" if need_z else None, B, tag, dreg)
+            if sign_only:
+                k = next(i for i, ln in enumerate(B) if f" {tag}_Z = " in ln)
+                B[k:k + 1] = ["    /* verilator lint_off UNUSEDSIGNAL */  // only its sign is read", B[k],
+                              "    /* verilator lint_on UNUSEDSIGNAL */"]
+            dreg = None
             X, Y, Z = f"{tag}_X", (f"{tag}_Y" if need_y else None), (f"{tag}_Z" if need_z else None)
             j += 1
         P.reg(R(st, "x"), IW, X)
+        if j < c.N:  # the next stage's direction, registered on its own
+            P.reg(R(st, "d"), 1, f"!{Z}[{ZW - 1}]" if c.mode == "cr" else f"!{Y}[{IW - 1}]", signed=False)
         if Y is not None:
             P.reg(R(st, "y"), IW, Y)
         if Z is not None:
@@ -430,19 +464,14 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
     last = st
     st += 1
     nstages = st
+    P.prune(B, {f"r{last}_out"})
 
     # --- assemble -------------------------------------------------------------------------
     L = _header(c, "pipe", banner)
     L.append(f"    // {nstages} pipeline stages + output register; one result per clock")
     L.append(f"    reg [{nstages - 1}:0] v;")
     for name, w, sgn in P.regs:
-        decl = f"    reg {'signed ' if sgn else ''}[{w - 1}:0] {name};" if w > 1 else f"    reg {name};"
-        if name in P.sign_only:
-            L.append("    /* verilator lint_off UNUSEDSIGNAL */  // only its sign steers the last iteration")
-            L.append(decl)
-            L.append("    /* verilator lint_on UNUSEDSIGNAL */")
-        else:
-            L.append(decl)
+        L.append(f"    reg {'signed ' if sgn else ''}[{w - 1}:0] {name};" if w > 1 else f"    reg {name};")
     L.append("    // output skid buffer: o_* drives the port, k_* catches one result under a stall")
     L.append("    reg o_valid, k_valid;")
     OB = _out_bits(c)
