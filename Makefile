@@ -11,6 +11,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 PY ?= python3
 CORE ?= cv32
+SPEED ?= 8
 VARIANT ?= pipe
 
 DEPS_STAMP := $(BUILD)/.deps-ok
@@ -60,7 +61,7 @@ lint: rtl
 	  echo "lint: hls/ clean as C99 and C++17 ($(STRICT))"
 
 synth: rtl
-	$(PY) scripts/synth.py --core $(CORE) --variant $(VARIANT) --build $(BUILD)
+	$(PY) scripts/synth.py --core $(CORE) --variant $(VARIANT) --speed $(SPEED) --build $(BUILD)
 
 synth-all: rtl
 	$(PY) scripts/synth.py --all --build $(BUILD)

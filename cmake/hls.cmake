@@ -1,6 +1,7 @@
 # The HLS C model as a library, compiled with the HLS subset's strict warnings.
 add_library(kh_hls STATIC
-  ${CMAKE_SOURCE_DIR}/hls/primitives/kh_cordic.c)
+  ${CMAKE_SOURCE_DIR}/hls/primitives/kh_cordic.c
+  ${CMAKE_SOURCE_DIR}/hls/primitives/kh_isqrt.c)
 target_include_directories(kh_hls PUBLIC ${CMAKE_SOURCE_DIR}/hls/primitives)
 target_compile_options(kh_hls PRIVATE ${KH_STRICT_FLAGS})
 foreach(core ${KH_CORDIC_CORES})

@@ -130,9 +130,17 @@ def _addsub(L: list[str], out: str, a: str, b: str, sub: str, width: int):
     L.append(f"    wire signed [{width - 1}:0] {out} = {out}_c[{width}:1];")
 
 
+def _sub_exprs(c: Cordic, d: str) -> dict:
+    """Subtract controls of the x, y and z adders of an iteration whose direction is d."""
+    ox, oy = {"cv": ("+", "-"), "cr": ("-", "+"), "hv": ("-", "-")}[c.mode]
+    oz = "+" if c.mode == "cv" else "-"
+    f = {"+": f"!({d})", "-": f"({d})"}
+    return {"x": f[ox], "y": f[oy], "z": f[oz]}
+
+
 def _iter_expr(c: Cordic, X: str, Y: str, Z: str | None, s, binom, atan,
                oX: str, oY: str | None, oZ: str | None, L: list[str], tag: str,
-               dreg: str | None = None):
+               dreg: dict | None = None):
     """One iteration; s is an int (wired shift) or a signal name (barrel shift); binom is 0/1 or
     (flag signal, shift signal). oY / oZ None: not needed downstream, so not built."""
     IW, ZW = c.IW, c.ZW
@@ -140,8 +148,8 @@ def _iter_expr(c: Cordic, X: str, Y: str, Z: str | None, s, binom, atan,
     if oY is not None:
         L.append(f"    {w} {tag}_xs = {X} >>> {s};")
     L.append(f"    {w} {tag}_ys = {Y} >>> {s};")
-    if dreg is not None:  # direction registered by the previous stage (saves a LUT and its fan-out)
-        L.append(f"    wire {tag}_d = {dreg};")
+    if dreg is not None:
+        pass  # add/subtract controls registered by the previous stage (_sub_regs)
     elif c.mode == "cr":
         L.append(f"    wire {tag}_d = !{Z}[{ZW - 1}];  // z >= 0: rotate counter-clockwise")
     else:
@@ -151,12 +159,15 @@ def _iter_expr(c: Cordic, X: str, Y: str, Z: str | None, s, binom, atan,
     inv = {"+": "-", "-": "+"}
     # subtract when d selects '-'
     sub = {"+": f"!{tag}_d", "-": f"{tag}_d"}
-    _addsub(L, f"{tag}_x", X, f"{tag}_ys", sub[ox], IW)
+    oz = "+" if c.mode == "cv" else "-"
+    sx, sy, sz = sub[ox], sub[oy], sub[oz]
+    if dreg is not None:
+        sx, sy, sz = dreg["x"], dreg["y"], dreg["z"]
+    _addsub(L, f"{tag}_x", X, f"{tag}_ys", sx, IW)
     if oY is not None:
-        _addsub(L, f"{tag}_y", Y, f"{tag}_xs", sub[oy], IW)
+        _addsub(L, f"{tag}_y", Y, f"{tag}_xs", sy, IW)
     if oZ is not None:
-        oz = "+" if c.mode == "cv" else "-"
-        _addsub(L, oZ, Z, atan, sub[oz], ZW)
+        _addsub(L, oZ, Z, atan, sz, ZW)
     op = "+" if c.mode == "hv" else "-"
     outs = [("x", oX)] + ([("y", oY)] if oY is not None else [])
     for v, o in outs:
@@ -281,14 +292,16 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
     if c.mode == "cv":
         _pre_cv(c, "s_x", "s_y", "pre_X", "pre_Y", "pre_Z", B)
         P.reg(R(st, "x"), IW, "pre_X"); P.reg(R(st, "y"), IW, "pre_Y"); P.reg(R(st, "z"), ZW, "pre_Z")
-        P.reg(R(st, "d"), 1, f"!pre_Y[{IW - 1}]", signed=False)
+        for v, e in _sub_exprs(c, f"!pre_Y[{IW - 1}]").items():
+            P.reg(R(st, "s" + v), 1, e, signed=False)
         # atan2(0, 0) is defined as 0: the iterations alone would sum the whole atan table
         P.reg(R(st, "zin"), 1, f"(s_x == {c.W}'d0) && (s_y == {c.W}'d0)", signed=False)
         st += 1
     elif c.mode == "cr":
         _pre_cr(c, "s_x", "s_y", "s_theta", "pre_X", "pre_Y", "pre_Z", B)
         P.reg(R(st, "x"), IW, "pre_X"); P.reg(R(st, "y"), IW, "pre_Y"); P.reg(R(st, "z"), ZW, "pre_Z")
-        P.reg(R(st, "d"), 1, f"!pre_Z[{ZW - 1}]", signed=False)
+        for v, e in _sub_exprs(c, f"!pre_Z[{ZW - 1}]").items():
+            P.reg(R(st, "s" + v), 1, e, signed=False)
         st += 1
     else:
         W = c.W
@@ -318,7 +331,8 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
         B.append(f"    wire signed [{IW - 1}:0] h_x0 = $signed({{{IW - W}'d0, r1_u}} + {{{IW - W}'d0, h_vs}}) <<< {G};")
         B.append(f"    wire signed [{IW - 1}:0] h_y0 = $signed({{{IW - W}'d0, r1_u}} - {{{IW - W}'d0, h_vs}}) <<< {G};")
         P.reg(R(2, "x"), IW, "h_x0"); P.reg(R(2, "y"), IW, "h_y0")
-        P.reg(R(2, "d"), 1, f"!h_y0[{IW - 1}]", signed=False)
+        for v, e in _sub_exprs(c, f"!h_y0[{IW - 1}]").items():
+            P.reg(R(2, "s" + v), 1, e, signed=False)
         P.reg(R(2, "k"), KW, "r1_k", signed=False)
         P.reg(R(2, "zero"), 1, "r1_zero", signed=False)
         P.reg(R(2, "ok"), 1, "r1_ok", signed=False)
@@ -335,7 +349,7 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
     j = 0
     while j < c.N:
         X, Y, Z = R(st - 1, "x"), R(st - 1, "y"), R(st - 1, "z") if has_z else None
-        dreg = R(st - 1, "d")
+        dreg = {v: R(st - 1, "s" + v) for v in "xyz"}
         for _ in range(c.ips):
             if j >= c.N:
                 break
@@ -356,8 +370,10 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
             X, Y, Z = f"{tag}_X", (f"{tag}_Y" if need_y else None), (f"{tag}_Z" if need_z else None)
             j += 1
         P.reg(R(st, "x"), IW, X)
-        if j < c.N:  # the next stage's direction, registered on its own
-            P.reg(R(st, "d"), 1, f"!{Z}[{ZW - 1}]" if c.mode == "cr" else f"!{Y}[{IW - 1}]", signed=False)
+        if j < c.N:  # the next stage's add/subtract controls, registered on their own
+            d = f"!{Z}[{ZW - 1}]" if c.mode == "cr" else f"!{Y}[{IW - 1}]"
+            for v, e in _sub_exprs(c, d).items():
+                P.reg(R(st, "s" + v), 1, e, signed=False)
         if Y is not None:
             P.reg(R(st, "y"), IW, Y)
         if Z is not None:

@@ -5,6 +5,10 @@ add_executable(test_cordic_accuracy ${CMAKE_SOURCE_DIR}/tests/accuracy/test_cord
 target_link_libraries(test_cordic_accuracy PRIVATE kh_hls GTest::gtest_main)
 gtest_discover_tests(test_cordic_accuracy PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+add_executable(test_isqrt ${CMAKE_SOURCE_DIR}/tests/accuracy/test_isqrt.cpp)
+target_link_libraries(test_isqrt PRIVATE kh_hls GTest::gtest_main)
+gtest_discover_tests(test_isqrt PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 if(KH_WITH_RTL)
   find_package(verilator REQUIRED HINTS /usr/share/verilator)
   foreach(core ${KH_CORDIC_CORES})

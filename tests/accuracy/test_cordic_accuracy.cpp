@@ -19,6 +19,8 @@
 #include "kh_cordic_cv32_mult.h"
 #include "kh_cordic_cv32_none.h"
 #include "kh_cordic_hv32.h"
+#include "kh_cordic_hv8.h"
+#include "kh_cordic_cv8.h"
 
 namespace {
 
@@ -132,6 +134,18 @@ void cv_expect(const CvResult& R)
     EXPECT_EQ(R.ang.over, 0u) << "angle bound broken at " << R.ang.worst;
 }
 
+TEST(CordicAccuracyCv8, EveryInputWithinWrittenBound)
+{
+    const kh_cordic_cfg& c = KH_CORDIC_CV8;
+    CvResult R;
+    R.mag = {"cv8 magnitude (all)", "LSB", 1.0};
+    R.ang = {"cv8 angle (all)", "rad", std::ldexp(1.0, -c.angle_frac)};
+    for (int64_t x = smin(8); x <= smax(8); x++)
+        for (int64_t y = smin(8); y <= smax(8); y++) cv_one(c, x, y, R);
+    EXPECT_EQ(R.mag.n, 65536u);
+    cv_expect(R);
+}
+
 TEST(CordicAccuracyCv16, MagnitudeAndAngleWithinWrittenBound) { cv_expect(cv_run(KH_CORDIC_CV16, "cv16")); }
 
 TEST(CordicAccuracyCv32, AngleWithin4LsbAboveMagnitude2e24AndMagnitudeWithin2Lsb)
@@ -225,6 +239,26 @@ TEST(CordicAccuracyHv32, SqrtOfDifferenceWithin2LsbOverTheWholeDomain)
     S.print();
     EXPECT_EQ(S.over, 0u) << "bound broken at " << S.worst;
     EXPECT_LE(S.max, 2.0);
+}
+
+TEST(CordicAccuracyHv8, EveryInputWithinWrittenBoundAndEdomainOutside)
+{
+    const kh_cordic_cfg& c = KH_CORDIC_HV8;
+    Stat S{"hv8 sqrt(a^2-b^2) (all)", "LSB", 1.0};
+    for (int64_t a = smin(8); a <= smax(8); a++)
+        for (int64_t b = smin(8); b <= smax(8); b++) {
+            uint64_t r;
+            const unsigned st = kh_cordic_hv(&c, a, b, &r);
+            if (a < std::llabs(b)) {
+                ASSERT_EQ(st, KH_CORDIC_EDOMAIN);
+                ASSERT_EQ(r, 0u);
+                continue;
+            }
+            ASSERT_EQ(st, 0u);
+            S.add((double)((ld)r - exact_sqrt_diff(a, b)), kh::bounds::hv_r(c, (double)a), where2(a, b));
+        }
+    S.print();
+    EXPECT_EQ(S.over, 0u) << "bound broken at " << S.worst;
 }
 
 TEST(CordicHv32, OutsideTheDomainGivesEdomainAndZero)
