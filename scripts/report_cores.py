@@ -110,9 +110,16 @@ def main():
              "Measured by `scripts/report_cores.py --gain-table docs/gain_compensation.md` from the",
              "accuracy test (C model vs long double, >= 1e6 random inputs + sweeps + corners) and",
              "`make synth CORE=<core> VARIANT=<variant>` (Yosys 0.23 `synth; abc -g NAND`, GE = NAND +",
-             "0.5 NOT + 6 FF after mapping enable flops to plain ones; ECP5 LFE5U-85F through Yosys",
-             "`synth_ecp5` and nextpnr-ecp5, placer seed 1). All four cores share width 32, 32",
-             "iterations, 12 guard bits, Q2.29 angle; only the gain differs.", "",
+             "0.5 NOT + 6 FF after mapping enable flops to plain ones; ECP5 LFE5U-85F-8 through Yosys",
+             "`synth_ecp5` and nextpnr-ecp5, placer seed 1, core in an out-of-context register",
+             "wrapper). All four cores share width 32, 32 iterations, 12 guard bits, Q2.29 angle;",
+             "only the gain differs, and so only the magnitude's error (the angle path is the same).",
+             "",
+             "Reading: at this precision the binomial method needs a full-precision correction",
+             "constant anyway (the first iterations' approximation is poor), so its per-iteration",
+             "shift-subtracts are pure extra cost in area and in the critical path; one CSD constant",
+             "at the end is the cheapest shift-add form, and a multiplier trades LUTs for MULT18s.",
+             "",
              "| gain compensation | variant | magnitude max err (LSB) | mean (LSB) | GE | LUT4 | FF | MULT18 "
              "| Fmax (MHz) | latency / II (cycles) |",
              "|---|---|---|---|---|---|---|---|---|---|"]
@@ -126,8 +133,14 @@ def main():
                          f"{a.get('mean_lsb', float('nan')):.4f} | {fmt(g.get('ge'))} | {fmt(e.get('lut4_total'))} "
                          f"| {fmt(e.get('ff'))} | {fmt(e.get('mult18'))} | {fmt(e.get('fmax_mhz'), 1)} "
                          f"| {fmt(r.get('latency'))} / {fmt(r.get('ii'), 0) if r.get('ii') else '-'} |")
+        s6 = sy.get(("cv32", "pipe_s6"), {}).get("ecp5")
+        if s6:
+            L += ["", f"Speed grade: the table is for the LFE5U-85F-8. The same csd pipelined core on the "
+                  f"slowest grade (-6) reaches {s6['fmax_mhz']:.1f} MHz "
+                  "(`scripts/synth.py --core cv32 --speed 6 --tag _s6`)."]
         L += ["", "'none' leaves the magnitude multiplied by 1/K = 1.6468 (its error is measured against",
-              "that scaled value). LUT4 counts carry cells as two LUT4 each."]
+              "that scaled value). LUT4 counts carry cells as two LUT4 each. The folded cores run one",
+              "micro-rotation per cycle through barrel shifters; their Fmax was not a design goal."]
         with open(args.gain_table, "w") as f:
             f.write("\n".join(L) + "\n")
         print(f"\nwrote {args.gain_table}")
