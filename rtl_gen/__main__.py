@@ -16,7 +16,7 @@ import json
 import os
 import sys
 
-from . import cordic, emit_c, verilog_cordic
+from . import biped, cordic, emit_c, verilog_cordic
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -70,6 +70,24 @@ def cmd_cordic(args) -> int:
     return 0
 
 
+def cmd_biped(args) -> int:
+    for sp in args.specs:
+        try:
+            b = biped.from_file(sp)
+        except (cordic.SpecError, OSError) as e:
+            print(f"rtl_gen: {e}", file=sys.stderr)
+            return 2
+        stem = os.path.splitext(os.path.basename(sp))[0]
+        if stem != b.name:
+            print(f"rtl_gen: {sp}: key 'name' is '{b.name}' but the file is named '{stem}'",
+                  file=sys.stderr)
+            return 2
+        d = os.path.join(args.out, b.name)
+        os.makedirs(d, exist_ok=True)
+        _write(os.path.join(d, f"kh_biped_{b.name}.h"), b.header(_banner(os.path.relpath(sp), b.spec)))
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python3 -m rtl_gen", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -78,6 +96,10 @@ def main(argv=None) -> int:
     p.add_argument("specs", nargs="+")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_cordic)
+    p = sub.add_parser("biped", help="biped leg IK kernels from JSON specs")
+    p.add_argument("specs", nargs="+")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_biped)
     args = ap.parse_args(argv)
     return args.func(args)
 

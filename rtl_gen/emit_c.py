@@ -22,18 +22,13 @@ def _i64(v: int) -> str:
     return f"INT64_C({v})"
 
 
-def emit_header(c: Cordic, banner: str, pipe_latency: int, fold_cycles: int) -> str:
-    N = c.name.upper()
+def cfg_struct(c: Cordic, symbol: str) -> list[str]:
+    """`static const kh_cordic_cfg <symbol> = {...};` for one CORDIC configuration."""
     mode = {"cv": "KH_CORDIC_CV", "cr": "KH_CORDIC_CR", "hv": "KH_CORDIC_HV"}[c.mode]
     gain = {"none": "KH_GAIN_NONE", "binomial": "KH_GAIN_BINOMIAL", "csd": "KH_GAIN_CSD",
             "mult": "KH_GAIN_MULT"}[c.gain]
     rnd = {"trunc": "KH_ROUND_TRUNC", "rne": "KH_ROUND_RNE"}[c.rounding]
-    L = ["/*"] + [f" * {line}".rstrip() for line in banner.splitlines()] + [" */"]
-    L.append(f"#ifndef KH_CORDIC_{N}_H")
-    L.append(f"#define KH_CORDIC_{N}_H")
-    L.append('#include "kh_cordic.h"')
-    L.append("")
-    L.append(f"static const kh_cordic_cfg KH_CORDIC_{N} = {{")
+    L = [f"static const kh_cordic_cfg {symbol} = {{"]
     L.append(f"    /* mode */ {mode}, /* gain */ {gain}, /* rounding */ {rnd},")
     L.append(f"    /* width */ {c.W}, /* iters */ {c.N}, /* guard */ {c.G},")
     L.append(f"    /* angle_frac */ {c.AF}, /* angle_guard */ {c.AG},")
@@ -47,6 +42,21 @@ def emit_header(c: Cordic, banner: str, pipe_latency: int, fold_cycles: int) -> 
     L.append(f"    /* csd_shift */ {_arr([s for s, _ in c.csd], MAX_CSD)},")
     L.append(f"    /* csd_sign */ {_arr([g for _, g in c.csd], MAX_CSD)}")
     L.append("};")
+    return L
+
+
+def banner_comment(banner: str) -> list[str]:
+    return ["/*"] + [f" * {line}".rstrip() for line in banner.splitlines()] + [" */"]
+
+
+def emit_header(c: Cordic, banner: str, pipe_latency: int, fold_cycles: int) -> str:
+    N = c.name.upper()
+    L = banner_comment(banner)
+    L.append(f"#ifndef KH_CORDIC_{N}_H")
+    L.append(f"#define KH_CORDIC_{N}_H")
+    L.append('#include "kh_cordic.h"')
+    L.append("")
+    L += cfg_struct(c, f"KH_CORDIC_{N}")
     L.append("")
     L.append("/* Measured in cosimulation against these numbers (tests/cosim). */")
     L.append(f"#define KH_CORDIC_{N}_PIPE_LATENCY {pipe_latency}")

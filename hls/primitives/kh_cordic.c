@@ -14,23 +14,6 @@
             (st) |= KH_CORDIC_EINTERNAL;                                                          \
     } while (0)
 
-/* Leading zeros of v in a w-bit field (v >= 0, v < 2^w). */
-static unsigned kh_clz(int64_t v, unsigned w)
-{
-    unsigned n = 0, i, found = 0;
-clz_scan:
-    for (i = 0; i < 63; i++) {
-#pragma HLS UNROLL
-        if (i < w && !found) {
-            if ((v >> (w - 1 - i)) & 1)
-                found = 1;
-            else
-                n++;
-        }
-    }
-    return n;
-}
-
 /* Gain compensation of one component (X already carries G guard bits). */
 static int64_t kh_gain(const kh_cordic_cfg *c, int64_t X, unsigned *st)
 {
@@ -188,7 +171,7 @@ unsigned kh_cordic_hv(const kh_cordic_cfg *c, int64_t a, int64_t b, uint64_t *r)
         return st; /* |b| = a: exactly 0 */
     /* range extension: scale v by 4^k so that v' / u lies in (1/4, 2); then
        (u + v')^2 - (u - v')^2 = 4 u v' = 4^(k+1) (a^2 - b^2) and |Y/X| < 3/5 < tanh(1.118) */
-    k = (kh_clz(v, W) - kh_clz(u, W)) >> 1;
+    k = (kh_bitlen_u64((uint64_t)u) - kh_bitlen_u64((uint64_t)v)) >> 1; /* (clz v - clz u) / 2 */
     vs = kh_shl(v, 2 * k);
     X = kh_shl(u + vs, G);
     Y = kh_shl(u - vs, G);
