@@ -22,6 +22,7 @@ endif()
 
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
 find_package(GTest REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 enable_testing()
 
 set(KH_GEN_DIR ${CMAKE_BINARY_DIR}/gen)

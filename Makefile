@@ -15,6 +15,7 @@ SPEED ?= 8
 VARIANT ?= pipe
 
 DEPS_STAMP := $(BUILD)/.deps-ok
+GEN_INC = $(addprefix -I,$(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/))
 STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 
 .PHONY: all build run test test-unit test-cosim test-sanitize test-long rtl lint synth synth-all deps clean
@@ -38,6 +39,7 @@ $(BUILD)/asan/CMakeCache.txt: $(DEPS_STAMP)
 
 rtl: $(DEPS_STAMP)
 	$(PY) -m rtl_gen cordic specs/cordic/*.json --out $(BUILD)/gen/cordic
+	$(PY) -m rtl_gen biped specs/biped/*.json --out $(BUILD)/gen/biped
 
 test: build test-sanitize
 	cd $(BUILD)/release && ctest --output-on-failure -j $(JOBS)
@@ -55,9 +57,9 @@ run: build
 lint: rtl
 	@set -e; n=0; for f in $(BUILD)/gen/cordic/*/*.v; do \
 	  verilator --lint-only -Wall $$f; n=$$((n+1)); done; echo "lint: $$n Verilog files clean (verilator -Wall)"
-	@set -e; for f in hls/primitives/*.c; do \
-	  gcc -std=c99 $(STRICT) -Ihls/primitives -c $$f -o /dev/null; \
-	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -c $$f -o /dev/null; done; \
+	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
+	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
+	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \
 	  echo "lint: hls/ clean as C99 and C++17 ($(STRICT))"
 
 synth: rtl

@@ -1,11 +1,14 @@
 # The HLS C model as a library, compiled with the HLS subset's strict warnings.
 add_library(kh_hls STATIC
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_cordic.c
-  ${CMAKE_SOURCE_DIR}/hls/primitives/kh_isqrt.c)
-target_include_directories(kh_hls PUBLIC ${CMAKE_SOURCE_DIR}/hls/primitives)
+  ${CMAKE_SOURCE_DIR}/hls/primitives/kh_isqrt.c
+  ${CMAKE_SOURCE_DIR}/hls/kernels/kh_biped_ik.c)
+target_include_directories(kh_hls PUBLIC ${CMAKE_SOURCE_DIR}/hls/primitives ${CMAKE_SOURCE_DIR}/hls/kernels)
 target_compile_options(kh_hls PRIVATE ${KH_STRICT_FLAGS})
 foreach(core ${KH_CORDIC_CORES})
   target_include_directories(kh_hls PUBLIC ${KH_GEN_DIR}/cordic/${core})
 endforeach()
-
+foreach(k ${KH_BIPED_KERNELS})
+  target_include_directories(kh_hls PUBLIC ${KH_GEN_DIR}/biped/${k})
+endforeach()
 # (`make lint` also compiles hls/ as C++17 with the same flags: HLS tools compile C as C++.)

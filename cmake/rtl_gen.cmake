@@ -18,3 +18,19 @@ foreach(spec ${KH_CORDIC_SPECS})
   get_filename_component(core ${spec} NAME_WE)
   list(APPEND KH_CORDIC_CORES ${core})
 endforeach()
+
+# Biped IK kernels: constants headers in ${KH_GEN_DIR}/biped/<name>/.
+file(GLOB KH_BIPED_SPECS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/specs/biped/*.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KH_BIPED_SPECS})
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -m rtl_gen biped ${KH_BIPED_SPECS} --out ${KH_GEN_DIR}/biped
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "rtl_gen biped failed (${rc})")
+endif()
+set(KH_BIPED_KERNELS "")
+foreach(spec ${KH_BIPED_SPECS})
+  get_filename_component(k ${spec} NAME_WE)
+  list(APPEND KH_BIPED_KERNELS ${k})
+endforeach()

@@ -45,7 +45,9 @@ class Biped:
         if not 8 <= self.Wn <= 31:
             raise cordic.SpecError("norm_bits must be 8..31 (the normalised radicand fits 62 bits)")
         self.cv = cordic.build({
-            "name": f"{self.name}_cv", "mode": "cv", "width": self.Wn + 1,
+            # width norm_bits + 2: a normalised input (< 2^norm_bits, and a square root rounded
+            # up to 2^norm_bits) always fits
+            "name": f"{self.name}_cv", "mode": "cv", "width": self.Wn + 2,
             "iterations": spec["iterations"], "guard": spec["guard"], "angle_frac": self.AF,
             "angle_guard": spec.get("angle_guard", 4), "gain": "csd",
             "rounding": spec.get("rounding", "rne")})

@@ -9,6 +9,11 @@ add_executable(test_isqrt ${CMAKE_SOURCE_DIR}/tests/accuracy/test_isqrt.cpp)
 target_link_libraries(test_isqrt PRIVATE kh_hls GTest::gtest_main)
 gtest_discover_tests(test_isqrt PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+add_executable(test_biped_ik ${CMAKE_SOURCE_DIR}/tests/kernels/test_biped_ik.cpp)
+target_include_directories(test_biped_ik PRIVATE ${CMAKE_SOURCE_DIR}/host/ref)
+target_link_libraries(test_biped_ik PRIVATE kh_hls GTest::gtest_main Eigen3::Eigen)
+gtest_discover_tests(test_biped_ik PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 if(KH_WITH_RTL)
   find_package(verilator REQUIRED HINTS /usr/share/verilator)
   foreach(core ${KH_CORDIC_CORES})
