@@ -16,7 +16,7 @@ import json
 import os
 import sys
 
-from . import biped, cordic, emit_c, verilog_cordic
+from . import biped, cordic, emit_c, verilog_biped, verilog_cordic
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -84,7 +84,14 @@ def cmd_biped(args) -> int:
             return 2
         d = os.path.join(args.out, b.name)
         os.makedirs(d, exist_ok=True)
-        _write(os.path.join(d, f"kh_biped_{b.name}.h"), b.header(_banner(os.path.relpath(sp), b.spec)))
+        banner = _banner(os.path.relpath(sp), b.spec)
+        files, lat = verilog_biped.emit_all(b, banner)
+        for fn, text in files.items():
+            _write(os.path.join(d, fn), text)
+        _write(os.path.join(d, f"kh_biped_{b.name}.h"), b.header(banner, lat))
+        meta = {"name": b.name, "pipe_latency": lat, "top": f"kh_biped_{b.name}_pipe",
+                "sources": sorted(files), "generated_by": banner}
+        _write(os.path.join(d, f"kh_biped_{b.name}.json"), json.dumps(meta, indent=2) + "\n")
     return 0
 
 

@@ -55,7 +55,7 @@ class Biped:
         self.aw = self.AF + 4                  # Q3.AF output words
         self.seed_unit = 10 ** 7               # the seed's output unit: 1e-7 rad
 
-    def header(self, banner: str) -> str:
+    def header(self, banner: str, pipe_latency: int) -> str:
         from .emit_c import banner_comment, cfg_struct
         N = self.name.upper()
         L = banner_comment(banner)
@@ -65,7 +65,9 @@ class Biped:
               f"    /* in_width */ {self.WI}, /* len_width */ {self.WL}, /* in_frac */ {self.in_frac},",
               f"    /* norm_bits */ {self.Wn}, /* angle_frac */ {self.AF},",
               f"    /* pi_q */ INT64_C({self.pi_q}), /* seed_unit */ INT64_C({self.seed_unit}),",
-              f"    /* cv */ &KH_BIPED_{N}_CV", "};", "", f"#endif /* KH_BIPED_{N}_H */"]
+              f"    /* cv */ &KH_BIPED_{N}_CV", "};", "",
+              "/* Measured in cosimulation against this number (tests/cosim). */",
+              f"#define KH_BIPED_{N}_PIPE_LATENCY {pipe_latency}", "", f"#endif /* KH_BIPED_{N}_H */"]
         return "\n".join(L) + "\n"
 
 

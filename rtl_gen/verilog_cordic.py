@@ -276,8 +276,10 @@ class _Pipe:
             self.assigns = [a for a in self.assigns if a.split("<=", 1)[0].strip() not in dead]
 
 
-def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
-    """Returns (verilog text, latency in cycles from input handshake to output valid)."""
+def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int]:
+    """Returns (verilog text, latency in cycles from input handshake to output valid).
+    bare: the module kh_cordic_<name>_core without handshake (en, i_valid, o_valid), for kernels;
+    its latency is from the enabled cycle that takes the input to o_valid."""
     P = _Pipe(c)
     B = P.body
     IW, ZW, G = c.IW, c.ZW, c.G
@@ -483,19 +485,19 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
     P.prune(B, {f"r{last}_out"})
 
     # --- assemble -------------------------------------------------------------------------
-    L = _header(c, "pipe", banner)
-    L.append(f"    // {nstages} pipeline stages + output register; one result per clock")
+    if bare:
+        L = _bare_header(c, banner)
+        L.append(f"    // {nstages} pipeline stages, all advancing on en; valid travels with the data")
+    else:
+        L = _header(c, "pipe", banner)
+        L.append(f"    // {nstages} pipeline stages + output register; one result per clock")
     L.append(f"    reg [{nstages - 1}:0] v;")
     for name, w, sgn in P.regs:
         L.append(f"    reg {'signed ' if sgn else ''}[{w - 1}:0] {name};" if w > 1 else f"    reg {name};")
-    L.append("    // output skid buffer: o_* drives the port, k_* catches one result under a stall")
-    L.append("    reg o_valid, k_valid;")
-    OB = _out_bits(c)
-    L.append(f"    reg [{OB - 1}:0] o_data, k_data;")
-    L.append("    wire buf_ready = !k_valid;")
-    L.append(f"    wire en = !v[{nstages - 1}] || buf_ready;")
-    L.append(f"    wire push = v[{nstages - 1}] && buf_ready;")
-    L.append("    assign s_ready = en;")
+    if bare:
+        L.append("    wire s_valid = i_valid;")
+    else:
+        L.extend(skid_buffer_decls(_out_bits(c), f"v[{nstages - 1}]"))
     L.extend(B)
     L.append("    always @(posedge clk) begin")
     L.append("        if (rst)")
@@ -511,28 +513,71 @@ def emit_pipelined(c: Cordic, banner: str) -> tuple[str, int]:
     L.extend(P.assigns)
     L.append("        end")
     L.append("    end")
-    L.append("    always @(posedge clk) begin")
-    L.append("        if (rst) begin")
-    L.append("            o_valid <= 1'b0;")
-    L.append("            k_valid <= 1'b0;")
-    L.append("        end else if (!o_valid || m_ready) begin")
-    L.append("            o_valid <= k_valid || push;")
-    L.append("            k_valid <= 1'b0;")
-    L.append("        end else if (push) begin")
-    L.append("            k_valid <= 1'b1;")
-    L.append("        end")
-    L.append("    end")
-    L.append("    always @(posedge clk) begin")
-    L.append("        if (!o_valid || m_ready)")
-    L.append(f"            o_data <= k_valid ? k_data : r{last}_out;")
-    L.append("        else if (push)")
-    L.append(f"            k_data <= r{last}_out;")
-    L.append("    end")
-    L.append("    assign m_valid = o_valid;")
-    L.append(f"    assign {_out_concat(c)} = o_data;")
+    if bare:
+        L.append(f"    assign o_valid = v[{nstages - 1}];")
+        L.append(f"    assign {_out_concat(c)} = r{last}_out;")
+        latency = nstages
+    else:
+        L.extend(skid_buffer_logic(f"r{last}_out", _out_concat(c)))
+        latency = nstages + 1
     L.append("endmodule")
     L.append("`default_nettype wire")
-    return "\n".join(L) + "\n", nstages + 1
+    return "\n".join(L) + "\n", latency
+
+
+def skid_buffer_decls(width: int, last_valid: str) -> list[str]:
+    """Output skid buffer of a stall pipeline: o_* drives the port, k_* catches one result while
+    the port stalls. The pipeline's enable depends only on registers (last_valid, k_valid)."""
+    return ["    // output skid buffer: o_* drives the port, k_* catches one result under a stall",
+            "    reg o_valid, k_valid;",
+            f"    reg [{width - 1}:0] o_data, k_data;",
+            "    wire buf_ready = !k_valid;",
+            f"    wire en = !{last_valid} || buf_ready;",
+            f"    wire push = {last_valid} && buf_ready;",
+            "    assign s_ready = en;"]
+
+
+def skid_buffer_logic(last_data: str, out_concat: str) -> list[str]:
+    return ["    always @(posedge clk) begin",
+            "        if (rst) begin",
+            "            o_valid <= 1'b0;",
+            "            k_valid <= 1'b0;",
+            "        end else if (!o_valid || m_ready) begin",
+            "            o_valid <= k_valid || push;",
+            "            k_valid <= 1'b0;",
+            "        end else if (push) begin",
+            "            k_valid <= 1'b1;",
+            "        end",
+            "    end",
+            "    always @(posedge clk) begin",
+            "        if (!o_valid || m_ready)",
+            f"            o_data <= k_valid ? k_data : {last_data};",
+            "        else if (push)",
+            f"            k_data <= {last_data};",
+            "    end",
+            "    assign m_valid = o_valid;",
+            f"    assign {out_concat} = o_data;"]
+
+
+def _bare_header(c: Cordic, banner: str) -> list[str]:
+    """Ports of the bare pipeline: no handshake of its own, for composition into kernels."""
+    L = [f"// {line}" if line else "//" for line in banner.splitlines()]
+    L.append("`default_nettype none")
+    L.append(f"module kh_cordic_{c.name}_core (")
+    L.append("    input  wire clk,")
+    L.append("    input  wire rst,")
+    L.append("    input  wire en,")
+    L.append("    input  wire i_valid,")
+    for n, w in _Ports.inputs(c):
+        L.append(f"    input  wire [{w - 1}:0] {n},")
+    L.append("    output wire o_valid,")
+    outs = _Ports.outputs(c)
+    for i, (n, w) in enumerate(outs):
+        sep = "," if i + 1 < len(outs) else ""
+        rng = f"[{w - 1}:0] " if w > 1 else ""
+        L.append(f"    output wire {rng}{n}{sep}")
+    L.append(");")
+    return L
 
 
 # ------------------------------------------------------------------------------------------------

@@ -24,13 +24,12 @@ static unsigned kh_angle_int(const kh_biped_cfg *c, int64_t a, int64_t b, int64_
     return kh_cordic_cv(c->cv, kh_scale2(a, e), kh_scale2(b, e), &mag, ang);
 }
 
-/* Angle of (s, cc) or (cc, s) where s = sqrt(D) and the vector's squared length is mag2 (hi, lo):
-   both are scaled by 2^e with e chosen from mag2, and s is the correctly rounded sqrt(D 4^e). */
+/* Angle of (s, cc) or (cc, s) where s = sqrt(D) and the vector's length is below 2^mbits: both
+   are scaled by 2^e, e = norm_bits - mbits, and s is the correctly rounded sqrt(D 4^e). */
 static unsigned kh_angle_sqrt(const kh_biped_cfg *c, uint64_t dhi, uint64_t dlo, int64_t cc,
-                              uint64_t mhi, uint64_t mlo, int s_first, int64_t *ang)
+                              int mbits, int s_first, int64_t *ang)
 {
-    unsigned bm = kh_bitlen_u128(mhi, mlo);
-    int e = (int)c->norm_bits - (int)((bm + 1) / 2); /* |vector| < 2^ceil(bm/2) */
+    int e = (int)c->norm_bits - mbits;
     uint64_t rad, mag;
     int64_t s, cs;
     /* D <= mag2, so for e >= 0 D 4^e < 2^(2 norm_bits) <= 2^62 and D fits one word */
@@ -85,12 +84,12 @@ ik_clear:
     } else {
         /* D = (A6 - c6)(A6 + c6) = A6^2 - c6^2 = A5^2 - c5^2 (16 area^2 of the leg triangle) */
         kh_mul_u64((uint64_t)(A6 - c6), (uint64_t)(A6 + c6), &dhi, &dlo);
-        /* theta6 = atan2(sqrt D, c6): the vector (c6, s) has length A6 */
-        kh_mul_u64((uint64_t)A6, (uint64_t)A6, &mhi, &mlo);
-        st |= kh_angle_sqrt(c, dhi, dlo, c6, mhi, mlo, 0, &a6);
+        /* theta6 = atan2(sqrt D, c6): the vector (c6, s) has length A6, and
+           ceil(bitlen(A6^2) / 2) = bitlen(A6) */
+        st |= kh_angle_sqrt(c, dhi, dlo, c6, (int)kh_bitlen_u64((uint64_t)A6), 0, &a6);
         /* theta5 = atan2(c5, sqrt D) - atan2(x, -z): (s, c5) has length^2 4 l1^2 q */
         kh_mul_u64((uint64_t)(4 * L1), (uint64_t)q, &mhi, &mlo);
-        st |= kh_angle_sqrt(c, dhi, dlo, c5, mhi, mlo, 1, &a5);
+        st |= kh_angle_sqrt(c, dhi, dlo, c5, (int)((kh_bitlen_u128(mhi, mlo) + 1) / 2), 1, &a5);
         st |= kh_angle_int(c, -z, x, &ax);
         out->side[0] = a5 - ax;
         out->side[1] = a6;

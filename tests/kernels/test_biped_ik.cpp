@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "biped_bounds.h"
 #include "kh_biped_ik16.h"
 #include "kh_biped_ik8.h"
 #include "kh_ref_biped.hpp"
@@ -44,9 +45,13 @@ struct MaxErr {
         std::printf("[biped] %-34s max |err| rad: th1 %.3e th2 %.3e th5 %.3e th6 %.3e th7 %.3e (n %llu/%llu)\n",
                     what, e[0], e[1], e[2], e[3], e[4], (unsigned long long)n[0], (unsigned long long)n[2]);
     }
-    void expect_within(double b) const
+    // the issue's 1e-6 rad, and the kernel's own written bound (biped_bounds.h)
+    void expect_within(double b, const kh_biped_cfg& c) const
     {
-        for (int i = 0; i < 5; i++) EXPECT_LE(e[i], b) << "angle " << i << " at " << where[i];
+        for (int i = 0; i < 5; i++) {
+            EXPECT_LE(e[i], b) << "angle " << i << " at " << where[i];
+            EXPECT_LE(e[i], kh::bounds::biped(c, i)) << "written bound, angle " << i << " at " << where[i];
+        }
     }
 };
 
@@ -113,6 +118,15 @@ TEST(BipedReference, FrontAngleSatisfiesItsDefinition)
         }
 }
 
+TEST(BipedBounds, WrittenBoundsAreBelowTheIssuesTarget)
+{
+    for (int i = 0; i < 5; i++) {
+        std::printf("[biped] written bound, angle %d: %.3e rad\n", i, kh::bounds::biped(KH_BIPED_IK8, i));
+        EXPECT_LT(kh::bounds::biped(KH_BIPED_IK8, i), kBound);
+        EXPECT_LT(kh::bounds::biped(KH_BIPED_IK16, i), kBound);
+    }
+}
+
 TEST(BipedIk8, SeedExampleInUnitsOf1e7Rad)
 {
     const kh_biped_cfg& c = KH_BIPED_IK8;
@@ -138,7 +152,7 @@ TEST(BipedIk8, ExhaustiveSideViewForFiveLegPairsWithin1e6Rad)
         char name[48];
         std::snprintf(name, sizeof name, "every (x, z), l1 %d l2 %d", p[0], p[1]);
         M.print(name);
-        M.expect_within(kBound);
+        M.expect_within(kBound, c);
         EXPECT_GT(M.n[2], 1000u) << "reachable points were tested";
     }
 }
@@ -149,7 +163,7 @@ TEST(BipedIk8, ExhaustiveFrontViewWithin1e6Rad)
     for (int y = -128; y < 128; y++)
         for (int z = -128; z < 128; z++) check_leg(KH_BIPED_IK8, 5, y, z, 60, 60, M);
     M.print("every (y, z)");
-    M.expect_within(kBound);
+    M.expect_within(kBound, KH_BIPED_IK8);
 }
 
 TEST(BipedIk8, FullExtensionAndFullFoldNeighbourhoods)
@@ -172,7 +186,7 @@ TEST(BipedIk8, FullExtensionAndFullFoldNeighbourhoods)
                     }
                 }
     M.print("|l1 +- l2| = lR and +-1");
-    M.expect_within(kBound);
+    M.expect_within(kBound, KH_BIPED_IK8);
 }
 
 TEST(BipedIk8, RandomFullInputsBothLegsWithin1e6Rad)
@@ -200,7 +214,7 @@ TEST(BipedIk8, RandomFullInputsBothLegsWithin1e6Rad)
         }
     }
     M.print("1e6 random inputs, both legs");
-    M.expect_within(kBound);
+    M.expect_within(kBound, c);
 }
 
 TEST(BipedIk8, InputsOutsideTheFormatAreOutOfRangeNeverWrapped)
@@ -233,7 +247,7 @@ TEST(BipedIk16, RandomMillimetreRobotsWithin1e6Rad)
         check_leg(c, x, y, z, l1, l2, M, 16);
     }
     M.print("ik16, 3e5 random mm robots");
-    M.expect_within(kBound);
+    M.expect_within(kBound, c);
 }
 
 }  // namespace

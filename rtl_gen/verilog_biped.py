@@ -1,0 +1,293 @@
+"""Pipelined biped leg IK (II = 1): the arithmetic of biped.py in hardware, bit-exact with
+hls/kernels/kh_biped_ik.c.
+
+kh_biped_<n>_leg (bare, one leg):
+  st1 squares and l1 l2; the front-view vector (|y|, -z sgn y) and (-z, x)
+  st2 q, c5, c6, A6          st3 reach test, u = A6 - c6, v = A6 + c6, 4 l1^2
+  st4 D = u v, M5 = 4 l1^2 q, bit lengths     st5 exponents e5, e6, e1, ex
+  st6 radicands D 4^e, scaled c5, c6 and integer vectors
+  then two square-root pipelines (D 4^e5, D 4^e6) while the two integer vectors go through their
+  CORDIC vectoring and wait; then the two square-root vectors through theirs; one final stage
+  forms theta1, theta2 = pi - theta1, theta5 = a5 - ax, theta6, theta7 = pi - theta5 - theta6.
+kh_biped_<n>_pipe: both legs and the output skid buffer; valid/ready with full backpressure.
+"""
+from __future__ import annotations
+
+from . import verilog_cordic, verilog_isqrt, vpipe
+from .biped import Biped
+
+
+def _clog2(n: int) -> int:
+    return max(1, (n - 1).bit_length())
+
+
+def _bitlen_function(fname: str, W: int) -> list[str]:
+    KW = _clog2(W + 1)
+    L = [f"    function [{KW - 1}:0] {fname};", f"        input [{W - 1}:0] val;", "        begin",
+         "            casez (val)"]
+    for b in range(W, 0, -1):
+        pat = "0" * (W - b) + "1" + "?" * (b - 1)
+        L.append(f"            {W}'b{pat}: {fname} = {KW}'d{b};")
+    L += [f"            default: {fname} = {KW}'d0;", "            endcase", "        end", "    endfunction"]
+    return L
+
+
+def _sx(expr: str, frm: int, to: int) -> str:
+    return expr if frm == to else f"{{{{{to - frm}{{{expr}[{frm - 1}]}}}}, {expr}}}"
+
+
+def _zx(expr: str, frm: int, to: int) -> str:
+    return expr if frm == to else f"{{{to - frm}'d0, {expr}}}"
+
+
+class _Widths:
+    def __init__(self, b: Biped):
+        WI, WL, Wn = b.WI, b.WL, b.Wn
+        self.SQ = 2 * WI                     # x^2 (unsigned, < 2^(2WI-1)... fits 2WI)
+        self.LL = 2 * WL                     # l^2, l1 l2
+        self.Q = 2 * WI                      # q = x^2 + z^2 <= 2^(2WI-1)
+        self.CW = max(2 * WI, 2 * WL) + 3    # c5, c6 signed
+        self.AW6 = 2 * WL + 1                # A6 = 2 l1 l2
+        self.UW = 2 * WL + 2                 # u, v when reachable (<= 2 A6)
+        self.DW = 2 * self.UW                # D = u v
+        self.M5W = (2 * WL + 2) + self.Q     # 4 l1^2 q
+        self.VW = WI + 1                     # integer vector components
+        self.CV = b.cv.W                     # CORDIC input width (norm_bits + 2)
+        self.R = 2 * Wn                      # radicand bits
+        self.EW = 8                          # signed exponents
+        self.AF = b.AF
+        self.AO = b.AF + 4                   # Q3.AF outputs
+        self.AC = b.AF + 3                   # CORDIC angle outputs (Q2.AF)
+
+
+def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[str, int]:
+    w = _Widths(b)
+    WI, WL, Wn = b.WI, b.WL, b.Wn
+    P = vpipe.StallPipe()
+    ports = ["input  wire clk", "input  wire rst", "input  wire en", "input  wire i_valid",
+             f"input  wire [{WI - 1}:0] x", f"input  wire [{WI - 1}:0] y", f"input  wire [{WI - 1}:0] z",
+             f"input  wire [{WL - 1}:0] l1", f"input  wire [{WL - 1}:0] l2", "output wire o_valid",
+             f"output wire [{w.AO - 1}:0] th_front0", f"output wire [{w.AO - 1}:0] th_front1",
+             f"output wire [{w.AO - 1}:0] th_side0", f"output wire [{w.AO - 1}:0] th_side1",
+             f"output wire [{w.AO - 1}:0] th_side2", "output wire [3:0] flags"]
+    body = P.body
+    body += _bitlen_function("bitlen_a6", w.AW6)
+    body += _bitlen_function("bitlen_m5", w.M5W)
+    body += _bitlen_function("bitlen_v", w.VW)
+    # st1: exact squares and products; front-view and (-z, x) vectors
+    P.wire(f"wire signed [{WI - 1}:0] xs = x;")
+    P.wire(f"wire signed [{WI - 1}:0] ys = y;")
+    P.wire(f"wire signed [{WI - 1}:0] zs = z;")
+    P.wire(f"wire signed [{w.VW - 1}:0] xe = {_sx('xs', WI, w.VW)};")
+    P.wire(f"wire signed [{w.VW - 1}:0] ye = {_sx('ys', WI, w.VW)};")
+    P.wire(f"wire signed [{w.VW - 1}:0] ze = {_sx('zs', WI, w.VW)};")
+    P.wire("/* verilator lint_off UNUSEDSIGNAL */  // the squares' top bits are zero")
+    P.wire(f"wire signed [{2 * w.VW - 1}:0] x2 = xe * xe;")
+    P.wire(f"wire signed [{2 * w.VW - 1}:0] z2 = ze * ze;")
+    P.wire("/* verilator lint_on UNUSEDSIGNAL */")
+    P.reg("p1_x2", w.SQ, f"x2[{w.SQ - 1}:0]")
+    P.reg("p1_z2", w.SQ, f"z2[{w.SQ - 1}:0]")
+    P.reg("p1_L1", w.LL, f"{_zx('l1', WL, w.LL)} * {_zx('l1', WL, w.LL)}")
+    P.reg("p1_L2", w.LL, f"{_zx('l2', WL, w.LL)} * {_zx('l2', WL, w.LL)}")
+    P.reg("p1_P12", w.LL, f"{_zx('l1', WL, w.LL)} * {_zx('l2', WL, w.LL)}")
+    P.reg("p1_fsing", 1, f"(y == {WI}'d0) && (z == {WI}'d0)")
+    P.reg("p1_lz", 1, f"(l1 == {WL}'d0) || (l2 == {WL}'d0)")
+    P.reg("p1_va", w.VW, "ye[" + str(w.VW - 1) + "] ? -ye : ye", signed=True)   # |y|
+    P.reg("p1_vb", w.VW, "ye[" + str(w.VW - 1) + "] ? ze : -ze", signed=True)   # -z sgn y
+    P.reg("p1_xa", w.VW, "-ze", signed=True)
+    P.reg("p1_xb", w.VW, "xe", signed=True)
+    # st2: q, c5, c6, A6
+    P.wire(f"wire [{w.CW - 1}:0] q_e = {_zx('p1_x2', w.SQ, w.CW)} + {_zx('p1_z2', w.SQ, w.CW)};")
+    P.reg("p2_q", w.Q, f"q_e[{w.Q - 1}:0]")
+    P.reg("p2_c5", w.CW, f"q_e + {_zx('p1_L1', w.LL, w.CW)} - {_zx('p1_L2', w.LL, w.CW)}", signed=True)
+    P.reg("p2_c6", w.CW, f"q_e - {_zx('p1_L1', w.LL, w.CW)} - {_zx('p1_L2', w.LL, w.CW)}", signed=True)
+    P.reg("p2_A6", w.AW6, "{p1_P12, 1'b0}")
+    P.reg("p2_L1", w.LL, "p1_L1")
+    for n in ("fsing", "lz"):
+        P.reg(f"p2_{n}", 1, f"p1_{n}")
+    for n in ("va", "vb", "xa", "xb"):
+        P.reg(f"p2_{n}", w.VW, f"p1_{n}", signed=True)
+    # st3: reach test and the factors of D; 4 l1^2
+    P.wire(f"wire signed [{w.CW - 1}:0] a6s = {_zx('p2_A6', w.AW6, w.CW)};")
+    P.wire(f"wire unreach = (p2_q == {w.Q}'d0) || (p2_c6 > a6s) || (-p2_c6 > a6s);")
+    P.wire("/* verilator lint_off UNUSEDSIGNAL */  // u, v < 2^UW whenever they are used")
+    P.wire(f"wire [{w.CW - 1}:0] u_e = a6s - p2_c6;")
+    P.wire(f"wire [{w.CW - 1}:0] v_e = a6s + p2_c6;")
+    P.wire("/* verilator lint_on UNUSEDSIGNAL */")
+    P.reg("p3_u", w.UW, f"u_e[{w.UW - 1}:0]")
+    P.reg("p3_v", w.UW, f"v_e[{w.UW - 1}:0]")
+    P.reg("p3_L14", w.LL + 2, "{p2_L1, 2'b00}")
+    P.reg("p3_unreach", 1, "unreach")
+    P.reg("p3_degen", 1, "!unreach && p2_lz")
+    for n in ("q", "A6", "c5", "c6", "fsing"):
+        wd = {"q": w.Q, "A6": w.AW6, "c5": w.CW, "c6": w.CW, "fsing": 1}[n]
+        P.reg(f"p3_{n}", wd, f"p2_{n}", signed=n in ("c5", "c6"))
+    for n in ("va", "vb", "xa", "xb"):
+        P.reg(f"p3_{n}", w.VW, f"p2_{n}", signed=True)
+    # st4: D = u v, M5 = 4 l1^2 q (|(s, c5)|^2), bit lengths
+    P.reg("p4_D", w.DW, f"{_zx('p3_u', w.UW, w.DW)} * {_zx('p3_v', w.UW, w.DW)}")
+    P.reg("p4_M5", w.M5W, f"{_zx('p3_L14', w.LL + 2, w.M5W)} * {_zx('p3_q', w.Q, w.M5W)}")
+    P.wire(f"wire [{w.VW - 1}:0] mva = p3_va[{w.VW - 1}] ? -p3_va : p3_va;")
+    P.wire(f"wire [{w.VW - 1}:0] mvb = p3_vb[{w.VW - 1}] ? -p3_vb : p3_vb;")
+    P.wire(f"wire [{w.VW - 1}:0] mxa = p3_xa[{w.VW - 1}] ? -p3_xa : p3_xa;")
+    P.wire(f"wire [{w.VW - 1}:0] mxb = p3_xb[{w.VW - 1}] ? -p3_xb : p3_xb;")
+    KW6, KWV, KW5 = _clog2(w.AW6 + 1), _clog2(w.VW + 1), _clog2(w.M5W + 1)
+    P.reg("p4_b6", KW6, "bitlen_a6(p3_A6)")
+    P.reg("p4_b1", KWV, "bitlen_v(mva > mvb ? mva : mvb)")
+    P.reg("p4_bx", KWV, "bitlen_v(mxa > mxb ? mxa : mxb)")
+    for n, wd, sg in (("c5", w.CW, True), ("c6", w.CW, True), ("fsing", 1, False),
+                      ("unreach", 1, False), ("degen", 1, False)):
+        P.reg(f"p4_{n}", wd, f"p3_{n}", signed=sg)
+    for n in ("va", "vb", "xa", "xb"):
+        P.reg(f"p4_{n}", w.VW, f"p3_{n}", signed=True)
+    # st5: exponents e = norm_bits - (bits of the vector's length)
+    EW = w.EW
+    P.wire(f"wire [{KW5 - 1}:0] b5 = bitlen_m5(p4_M5);")
+    P.wire(f"wire [{KW5 - 1}:0] b5h = (b5 + {KW5}'d1) >> 1;  // ceil(bits / 2)")
+    P.reg("p5_e5", EW, f"{EW}'sd{Wn} - $signed({_zx('b5h', KW5, EW)})", signed=True)
+    P.reg("p5_e6", EW, f"{EW}'sd{Wn} - $signed({_zx('p4_b6', KW6, EW)})", signed=True)
+    P.reg("p5_e1", EW, f"{EW}'sd{Wn} - $signed({_zx('p4_b1', KWV, EW)})", signed=True)
+    P.reg("p5_ex", EW, f"{EW}'sd{Wn} - $signed({_zx('p4_bx', KWV, EW)})", signed=True)
+    for n, wd, sg in (("D", w.DW, False), ("c5", w.CW, True), ("c6", w.CW, True), ("fsing", 1, False),
+                      ("unreach", 1, False), ("degen", 1, False)):
+        P.reg(f"p5_{n}", wd, f"p4_{n}", signed=sg)
+    for n in ("va", "vb", "xa", "xb"):
+        P.reg(f"p5_{n}", w.VW, f"p4_{n}", signed=True)
+    # st6: scale by 2^e (radicand by 4^e); a negative e shifts right (floor), as the model does
+    XW = max(w.DW, w.R) + 1
+    P.wire(f"wire [{XW - 1}:0] dx = {_zx('p5_D', w.DW, XW)};")
+    CX = max(w.CW, w.CV) + 1
+    for k in ("5", "6"):
+        e = f"p5_e{k}"
+        P.wire(f"wire [{EW - 1}:0] ne{k} = -{e};")
+        P.wire("/* verilator lint_off UNUSEDSIGNAL */  // bits above the radicand are zero")
+        P.wire(f"wire [{XW - 1}:0] rs{k} = {e}[{EW - 1}] ? (dx >> {{ne{k}, 1'b0}}) : (dx << {{{e}, 1'b0}});")
+        P.wire(f"wire signed [{CX - 1}:0] cx{k} = {_sx(f'p5_c{k}', w.CW, CX)};")
+        P.wire(f"wire signed [{CX - 1}:0] cs{k} = {e}[{EW - 1}] ? (cx{k} >>> ne{k}) : (cx{k} <<< {e});")
+        P.wire("/* verilator lint_on UNUSEDSIGNAL */")
+        P.reg(f"p6_rad{k}", w.R, f"rs{k}[{w.R - 1}:0]")
+        P.reg(f"p6_c{k}", w.CV, f"cs{k}[{w.CV - 1}:0]", signed=True)
+    for n, e in (("va", "e1"), ("vb", "e1"), ("xa", "ex"), ("xb", "ex")):
+        P.wire(f"wire signed [{w.CV - 1}:0] {n}_x = {_sx(f'p5_{n}', w.VW, w.CV)};")
+        P.reg(f"p6_{n}", w.CV, f"{n}_x <<< p5_{e}", signed=True)
+    for n in ("fsing", "unreach", "degen"):
+        P.reg(f"p6_{n}", 1, f"p5_{n}")
+    n_front = 6
+    # square roots (c5, c6 and the flags ride along), integer vectors in parallel
+    H = w.R // 2
+    ins = []
+    ins.append(f"    wire q5_valid, q6_valid;")
+    ins.append(f"    wire [{H}:0] s5, s6;")
+    ins.append(f"    wire [{w.CV - 1}:0] q5_c;")
+    ins.append(f"    wire [{w.CV + 2}:0] q6_side;")
+    ins.append(f"    kh_isqrt_{b.name}_c5_core sq5 (.clk(clk), .rst(rst), .en(en), .i_valid(v[{n_front - 1}]), "
+               f".rad(p6_rad5), .side(p6_c5), .o_valid(q5_valid), .root(s5), .o_side(q5_c));")
+    ins.append(f"    kh_isqrt_{b.name}_c6_core sq6 (.clk(clk), .rst(rst), .en(en), .i_valid(v[{n_front - 1}]), "
+               f".rad(p6_rad6), .side({{p6_c6, p6_fsing, p6_unreach, p6_degen}}), .o_valid(q6_valid), "
+               f".root(s6), .o_side(q6_side));")
+    cvm = f"kh_cordic_{b.cv.name}_core"
+    ins.append(f"    wire [{w.AC - 1}:0] a1, ax, a5, a6;")
+    ins.append("    /* verilator lint_off UNUSEDSIGNAL */  // magnitudes and early valids are not needed")
+    ins.append(f"    wire [{b.cv.out_width - 1}:0] m1, mx, m5, m6;")
+    ins.append("    wire c1_valid, cx_valid, c6_valid, q6v_unused;")
+    ins.append("    /* verilator lint_on UNUSEDSIGNAL */")
+    ins.append("    wire c5_valid;")
+    ins.append(f"    {cvm} cv1 (.clk(clk), .rst(rst), .en(en), .i_valid(v[{n_front - 1}]), .s_x(p6_va), "
+               ".s_y(p6_vb), .o_valid(c1_valid), .m_mag(m1), .m_ang(a1));")
+    ins.append(f"    {cvm} cvx (.clk(clk), .rst(rst), .en(en), .i_valid(v[{n_front - 1}]), .s_x(p6_xa), "
+               ".s_y(p6_xb), .o_valid(cx_valid), .m_mag(mx), .m_ang(ax));")
+    ins.append(f"    wire [{w.CV - 1}:0] s5x = {_zx('s5', H + 1, w.CV)};")
+    ins.append(f"    wire [{w.CV - 1}:0] s6x = {_zx('s6', H + 1, w.CV)};")
+    ins.append(f"    wire [{w.CV - 1}:0] q6_c = q6_side[{w.CV + 2}:3];")
+    ins.append("    assign q6v_unused = q6_valid;")
+    ins.append(f"    {cvm} cv5 (.clk(clk), .rst(rst), .en(en), .i_valid(q5_valid), .s_x(s5x), "
+               ".s_y(q5_c), .o_valid(c5_valid), .m_mag(m5), .m_ang(a5));")
+    ins.append(f"    {cvm} cv6 (.clk(clk), .rst(rst), .en(en), .i_valid(q5_valid), .s_x(q6_c), "
+               ".s_y(s6x), .o_valid(c6_valid), .m_mag(m6), .m_ang(a6));")
+    # the integer vectors' angles wait for the square roots; the flags wait for the CORDIC
+    a1d = P.delay("a1w", w.AC, "a1", sq_latency)
+    axd = P.delay("axw", w.AC, "ax", sq_latency)
+    fl = P.delay("flw", 3, "q6_side[2:0]", cv_latency)
+    # final stage
+    PI = b.pi_q
+    P.wire(f"wire signed [{w.AO - 1}:0] fa1 = {_sx(a1d, w.AC, w.AO)};")
+    P.wire(f"wire signed [{w.AO - 1}:0] fax = {_sx(axd, w.AC, w.AO)};")
+    P.wire(f"wire signed [{w.AO - 1}:0] fa5 = {_sx('a5', w.AC, w.AO)};")
+    P.wire(f"wire signed [{w.AO - 1}:0] fa6 = {_sx('a6', w.AC, w.AO)};")
+    P.wire(f"wire signed [{w.AO - 1}:0] th5 = fa5 - fax;")
+    P.wire(f"wire f_sing = {fl}[2];")
+    P.wire(f"wire f_unr = {fl}[1];")
+    P.wire(f"wire f_deg = {fl}[0];")
+    P.wire("wire side_ok = !f_unr && !f_deg;")
+    z = f"{w.AO}'sd0"
+    P.reg("o_f0", w.AO, f"f_sing ? {z} : fa1", signed=True)
+    P.reg("o_f1", w.AO, f"f_sing ? {z} : {w.AO}'sd{PI} - fa1", signed=True)
+    P.reg("o_s0", w.AO, f"side_ok ? th5 : {z}", signed=True)
+    P.reg("o_s1", w.AO, f"side_ok ? fa6 : {z}", signed=True)
+    P.reg("o_s2", w.AO, f"side_ok ? {w.AO}'sd{PI} - th5 - fa6 : {z}", signed=True)
+    P.reg("o_flags", 4, "{f_deg, f_unr, f_sing, 1'b0}")
+    L = vpipe.module(f"kh_biped_{b.name}_leg", banner, ports)
+    L += vpipe.valid_chain(n_front)
+    L += P.decls()
+    L.append("    reg vf;")
+    L += P.body
+    L += ins
+    L += P.always()
+    L += ["    always @(posedge clk) begin", "        if (rst)", "            vf <= 1'b0;",
+          "        else if (en)", "            vf <= c5_valid;", "    end"]
+    L += ["    assign o_valid = vf;", "    assign th_front0 = o_f0;", "    assign th_front1 = o_f1;",
+          "    assign th_side0 = o_s0;", "    assign th_side1 = o_s1;", "    assign th_side2 = o_s2;",
+          "    assign flags = o_flags;"]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", n_front + sq_latency + cv_latency + 1
+
+
+def emit_top(b: Biped, banner: str, leg_latency: int) -> tuple[str, int]:
+    w = _Widths(b)
+    WI, WL = b.WI, b.WL
+    legs = (("r", 1), ("l", 3))
+    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready"]
+    for s, _ in legs:
+        ports += [f"input  wire [{WI - 1}:0] s_x{s}", f"input  wire [{WI - 1}:0] s_y{s}",
+                  f"input  wire [{WI - 1}:0] s_z{s}", f"input  wire [{WL - 1}:0] s_l1{s}",
+                  f"input  wire [{WL - 1}:0] s_l2{s}"]
+    ports += ["output wire m_valid", "input  wire m_ready"]
+    names = [f"m_th{i}" for i in range(1, 11)]
+    ports += [f"output wire [{w.AO - 1}:0] {n}" for n in names]
+    ports += ["output wire [3:0] m_flags_r", "output wire [3:0] m_flags_l"]
+    L = vpipe.module(f"kh_biped_{b.name}_pipe", banner, ports)
+    OB = 10 * w.AO + 8
+    L += verilog_cordic.skid_buffer_decls(OB, "leg_valid")
+    L.append("    wire leg_valid, leg_valid_l_unused;")
+    for s, _ in legs:
+        L.append(f"    wire [{w.AO - 1}:0] {s}_f0, {s}_f1, {s}_s0, {s}_s1, {s}_s2;")
+        L.append(f"    wire [3:0] {s}_flags;")
+    for s, _ in legs:
+        ov = "leg_valid" if s == "r" else "leg_valid_l"
+        L.append(f"    kh_biped_{b.name}_leg leg_{s} (.clk(clk), .rst(rst), .en(en), .i_valid(s_valid), "
+                 f".x(s_x{s}), .y(s_y{s}), .z(s_z{s}), .l1(s_l1{s}), .l2(s_l2{s}), .o_valid({ov}), "
+                 f".th_front0({s}_f0), .th_front1({s}_f1), .th_side0({s}_s0), .th_side1({s}_s1), "
+                 f".th_side2({s}_s2), .flags({s}_flags));")
+    L.append("    /* verilator lint_off UNUSEDSIGNAL */  // both legs run in lock step")
+    L.append("    wire leg_valid_l;")
+    L.append("    /* verilator lint_on UNUSEDSIGNAL */")
+    L.append("    assign leg_valid_l_unused = leg_valid_l;")
+    # theta1..10: r front (1, 2), l front (3, 4), r side (5, 6, 7), l side (8, 9, 10)
+    cat = "{r_f0, r_f1, l_f0, l_f1, r_s0, r_s1, r_s2, l_s0, l_s1, l_s2, r_flags, l_flags}"
+    L.append(f"    wire [{OB - 1}:0] leg_data = {cat};")
+    outs = "{" + ", ".join(names) + ", m_flags_r, m_flags_l}"
+    L += verilog_cordic.skid_buffer_logic("leg_data", outs)
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", leg_latency + 1
+
+
+def emit_all(b: Biped, banner: str) -> tuple[dict, int]:
+    """All modules of the pipelined kernel as {file name: text}, and its latency."""
+    cvt, cv_lat = verilog_cordic.emit_pipelined(b.cv, banner, bare=True)
+    sq5, sq_lat = verilog_isqrt.emit_core(f"kh_isqrt_{b.name}_c5_core", 2 * b.Wn, b.cv.W, banner)
+    sq6, _ = verilog_isqrt.emit_core(f"kh_isqrt_{b.name}_c6_core", 2 * b.Wn, b.cv.W + 3, banner)
+    leg, leg_lat = emit_leg(b, banner, cv_lat, sq_lat)
+    top, lat = emit_top(b, banner, leg_lat)
+    return {f"kh_cordic_{b.cv.name}_core.v": cvt, f"kh_isqrt_{b.name}_c5_core.v": sq5,
+            f"kh_isqrt_{b.name}_c6_core.v": sq6, f"kh_biped_{b.name}_leg.v": leg,
+            f"kh_biped_{b.name}_pipe.v": top}, lat
