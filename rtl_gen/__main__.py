@@ -85,12 +85,15 @@ def cmd_biped(args) -> int:
         d = os.path.join(args.out, b.name)
         os.makedirs(d, exist_ok=True)
         banner = _banner(os.path.relpath(sp), b.spec)
-        files, lat = verilog_biped.emit_all(b, banner)
-        for fn, text in files.items():
+        pipe, fold, lat, cyc = verilog_biped.emit_all(b, banner)
+        for fn, text in {**pipe, **fold}.items():
             _write(os.path.join(d, fn), text)
-        _write(os.path.join(d, f"kh_biped_{b.name}.h"), b.header(banner, lat))
-        meta = {"name": b.name, "pipe_latency": lat, "top": f"kh_biped_{b.name}_pipe",
-                "sources": sorted(files), "generated_by": banner}
+        _write(os.path.join(d, f"kh_biped_{b.name}.h"), b.header(banner, lat, cyc))
+        meta = {"name": b.name, "kind": "biped", "pipe_latency": lat, "fold_cycles": cyc,
+                "modules": {"pipe": f"kh_biped_{b.name}_pipe", "fold": f"kh_biped_{b.name}_fold"},
+                "sources": {"pipe": sorted(pipe), "fold": sorted(fold)},
+                "inputs": verilog_biped.top_inputs(b), "outputs": verilog_biped.top_outputs(b),
+                "generated_by": banner}
         _write(os.path.join(d, f"kh_biped_{b.name}.json"), json.dumps(meta, indent=2) + "\n")
     return 0
 

@@ -55,7 +55,7 @@ class Biped:
         self.aw = self.AF + 4                  # Q3.AF output words
         self.seed_unit = 10 ** 7               # the seed's output unit: 1e-7 rad
 
-    def header(self, banner: str, pipe_latency: int) -> str:
+    def header(self, banner: str, pipe_latency: int, fold_cycles: int) -> str:
         from .emit_c import banner_comment, cfg_struct
         N = self.name.upper()
         L = banner_comment(banner)
@@ -66,8 +66,9 @@ class Biped:
               f"    /* norm_bits */ {self.Wn}, /* angle_frac */ {self.AF},",
               f"    /* pi_q */ INT64_C({self.pi_q}), /* seed_unit */ INT64_C({self.seed_unit}),",
               f"    /* cv */ &KH_BIPED_{N}_CV", "};", "",
-              "/* Measured in cosimulation against this number (tests/cosim). */",
-              f"#define KH_BIPED_{N}_PIPE_LATENCY {pipe_latency}", "", f"#endif /* KH_BIPED_{N}_H */"]
+              "/* Measured in cosimulation against these numbers (tests/cosim). */",
+              f"#define KH_BIPED_{N}_PIPE_LATENCY {pipe_latency}",
+              f"#define KH_BIPED_{N}_FOLD_CYCLES {fold_cycles}", "", f"#endif /* KH_BIPED_{N}_H */"]
         return "\n".join(L) + "\n"
 
 

@@ -242,6 +242,14 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
     return "\n".join(L) + "\n", n_front + sq_latency + cv_latency + 1
 
 
+def top_inputs(b: Biped) -> list:
+    return [(f"s_{n}{s}", b.WI if n in "xyz" else b.WL) for s in "rl" for n in ("x", "y", "z", "l1", "l2")]
+
+
+def top_outputs(b: Biped) -> list:
+    return [(f"m_th{i}", b.AF + 4) for i in range(1, 11)] + [("m_flags_r", 4), ("m_flags_l", 4)]
+
+
 def emit_top(b: Biped, banner: str, leg_latency: int) -> tuple[str, int]:
     w = _Widths(b)
     WI, WL = b.WI, b.WL
@@ -281,13 +289,317 @@ def emit_top(b: Biped, banner: str, leg_latency: int) -> tuple[str, int]:
     return "\n".join(L) + "\n", leg_latency + 1
 
 
-def emit_all(b: Biped, banner: str) -> tuple[dict, int]:
-    """All modules of the pipelined kernel as {file name: text}, and its latency."""
+def emit_all(b: Biped, banner: str):
+    """The modules of the pipelined and of the folded kernel ({file name: text} each), the
+    pipelined latency and the folded cycles per solution."""
     cvt, cv_lat = verilog_cordic.emit_pipelined(b.cv, banner, bare=True)
     sq5, sq_lat = verilog_isqrt.emit_core(f"kh_isqrt_{b.name}_c5_core", 2 * b.Wn, b.cv.W, banner)
     sq6, _ = verilog_isqrt.emit_core(f"kh_isqrt_{b.name}_c6_core", 2 * b.Wn, b.cv.W + 3, banner)
     leg, leg_lat = emit_leg(b, banner, cv_lat, sq_lat)
     top, lat = emit_top(b, banner, leg_lat)
-    return {f"kh_cordic_{b.cv.name}_core.v": cvt, f"kh_isqrt_{b.name}_c5_core.v": sq5,
-            f"kh_isqrt_{b.name}_c6_core.v": sq6, f"kh_biped_{b.name}_leg.v": leg,
-            f"kh_biped_{b.name}_pipe.v": top}, lat
+    cvf, cvf_cycles = verilog_cordic.emit_folded(b.cv, banner)
+    fold, fold_cycles = emit_fold(b, banner, cvf_cycles)
+    pipe_files = {f"kh_cordic_{b.cv.name}_core.v": cvt, f"kh_isqrt_{b.name}_c5_core.v": sq5,
+                  f"kh_isqrt_{b.name}_c6_core.v": sq6, f"kh_biped_{b.name}_leg.v": leg,
+                  f"kh_biped_{b.name}_pipe.v": top}
+    fold_files = {f"kh_cordic_{b.cv.name}_fold.v": cvf, f"kh_biped_{b.name}_fold.v": fold}
+    return pipe_files, fold_files, lat, fold_cycles
+
+
+# ------------------------------------------------------------------------------------------------
+# Folded (hardware-sharing) variant: one sequential multiplier, one sequential square root and one
+# folded CORDIC, shared by every product, root and vectoring of both legs under a micro-program.
+# ------------------------------------------------------------------------------------------------
+
+def emit_fold(b: Biped, banner: str, cv_fold_cycles: int) -> tuple[str, int]:
+    w = _Widths(b)
+    WI, WL, Wn, EW = b.WI, b.WL, b.Wn, w.EW
+    MW = max(WI, WL, w.UW, w.LL + 2, w.Q)
+    H, R = Wn, 2 * Wn
+    XW = max(w.DW, R) + 1
+    CX = max(w.CW, w.CV) + 1
+    KW6, KWV, KW5 = _clog2(w.AW6 + 1), _clog2(w.VW + 1), _clog2(w.M5W + 1)
+    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready"]
+    for s in "rl":
+        ports += [f"input  wire [{WI - 1}:0] s_x{s}", f"input  wire [{WI - 1}:0] s_y{s}",
+                  f"input  wire [{WI - 1}:0] s_z{s}", f"input  wire [{WL - 1}:0] s_l1{s}",
+                  f"input  wire [{WL - 1}:0] s_l2{s}"]
+    ports += ["output wire m_valid", "input  wire m_ready"]
+    names = [f"m_th{i}" for i in range(1, 11)]
+    ports += [f"output wire [{w.AO - 1}:0] {n}" for n in names]
+    ports += ["output wire [3:0] m_flags_r", "output wire [3:0] m_flags_l"]
+
+    # micro-program of one leg: (kind, args)
+    prog = [("mul", "x2", "ax_u", "ax_u"), ("mul", "z2", "az_u", "az_u"), ("mul", "L1", "l1_u", "l1_u"),
+            ("mul", "L2", "l2_u", "l2_u"), ("mul", "P12", "l1_u", "l2_u"), ("alu", 1), ("alu", 2),
+            ("mul", "D", "u_m", "v_m"), ("mul", "M5", "l14_m", "q_m"), ("alu", 3), ("alu", 4),
+            ("sqrt", "s5", "rad5"), ("sqrt", "s6", "rad6"),
+            ("cv", "a1", "va", "vb"), ("cv", "ax", "xa", "xb"), ("cv", "a5", "s5x", "c5s"),
+            ("cv", "a6", "c6s", "s6x"), ("alu", 5)]
+    NP = len(prog)
+    PCW = _clog2(NP + 1)
+    regs = {  # name: (width, signed)
+        "x2": (2 * MW, False), "z2": (2 * MW, False), "L1": (2 * MW, False), "L2": (2 * MW, False),
+        "P12": (2 * MW, False), "D": (2 * MW, False), "M5": (2 * MW, False),
+        "q": (w.Q, False), "c5": (w.CW, True), "c6": (w.CW, True), "A6": (w.AW6, False),
+        "u": (w.UW, False), "v": (w.UW, False), "l14": (w.LL + 2, False),
+        "fsing": (1, False), "lz": (1, False), "unreach": (1, False), "degen": (1, False),
+        "va": (w.CV, True), "vb": (w.CV, True), "xa": (w.CV, True), "xb": (w.CV, True),
+        "e5": (EW, True), "e6": (EW, True), "e1": (EW, True), "ex": (EW, True),
+        "rad5": (R, False), "rad6": (R, False), "c5s": (w.CV, True), "c6s": (w.CV, True),
+        "s5": (H + 1, False), "s6": (H + 1, False),
+        "a1": (w.AC, True), "ax": (w.AC, True), "a5": (w.AC, True), "a6": (w.AC, True)}
+    L = vpipe.module(f"kh_biped_{b.name}_fold", banner, ports)
+    L.append("    localparam [1:0] S_IDLE = 2'd0, S_RUN = 2'd1, S_OUT = 2'd2;")
+    L.append("    reg [1:0] state;")
+    L.append(f"    reg [{PCW - 1}:0] pc;")
+    L.append("    reg phase, leg;")
+    for s in "rl":
+        L.append(f"    reg [{WI - 1}:0] i{s}_x, i{s}_y, i{s}_z;")
+        L.append(f"    reg [{WL - 1}:0] i{s}_l1, i{s}_l2;")
+        L.append(f"    reg [{w.AO - 1}:0] {s}_f0, {s}_f1, {s}_s0, {s}_s1, {s}_s2;")
+        L.append(f"    reg [3:0] {s}_fl;")
+    L.append("    /* verilator lint_off UNUSEDSIGNAL */  // products keep their full width")
+    for n, (wd, sg) in regs.items():
+        L.append(f"    reg {'signed ' if sg else ''}[{wd - 1}:0] w_{n};" if wd > 1 else f"    reg w_{n};")
+    L.append("    /* verilator lint_on UNUSEDSIGNAL */")
+    OB = 10 * w.AO + 8
+    L.append("    reg o_valid;")
+    L.append(f"    reg [{OB - 1}:0] o_data;")
+    L.append("    assign s_ready = (state == S_IDLE);")
+    L.append("    assign m_valid = o_valid;")
+    L.append("    assign {" + ", ".join(names) + ", m_flags_r, m_flags_l} = o_data;")
+    L += _bitlen_function("bitlen_a6", w.AW6)
+    L += _bitlen_function("bitlen_m5", w.M5W)
+    L += _bitlen_function("bitlen_v", w.VW)
+    # the current leg's inputs
+    for n, wd in (("x", WI), ("y", WI), ("z", WI), ("l1", WL), ("l2", WL)):
+        L.append(f"    wire [{wd - 1}:0] c_{n} = leg ? il_{n} : ir_{n};")
+    L.append(f"    wire signed [{w.VW - 1}:0] xe = {_sx('c_x', WI, w.VW)};")
+    L.append(f"    wire signed [{w.VW - 1}:0] ye = {_sx('c_y', WI, w.VW)};")
+    L.append(f"    wire signed [{w.VW - 1}:0] ze = {_sx('c_z', WI, w.VW)};")
+    L.append(f"    wire [{w.VW - 1}:0] xm = xe[{w.VW - 1}] ? -xe : xe;")
+    L.append(f"    wire [{w.VW - 1}:0] zm = ze[{w.VW - 1}] ? -ze : ze;")
+    L.append(f"    wire [{MW - 1}:0] ax_u = {_zx('xm', w.VW, MW)};")
+    L.append(f"    wire [{MW - 1}:0] az_u = {_zx('zm', w.VW, MW)};")
+    L.append(f"    wire [{MW - 1}:0] l1_u = {_zx('c_l1', WL, MW)};")
+    L.append(f"    wire [{MW - 1}:0] l2_u = {_zx('c_l2', WL, MW)};")
+    L.append(f"    wire [{MW - 1}:0] u_m = {_zx('w_u', w.UW, MW)};")
+    L.append(f"    wire [{MW - 1}:0] v_m = {_zx('w_v', w.UW, MW)};")
+    L.append(f"    wire [{MW - 1}:0] l14_m = {_zx('w_l14', w.LL + 2, MW)};")
+    L.append(f"    wire [{MW - 1}:0] q_m = {_zx('w_q', w.Q, MW)};")
+    L.append(f"    wire [{w.CV - 1}:0] s5x = {_zx('w_s5', H + 1, w.CV)};")
+    L.append(f"    wire [{w.CV - 1}:0] s6x = {_zx('w_s6', H + 1, w.CV)};")
+    # ALU 1: q, c5, c6, A6 and the integer vectors
+    L.append("    /* verilator lint_off UNUSEDSIGNAL */  // wide intermediates")
+    L.append(f"    wire [{w.CW - 1}:0] q_e = {_zx(f'w_x2[{w.SQ - 1}:0]', w.SQ, w.CW)} + {_zx(f'w_z2[{w.SQ - 1}:0]', w.SQ, w.CW)};")
+    L.append(f"    wire [{w.CW - 1}:0] L1e = {_zx(f'w_L1[{w.LL - 1}:0]', w.LL, w.CW)};")
+    L.append(f"    wire [{w.CW - 1}:0] L2e = {_zx(f'w_L2[{w.LL - 1}:0]', w.LL, w.CW)};")
+    L.append(f"    wire signed [{w.CW - 1}:0] a6s = {_zx('w_A6', w.AW6, w.CW)};")
+    L.append(f"    wire [{w.CW - 1}:0] u_e = a6s - w_c6;")
+    L.append(f"    wire [{w.CW - 1}:0] v_e = a6s + w_c6;")
+    L.append(f"    wire [{KW5 - 1}:0] b5 = bitlen_m5(w_M5[{w.M5W - 1}:0]);")
+    L.append(f"    wire [{KW5 - 1}:0] b5h = (b5 + {KW5}'d1) >> 1;")
+    L.append(f"    wire [{w.CV - 1}:0] mva = w_va[{w.CV - 1}] ? -w_va : w_va;")
+    L.append(f"    wire [{w.CV - 1}:0] mvb = w_vb[{w.CV - 1}] ? -w_vb : w_vb;")
+    L.append(f"    wire [{w.CV - 1}:0] mxa = w_xa[{w.CV - 1}] ? -w_xa : w_xa;")
+    L.append(f"    wire [{w.CV - 1}:0] mxb = w_xb[{w.CV - 1}] ? -w_xb : w_xb;")
+    L.append(f"    wire [{w.VW - 1}:0] m1 = mva > mvb ? mva[{w.VW - 1}:0] : mvb[{w.VW - 1}:0];")
+    L.append(f"    wire [{w.VW - 1}:0] mx = mxa > mxb ? mxa[{w.VW - 1}:0] : mxb[{w.VW - 1}:0];")
+    L.append(f"    wire [{XW - 1}:0] dx = {_zx(f'w_D[{w.DW - 1}:0]', w.DW, XW)};")
+    for k in ("5", "6"):
+        L.append(f"    wire [{EW - 1}:0] ne{k} = -w_e{k};")
+        L.append(f"    wire [{XW - 1}:0] rs{k} = w_e{k}[{EW - 1}] ? (dx >> {{ne{k}, 1'b0}}) : (dx << {{w_e{k}, 1'b0}});")
+        L.append(f"    wire signed [{CX - 1}:0] cx{k} = {_sx(f'w_c{k}', w.CW, CX)};")
+        L.append(f"    wire signed [{CX - 1}:0] cs{k} = w_e{k}[{EW - 1}] ? (cx{k} >>> ne{k}) : (cx{k} <<< w_e{k});")
+    L.append("    /* verilator lint_on UNUSEDSIGNAL */")
+    L.append(f"    wire signed [{w.AO - 1}:0] fa1 = {_sx('w_a1', w.AC, w.AO)};")
+    L.append(f"    wire signed [{w.AO - 1}:0] fax = {_sx('w_ax', w.AC, w.AO)};")
+    L.append(f"    wire signed [{w.AO - 1}:0] fa5 = {_sx('w_a5', w.AC, w.AO)};")
+    L.append(f"    wire signed [{w.AO - 1}:0] fa6 = {_sx('w_a6', w.AC, w.AO)};")
+    L.append(f"    wire signed [{w.AO - 1}:0] th5 = fa5 - fax;")
+    L.append("    wire side_ok = !w_unreach && !w_degen;")
+    z = f"{w.AO}'sd0"
+    # shared sequential multiplier (right-shift, radix 2) and square root (restoring)
+    MCW = _clog2(MW + 1)
+    QCW = _clog2(H + 1)
+    L.append(f"    reg [{MW - 1}:0] mA, mB;")
+    L.append(f"    reg [{2 * MW - 1}:0] mP;")
+    L.append(f"    reg [{MCW - 1}:0] mcnt;")
+    L.append(f"    wire [{MW}:0] msum = {{1'b0, mP[{2 * MW - 1}:{MW}]}} + (mB[0] ? {{1'b0, mA}} : {MW + 1}'d0);")
+    L.append(f"    reg [{R - 1}:0] qN;")
+    L.append(f"    reg [{H + 1}:0] qRem;")
+    L.append(f"    reg [{H - 1}:0] qRoot;")
+    L.append(f"    reg [{QCW - 1}:0] qcnt;")
+    L.append(f"    wire [{H + 1}:0] q_in = {{qRem[{H - 1}:0], qN[{R - 1}:{R - 2}]}};")
+    L.append(f"    wire [{H + 1}:0] q_tr = {{qRoot, 2'b01}};")
+    L.append("    wire q_ge = q_in >= q_tr;")
+    L.append(f"    wire [{H}:0] q_res = {{1'b0, qRoot}} + {{{H}'d0, qRem > {{2'b00, qRoot}}}};")
+    # the shared folded CORDIC
+    cvm = f"kh_cordic_{b.cv.name}_fold"
+    L.append(f"    reg [{w.CV - 1}:0] cv_x, cv_y;")
+    L.append("    wire cv_s_valid = (state == S_RUN) && !phase && op_is_cv;")
+    L.append("    wire cv_s_ready, cv_m_valid;")
+    L.append("    wire cv_m_ready = (state == S_RUN) && phase && op_is_cv;")
+    L.append("    /* verilator lint_off UNUSEDSIGNAL */")
+    L.append(f"    wire [{b.cv.out_width - 1}:0] cv_mag;")
+    L.append("    /* verilator lint_on UNUSEDSIGNAL */")
+    L.append(f"    wire [{w.AC - 1}:0] cv_ang;")
+    L.append(f"    {cvm} cv (.clk(clk), .rst(rst), .s_valid(cv_s_valid), .s_ready(cv_s_ready), .s_x(cv_x), "
+             ".s_y(cv_y), .m_valid(cv_m_valid), .m_ready(cv_m_ready), .m_mag(cv_mag), .m_ang(cv_ang));")
+    cv_pcs = [i for i, op in enumerate(prog) if op[0] == "cv"]
+    L.append("    wire op_is_cv = " + " || ".join(f"(pc == {PCW}'d{i})" for i in cv_pcs) + ";")
+    # operand loads for the cv ops happen combinationally from the registers of the op
+    L.append("    always @(*) begin")
+    L.append(f"        cv_x = {w.CV}'d0;")
+    L.append(f"        cv_y = {w.CV}'d0;")
+    L.append("        case (pc)")
+    for i, op in enumerate(prog):
+        if op[0] == "cv":
+            xs = op[2] if op[2].endswith("x") and op[2] in ("s5x", "s6x") else f"w_{op[2]}"
+            ys = op[3] if op[3] in ("s5x", "s6x") else f"w_{op[3]}"
+            L.append(f"            {PCW}'d{i}: begin cv_x = {xs}; cv_y = {ys}; end")
+    L.append("            default: ;")
+    L.append("        endcase")
+    L.append("    end")
+    # the sequencer
+    A = []  # lines of the always block
+    A.append("    always @(posedge clk) begin")
+    A.append("        if (rst) begin")
+    A.append("            state <= S_IDLE;")
+    A.append("            o_valid <= 1'b0;")
+    A.append(f"            pc <= {PCW}'d0;")
+    A.append("            phase <= 1'b0;")
+    A.append("            leg <= 1'b0;")
+    A.append(f"            mcnt <= {MCW}'d0;")
+    A.append(f"            qcnt <= {QCW}'d0;")
+    A.append("        end else begin")
+    A.append("            if (o_valid && m_ready)")
+    A.append("                o_valid <= 1'b0;")
+    A.append(f"            if (mcnt != {MCW}'d0) begin")
+    A.append(f"                mP <= {{msum, mP[{MW - 1}:1]}};")
+    A.append("                mB <= mB >> 1;")
+    A.append(f"                mcnt <= mcnt - {MCW}'d1;")
+    A.append("            end")
+    A.append(f"            if (qcnt != {QCW}'d0) begin")
+    A.append("                qRem <= q_ge ? q_in - q_tr : q_in;")
+    A.append(f"                qRoot <= {{qRoot[{H - 2}:0], q_ge}};")
+    A.append("                qN <= qN << 2;")
+    A.append(f"                qcnt <= qcnt - {QCW}'d1;")
+    A.append("            end")
+    A.append("            case (state)")
+    A.append("            S_IDLE: if (s_valid) begin")
+    for s in "rl":
+        for n in ("x", "y", "z", "l1", "l2"):
+            A.append(f"                i{s}_{n} <= s_{n}{s};")
+    A.append("                leg <= 1'b0;")
+    A.append(f"                pc <= {PCW}'d0;")
+    A.append("                phase <= 1'b0;")
+    A.append("                state <= S_RUN;")
+    A.append("            end")
+    A.append("            S_RUN: begin")
+    A.append("                case (pc)")
+    nxt = f"pc <= pc + {PCW}'d1;"
+    for i, op in enumerate(prog):
+        A.append(f"                {PCW}'d{i}: begin")
+        if op[0] == "mul":
+            _, dst, a, bb = op
+            A.append("                    if (!phase) begin")
+            A.append(f"                        mA <= {a}; mB <= {bb}; mP <= {2 * MW}'d0; mcnt <= {MCW}'d{MW};")
+            A.append("                        phase <= 1'b1;")
+            A.append(f"                    end else if (mcnt == {MCW}'d0) begin")
+            A.append(f"                        w_{dst} <= mP; phase <= 1'b0; {nxt}")
+            A.append("                    end")
+        elif op[0] == "sqrt":
+            _, dst, rad = op
+            A.append("                    if (!phase) begin")
+            A.append(f"                        qN <= w_{rad}; qRem <= {H + 2}'d0; qRoot <= {H}'d0; qcnt <= {QCW}'d{H};")
+            A.append("                        phase <= 1'b1;")
+            A.append(f"                    end else if (qcnt == {QCW}'d0) begin")
+            A.append(f"                        w_{dst} <= q_res; phase <= 1'b0; {nxt}")
+            A.append("                    end")
+        elif op[0] == "cv":
+            dst = op[1]
+            A.append("                    if (!phase) begin")
+            A.append("                        if (cv_s_ready) phase <= 1'b1;")
+            A.append("                    end else if (cv_m_valid) begin")
+            A.append(f"                        w_{dst} <= cv_ang; phase <= 1'b0; {nxt}")
+            A.append("                    end")
+        else:
+            k = op[1]
+            if k == 1:
+                A.append(f"                    w_q <= q_e[{w.Q - 1}:0];")
+                A.append("                    w_c5 <= q_e + L1e - L2e;")
+                A.append("                    w_c6 <= q_e - L1e - L2e;")
+                A.append(f"                    w_A6 <= {{w_P12[{w.LL - 1}:0], 1'b0}};")
+                A.append(f"                    w_fsing <= (c_y == {WI}'d0) && (c_z == {WI}'d0);")
+                A.append(f"                    w_lz <= (c_l1 == {WL}'d0) || (c_l2 == {WL}'d0);")
+                A.append(f"                    w_va <= {_sx(f'(ye[{w.VW - 1}] ? -ye : ye)', w.VW, w.CV) if False else 'va_i'};")
+                A.append("                    w_vb <= vb_i;")
+                A.append("                    w_xa <= xa_i;")
+                A.append("                    w_xb <= xb_i;")
+            elif k == 2:
+                A.append(f"                    w_unreach <= (w_q == {w.Q}'d0) || (w_c6 > a6s) || (-w_c6 > a6s);")
+                A.append(f"                    w_degen <= !((w_q == {w.Q}'d0) || (w_c6 > a6s) || (-w_c6 > a6s)) && w_lz;")
+                A.append(f"                    w_u <= u_e[{w.UW - 1}:0];")
+                A.append(f"                    w_v <= v_e[{w.UW - 1}:0];")
+                A.append(f"                    w_l14 <= {{w_L1[{w.LL - 1}:0], 2'b00}};")
+            elif k == 3:
+                A.append(f"                    w_e5 <= {EW}'sd{Wn} - $signed({_zx('b5h', KW5, EW)});")
+                A.append(f"                    w_e6 <= {EW}'sd{Wn} - $signed({_zx('bitlen_a6(w_A6)', KW6, EW) if KW6 == EW else '{' + str(EW - KW6) + chr(39) + 'd0, bitlen_a6(w_A6)}'});")
+                A.append(f"                    w_e1 <= {EW}'sd{Wn} - $signed({{{EW - KWV}'d0, bitlen_v(m1)}});")
+                A.append(f"                    w_ex <= {EW}'sd{Wn} - $signed({{{EW - KWV}'d0, bitlen_v(mx)}});")
+            elif k == 4:
+                A.append(f"                    w_rad5 <= rs5[{R - 1}:0];")
+                A.append(f"                    w_rad6 <= rs6[{R - 1}:0];")
+                A.append(f"                    w_c5s <= cs5[{w.CV - 1}:0];")
+                A.append(f"                    w_c6s <= cs6[{w.CV - 1}:0];")
+                A.append("                    w_va <= w_va <<< w_e1;")
+                A.append("                    w_vb <= w_vb <<< w_e1;")
+                A.append("                    w_xa <= w_xa <<< w_ex;")
+                A.append("                    w_xb <= w_xb <<< w_ex;")
+            else:
+                for s, lg in (("r", "1'b0"), ("l", "1'b1")):
+                    A.append(f"                    if (leg == {lg}) begin")
+                    A.append(f"                        {s}_f0 <= w_fsing ? {z} : fa1;")
+                    A.append(f"                        {s}_f1 <= w_fsing ? {z} : {w.AO}'sd{b.pi_q} - fa1;")
+                    A.append(f"                        {s}_s0 <= side_ok ? th5 : {z};")
+                    A.append(f"                        {s}_s1 <= side_ok ? fa6 : {z};")
+                    A.append(f"                        {s}_s2 <= side_ok ? {w.AO}'sd{b.pi_q} - th5 - fa6 : {z};")
+                    A.append(f"                        {s}_fl <= {{w_degen, w_unreach, w_fsing, 1'b0}};")
+                    A.append("                    end")
+                A.append("                    if (!leg) begin")
+                A.append("                        leg <= 1'b1;")
+                A.append(f"                        pc <= {PCW}'d0;")
+                A.append("                    end else")
+                A.append("                        state <= S_OUT;")
+            if op[0] == "alu" and op[1] != 5:
+                A.append(f"                    {nxt}")
+        A.append("                end")
+    A.append("                default: state <= S_IDLE;")
+    A.append("                endcase")
+    A.append("            end")
+    A.append("            S_OUT: if (!o_valid || m_ready) begin")
+    A.append("                o_valid <= 1'b1;")
+    A.append("                o_data <= {r_f0, r_f1, l_f0, l_f1, r_s0, r_s1, r_s2, l_s0, l_s1, l_s2, r_fl, l_fl};")
+    A.append("                state <= S_IDLE;")
+    A.append("            end")
+    A.append("            default: state <= S_IDLE;")
+    A.append("            endcase")
+    A.append("        end")
+    A.append("    end")
+    # integer vectors of ALU 1
+    L.append(f"    wire signed [{w.CV - 1}:0] va_i = {_sx('vam', w.VW, w.CV)};")
+    L.append(f"    wire signed [{w.CV - 1}:0] vb_i = {_sx('vbm', w.VW, w.CV)};")
+    L.append(f"    wire signed [{w.CV - 1}:0] xa_i = {_sx('xam', w.VW, w.CV)};")
+    L.append(f"    wire signed [{w.CV - 1}:0] xb_i = {_sx('xe', w.VW, w.CV)};")
+    L.append(f"    wire signed [{w.VW - 1}:0] vam = ye[{w.VW - 1}] ? -ye : ye;")
+    L.append(f"    wire signed [{w.VW - 1}:0] vbm = ye[{w.VW - 1}] ? ze : -ze;")
+    L.append(f"    wire signed [{w.VW - 1}:0] xam = -ze;")
+    L += A
+    L += vpipe.end_module()
+    # cycles: a product takes a load cycle, MW steps and a store cycle; a root H steps plus the
+    # same two; a vectoring its handshake cycle and the folded CORDIC's cycles; an ALU step one.
+    # Per solution: both legs, plus the accept and the output cycle.
+    per_leg = 7 * (MW + 2) + 2 * (H + 2) + 4 * (cv_fold_cycles + 1) + 5
+    return "\n".join(L) + "\n", 2 * per_leg + 2

@@ -48,7 +48,7 @@ def cells(stat_text):
 
 def generic(verilog, top, d):
     stat = os.path.join(d, "generic_stat.txt")
-    script = (f"read_verilog {verilog}; synth -top {top}; dfflegalize -cell $_DFF_P_ 01; "
+    script = (f"read_verilog {verilog}; synth -flatten -top {top}; dfflegalize -cell $_DFF_P_ 01; "
               f"abc -g NAND; opt_clean; tee -o {stat} stat")
     secs = run(["yosys", "-q", "-p", script], os.path.join(d, "generic.log"), d)
     c = cells(open(stat).read())
@@ -119,19 +119,28 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed):
             "device": f"LFE5U-85F-{speed} CABGA381", "speed_grade": speed, "ooc_wrapper": True, "seconds": round(s0 + s1 + s2, 1)}
 
 
+def find_meta(build, core):
+    """The generator's description of a core: a CORDIC core or a kinematics kernel."""
+    for kind, fname in (("cordic", f"kh_cordic_{core}.json"), ("biped", f"kh_biped_{core}.json")):
+        p = os.path.join(build, "gen", kind, core, fname)
+        if os.path.exists(p):
+            return os.path.dirname(p), json.load(open(p))
+    sys.exit(f"synth: no generated core or kernel '{core}' under {build}/gen; run make rtl")
+
+
 def one(core, variant, args):
-    gen = os.path.join(args.build, "gen", "cordic", core)
-    meta_p = os.path.join(gen, f"kh_cordic_{core}.json")
-    if not os.path.exists(meta_p):
-        sys.exit(f"synth: no generated core '{core}' (looked for {meta_p}); run make rtl")
-    meta = json.load(open(meta_p))
+    gen, meta = find_meta(args.build, core)
+    if variant not in meta["modules"]:
+        sys.exit(f"synth: '{core}' has no variant '{variant}' (it has {', '.join(meta['modules'])})")
     top = meta["modules"][variant]
-    verilog = os.path.abspath(os.path.join(gen, f"{top}.v"))
+    srcs = meta.get("sources", {}).get(variant, [f"{top}.v"])
+    verilog = " ".join(os.path.abspath(os.path.join(gen, f)) for f in srcs)
     d = os.path.abspath(os.path.join(args.build, "synth", f"{core}_{variant}{args.tag}"))
     os.makedirs(d, exist_ok=True)
     res = {"core": core, "variant": variant + args.tag, "module": top,
            "yosys": subprocess.run(["yosys", "-V"], capture_output=True, text=True).stdout.strip(),
-           "spec": {k: meta[k] for k in ("mode", "width", "iterations", "guard", "gain", "rounding")},
+           "spec": {k: meta[k] for k in ("mode", "width", "iterations", "guard", "gain", "rounding")
+                    if k in meta},
            "latency_cycles": meta["pipe_latency"] if variant == "pipe" else meta["fold_cycles"],
            "ii_cycles": 1 if variant == "pipe" else meta["fold_cycles"]}
     if not args.no_generic:
@@ -162,9 +171,9 @@ def main():
     ap.add_argument("--no-ecp5", action="store_true")
     args = ap.parse_args()
     if args.all:
-        for meta in sorted(glob.glob(os.path.join(args.build, "gen", "cordic", "*", "*.json"))):
+        for meta in sorted(glob.glob(os.path.join(args.build, "gen", "*", "*", "kh_*.json"))):
             core = os.path.basename(os.path.dirname(meta))
-            for v in ("pipe", "fold"):
+            for v in json.load(open(meta))["modules"]:
                 one(core, v, args)
     elif args.core:
         one(args.core, args.variant, args)

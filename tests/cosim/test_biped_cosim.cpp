@@ -1,6 +1,6 @@
 // test_biped_cosim.cpp - the generated pipelined biped IK RTL == the C model, bit for bit.
-// Built once per kernel spec with KH_VTOP / KH_VTOP_H, KH_CFG / KH_CFG_H, KH_CYCLES (latency),
-// KH_TEST_NAME.
+// Built once per kernel spec and variant with KH_VTOP / KH_VTOP_H, KH_CFG / KH_CFG_H, KH_PIPE
+// (1 pipelined, 0 folded), KH_CYCLES (latency, or cycles per solution), KH_TEST_NAME.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -163,19 +163,26 @@ TEST(KH_TEST_NAME, BitExactOnCornersWithAndWithoutStalls)
     }
 }
 
-TEST(KH_TEST_NAME, OneTwoLegSolutionPerClockAfterTheGeneratorsLatency)
+TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
 {
     H h;
     h.reset();
     kh::cosim::Options o;
-    const uint64_t n = 2000;
+    const uint64_t n = KH_PIPE ? 2000 : 200;
     auto ins = random_inputs(n, 5);
     auto r = h.run(ins, o);
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
+#if KH_PIPE
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
     EXPECT_EQ(r.cycles, n + KH_CYCLES) << "II = 1: n solutions in n + latency cycles";
     std::printf("[cosim] measured latency %llu cycles, %llu solutions in %llu cycles (II = 1)\n",
                 (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles);
+#else
+    const double ii = (double)r.cycles / (double)n;
+    std::printf("[cosim] measured latency %llu cycles, II %.2f cycles per two-leg solution\n",
+                (unsigned long long)r.first_latency, ii);
+    EXPECT_NEAR(ii, (double)KH_CYCLES, 0.02 * KH_CYCLES) << "cycles per solution";
+#endif
 }
 
 }  // namespace

@@ -1,0 +1,229 @@
+// cmd_ik.cpp - `kinhls ik`: biped leg inverse kinematics, batch (SPEC 3.2, formulas SPEC 1.1).
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "batch.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+#include "csv.hpp"
+#include "ik_config.hpp"
+#include "ik_leg.hpp"
+#include "ik_rtl.hpp"
+#include "options.hpp"
+
+namespace kh::cli {
+
+namespace {
+
+const char* const kCommand = "ik";
+
+const char* const kHeader =
+    "theta1,theta2,theta3,theta4,theta5,theta6,theta7,theta8,theta9,theta10,status_r,status_l";
+
+void print_help()
+{
+    std::printf(
+        "usage: kinhls ik [--l1 L1 --l2 L2] [--config NAME|FILE] [--units rad|1e-7]\n"
+        "                 [--backend model|rtl|ref] [--in FILE]\n"
+        "\n"
+        "Biped leg inverse kinematics (SPEC 1.1): the ten leg angles from the foot positions.\n"
+        "Reads CSV rows from stdin (or --in FILE), numbers separated by commas and/or spaces;\n"
+        "blank lines and lines starting with '#' are skipped. Each row is either\n"
+        "  xR,yR,zR,xL,yL,zL                      (leg lengths from --l1 and --l2), or\n"
+        "  xR,yR,zR,lR1,lR2,xL,yL,zL,lL1,lL2      (foot and leg lengths per leg)\n"
+        "in the robot's length unit. Writes one row per input row:\n"
+        "  %s\n"
+        "Right leg: theta1, theta2 (front view), theta5..7 (side view); left leg: theta3, theta4,\n"
+        "theta8..10. Status per leg: ok, unreachable (side angles nan), singular (y = z = 0: front\n"
+        "angles nan; l1 or l2 = 0: side angles nan), out_of_range (all five nan).\n"
+        "\n"
+        "Inputs are rounded to the core's input format (value * 2^in_frac, to nearest, ties to\n"
+        "even); a value whose rounded code does not fit (x, y, z signed in_width bits; l1, l2\n"
+        "unsigned len_width bits) makes its leg out_of_range: never wrapped, never clamped.\n"
+        "\n"
+        "options:\n"
+        "  --l1 L1, --l2 L2   thigh and calf lengths for 6-number rows (give both)\n"
+        "  --config NAME|FILE compiled configuration: ik8 (default; 8-bit, integer inputs) or\n"
+        "                     ik16 (16-bit, 4 fraction bits); or a spec such as\n"
+        "                     specs/biped/ik16.json naming one of them\n"
+        "  --units rad|1e-7   angles in radians (default) or integers in units of 1e-7 rad\n"
+        "  --backend B        model (default): the bit-accurate C model; rtl: the generated\n"
+        "                     pipelined core in Verilator (compiled into this tool); ref: the\n"
+        "                     long-double reference on the unrounded inputs (same out_of_range\n"
+        "                     rule)\n"
+        "  --in FILE          read FILE instead of stdin\n"
+        "  --help             this text\n"
+        "\n"
+        "exit status: 0 ok; 2 bad options or files, or a malformed line (reported on stderr with\n"
+        "its line number, no row for it); 1 an internal failure of a core (status 'error').\n",
+        kHeader);
+}
+
+struct IkRun {
+    IkConfig config;
+    Backend backend = Backend::kModel;
+    bool seed_units = false;  // --units 1e-7
+    bool have_lengths = false;
+    double l1 = 0, l2 = 0;  // --l1, --l2
+    std::unique_ptr<IkRtl> rtl;  // --backend rtl
+};
+
+bool parse_length(const Options& opts, const char* name, double& v, std::string& error)
+{
+    const std::string& s = opts.value(name);
+    if (!parse_real(s, v)) {
+        error = std::string("--") + name + " " + quote_token(s) + " is not a finite decimal number";
+        return false;
+    }
+    return true;
+}
+
+// Options to settings; everything that can be refused is refused here, before any input is read.
+bool configure(const Options& opts, IkRun& run, std::string& error)
+{
+    if (!parse_backend(opts, run.backend, error))
+        return false;
+    const std::string units = opts.value_or("units", "rad");
+    if (units != "rad" && units != "1e-7") {
+        error = "--units " + quote_token(units) + ": expected rad or 1e-7";
+        return false;
+    }
+    run.seed_units = units == "1e-7";
+    if (opts.has("l1") != opts.has("l2")) {
+        error = "--l1 and --l2 go together: give both, or give the lengths in 10-number rows";
+        return false;
+    }
+    run.have_lengths = opts.has("l1");
+    if (run.have_lengths &&
+        (!parse_length(opts, "l1", run.l1, error) || !parse_length(opts, "l2", run.l2, error)))
+        return false;
+    run.config = ik_configs().front();
+    if (opts.has("config") && !resolve_ik_config(opts.value("config"), run.config, error))
+        return false;
+    if (run.backend == Backend::kRtl) {
+        run.rtl = make_ik_rtl(run.config.name, error);
+        if (!run.rtl)
+            return false;
+    }
+    return true;
+}
+
+// Both legs through the simulated core. A leg whose inputs do not fit the format is never sent:
+// it is out_of_range, and the core gets zeros in its place.
+bool rtl_legs(IkRun& run, const LegInput legs[2], LegResult r[2], std::string& error)
+{
+    const kh_biped_cfg& c = *run.config.cfg;
+    kh_ik_leg_in codes[2] = {};
+    bool fits[2];
+    for (int k = 0; k < 2; k++) {
+        fits[k] = quantize_leg(c, legs[k], codes[k]);
+        if (!fits[k])
+            codes[k] = kh_ik_leg_in{};
+    }
+    kh_ik_leg_out out[2];
+    if (!run.rtl->solve(codes, out, error))
+        return false;
+    for (int k = 0; k < 2; k++)
+        r[k] = fits[k] ? from_kernel(c, out[k]) : out_of_range_leg();
+    return true;
+}
+
+void append(std::string& row, const std::string& field)
+{
+    if (!row.empty())
+        row += ',';
+    row += field;
+}
+
+std::string angle_text(const IkRun& run, const LegResult& leg, int i)
+{
+    if (!leg.defined[i])
+        return "nan";
+    return run.seed_units ? format_int(leg.seed_unit[i]) : format_real(leg.rad[i]);
+}
+
+RowResult ik_row(IkRun& run, const std::vector<std::string>& fields)
+{
+    const std::size_t n = fields.size();
+    if (n != 6 && n != 10)
+        return RowResult::malformed("expected 6 or 10 numbers, got " + std::to_string(n));
+    if (n == 6 && !run.have_lengths)
+        return RowResult::malformed("6 numbers need --l1 and --l2 (or give 10 numbers per row)");
+    double v[10];
+    for (std::size_t i = 0; i < n; i++)
+        if (!parse_real(fields[i], v[i]))
+            return RowResult::malformed("field " + std::to_string(i + 1) + " " +
+                                        quote_token(fields[i]) + " is not a finite decimal number");
+    LegInput legs[2];
+    if (n == 6) {
+        legs[0] = {v[0], v[1], v[2], run.l1, run.l2};
+        legs[1] = {v[3], v[4], v[5], run.l1, run.l2};
+    } else {
+        legs[0] = {v[0], v[1], v[2], v[3], v[4]};
+        legs[1] = {v[5], v[6], v[7], v[8], v[9]};
+    }
+    LegResult r[2];
+    if (run.backend == Backend::kRtl) {
+        std::string error;
+        if (!rtl_legs(run, legs, r, error))
+            return RowResult::internal("", "internal failure of the RTL core: " + error);
+    } else {
+        for (int k = 0; k < 2; k++)
+            r[k] = run.backend == Backend::kRef ? ref_leg(*run.config.cfg, legs[k])
+                                                : model_leg(*run.config.cfg, legs[k]);
+    }
+    // columns: theta1, theta2 (right front), theta3, theta4 (left front), theta5..7 (right side),
+    // theta8..10 (left side)
+    std::string row;
+    for (int k = 0; k < 2; k++)
+        for (int i = 0; i < 2; i++)
+            append(row, angle_text(run, r[k], i));
+    for (int k = 0; k < 2; k++)
+        for (int i = 2; i < 5; i++)
+            append(row, angle_text(run, r[k], i));
+    append(row, status_word(r[0].status));
+    append(row, status_word(r[1].status));
+    std::string failed;
+    for (int k = 0; k < 2; k++)
+        if (r[k].status == LegStatus::kError)
+            failed += std::string(failed.empty() ? "" : " and ") + (k == 0 ? "right" : "left");
+    if (!failed.empty())
+        return RowResult::internal(row, "internal failure of the C model (KH_IK_EINTERNAL) on the " +
+                                            failed + " leg; this is a bug, please report the row");
+    return RowResult::ok(row);
+}
+
+}  // namespace
+
+int cmd_ik(const std::vector<std::string>& args)
+{
+    std::vector<OptionSpec> specs = common_option_specs();
+    specs.insert(specs.end(), {{"l1", true}, {"l2", true}, {"config", true}, {"units", true}});
+    Options opts;
+    std::string error;
+    if (!parse_options(args, specs, opts, error)) {
+        report(kCommand, error + " (see kinhls ik --help)");
+        return kExitUsage;
+    }
+    if (opts.has("help")) {
+        print_help();
+        return kExitOk;
+    }
+    IkRun run;
+    if (!configure(opts, run, error)) {
+        report(kCommand, error);
+        return kExitUsage;
+    }
+    std::ifstream file;
+    std::istream* in = nullptr;
+    if (!open_input(opts, file, in, error)) {
+        report(kCommand, error);
+        return kExitUsage;
+    }
+    return run_batch(*in, kCommand, kHeader,
+                     [&run](const std::vector<std::string>& fields) { return ik_row(run, fields); });
+}
+
+}  // namespace kh::cli

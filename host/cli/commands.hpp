@@ -1,0 +1,12 @@
+// commands.hpp - the kinhls subcommands; each takes the arguments after its name and returns the
+// exit status (batch.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace kh::cli {
+
+int cmd_ik(const std::vector<std::string>& args);
+
+}  // namespace kh::cli

@@ -1,0 +1,32 @@
+// common.hpp - what every subcommand shares besides the batch loop: the --in and --backend
+// options, opening the input, and printing numbers.
+#pragma once
+
+#include <cstdint>
+#include <fstream>
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "options.hpp"
+
+namespace kh::cli {
+
+enum class Backend { kModel, kRtl, kRef };
+
+// --in FILE, --backend NAME, --help: every subcommand accepts them.
+std::vector<OptionSpec> common_option_specs();
+
+// The --backend value (default model); false with a message on an unknown name.
+bool parse_backend(const Options& opts, Backend& backend, std::string& error);
+
+// --in FILE (or "-") or stdin. Opens the file now, so that an unreadable file is reported before
+// any output; false with a message naming the file.
+bool open_input(const Options& opts, std::ifstream& file, std::istream*& in, std::string& error);
+
+// A real number with 15 significant digits (SPEC 3.2 asks for at least 10); NaN prints "nan"
+// whatever its sign bit.
+std::string format_real(double v);
+std::string format_int(int64_t v);
+
+}  // namespace kh::cli

@@ -1,0 +1,38 @@
+# The kinhls command-line tool (SPEC 3.2) and its tests. Included from the top-level CMakeLists.
+set(KH_CLI_DIR ${CMAKE_SOURCE_DIR}/host/cli)
+add_executable(kinhls
+  ${KH_CLI_DIR}/kinhls.cpp
+  ${KH_CLI_DIR}/cmd_ik.cpp
+  ${KH_CLI_DIR}/ik_config.cpp
+  ${KH_CLI_DIR}/ik_leg.cpp
+  ${KH_CLI_DIR}/batch.cpp
+  ${KH_CLI_DIR}/common.cpp
+  ${KH_CLI_DIR}/csv.cpp
+  ${KH_CLI_DIR}/json.cpp
+  ${KH_CLI_DIR}/options.cpp)
+target_include_directories(kinhls PRIVATE ${KH_CLI_DIR} ${CMAKE_SOURCE_DIR}/host/ref)
+target_link_libraries(kinhls PRIVATE kh_hls Eigen3::Eigen)
+target_compile_features(kinhls PRIVATE cxx_std_17)
+set_target_properties(kinhls PROPERTIES CXX_EXTENSIONS OFF)
+# -Wall -Wextra -Werror; the HLS headers it includes carry HLS pragmas and loop labels, which
+# KH_STRICT_FLAGS exempts (the same set hls/ itself is compiled with)
+target_compile_options(kinhls PRIVATE ${KH_STRICT_FLAGS})
+
+# --backend rtl: the biped cores of the compiled configurations, verilated into a library of
+# their own (Verilator's headers and generated code do not build under -Werror -Wextra)
+add_library(kh_cli_rtl STATIC ${KH_CLI_DIR}/ik_rtl.cpp)
+target_include_directories(kh_cli_rtl PRIVATE ${KH_CLI_DIR})
+target_link_libraries(kh_cli_rtl PRIVATE kh_hls)
+if(KH_WITH_RTL)
+  target_compile_definitions(kh_cli_rtl PRIVATE KH_CLI_WITH_RTL)
+  foreach(k ik8 ik16)
+    set(d ${KH_GEN_DIR}/biped/${k})
+    verilate(kh_cli_rtl SOURCES ${d}/kh_biped_${k}_pipe.v ${d}/kh_biped_${k}_leg.v
+             ${d}/kh_cordic_${k}_cv_core.v ${d}/kh_isqrt_${k}_c5_core.v ${d}/kh_isqrt_${k}_c6_core.v
+             TOP_MODULE kh_biped_${k}_pipe PREFIX Vkh_biped_${k}_pipe VERILATOR_ARGS -O3)
+  endforeach()
+endif()
+target_link_libraries(kinhls PRIVATE kh_cli_rtl)
+
+add_test(NAME cli_ik COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_ik.sh $<TARGET_FILE:kinhls>)
+set_tests_properties(cli_ik PROPERTIES LABELS "unit")
