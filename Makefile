@@ -53,10 +53,17 @@ test-long: build
 
 run: build
 	scripts/report_cores.py --build $(BUILD)
+	@echo
+	scripts/report_biped.py --build $(BUILD)
 
 lint: rtl
 	@set -e; n=0; for f in $(BUILD)/gen/cordic/*/*.v; do \
-	  verilator --lint-only -Wall $$f; n=$$((n+1)); done; echo "lint: $$n Verilog files clean (verilator -Wall)"
+	  verilator --lint-only -Wall $$f; n=$$((n+1)); done; echo "lint: $$n CORDIC cores clean (verilator -Wall)"
+	@set -e; n=0; for d in $(BUILD)/gen/biped/*/; do k=$$(basename $$d); \
+	  verilator --lint-only -Wall --top-module kh_biped_$${k}_pipe $$d/kh_biped_$${k}_pipe.v $$d/kh_biped_$${k}_leg.v \
+	    $$d/kh_cordic_$${k}_cv_core.v $$d/kh_isqrt_$${k}_c5_core.v $$d/kh_isqrt_$${k}_c6_core.v; \
+	  verilator --lint-only -Wall --top-module kh_biped_$${k}_fold $$d/kh_biped_$${k}_fold.v $$d/kh_cordic_$${k}_cv_fold.v; \
+	  n=$$((n+2)); done; echo "lint: $$n biped IK kernels (pipelined and folded, with their submodules) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \

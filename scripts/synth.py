@@ -46,6 +46,20 @@ def cells(stat_text):
     return out
 
 
+ARITH = ("$add", "$sub", "$neg", "$lt", "$le", "$gt", "$ge")
+
+
+def operators(verilog, top, d):
+    """Word-level operators before fine mapping: adders/subtractors (comparators included, as a
+    comparison is a subtraction) and multipliers, to set beside the seed's own count."""
+    stat = os.path.join(d, "coarse_stat.txt")
+    run(["yosys", "-q", "-p", f"read_verilog {verilog}; hierarchy -top {top}; proc; flatten; opt; "
+         f"wreduce; opt_clean; tee -o {stat} stat"], os.path.join(d, "coarse.log"), d)
+    c = cells(open(stat).read())
+    return {"adders_subtractors": sum(c.get(k, 0) for k in ARITH), "multipliers": c.get("$mul", 0),
+            "by_type": {k: c[k] for k in ARITH + ("$mul",) if k in c}}
+
+
 def generic(verilog, top, d):
     stat = os.path.join(d, "generic_stat.txt")
     script = (f"read_verilog {verilog}; synth -flatten -top {top}; dfflegalize -cell $_DFF_P_ 01; "
@@ -144,6 +158,7 @@ def one(core, variant, args):
            "latency_cycles": meta["pipe_latency"] if variant == "pipe" else meta["fold_cycles"],
            "ii_cycles": 1 if variant == "pipe" else meta["fold_cycles"]}
     if not args.no_generic:
+        res["operators"] = operators(verilog, top, d)
         res["generic"] = generic(verilog, top, d)
     if not args.no_ecp5:
         res["ecp5"] = ecp5(verilog, top, d, os.path.abspath(args.build), args.freq, args.seed, meta,
