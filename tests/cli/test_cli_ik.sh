@@ -2,7 +2,10 @@
 # test_cli_ik.sh - `kinhls ik` against its contract (SPEC 3.2): one line per check, stop at the
 # first failure. Usage: tests/cli/test_cli_ik.sh path/to/kinhls
 set -u
-K=${1:?usage: $0 path/to/kinhls}
+K=${1:?usage: $0 path/to/kinhls [rtl|nortl]}
+# rtl (default): the build has the RTL backend; nortl: a build without Verilator (the sanitizer
+# build), where --backend rtl must fail cleanly instead
+RTL=${2:-rtl}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
@@ -49,6 +52,7 @@ run "" ik --l1 60 --l2 60 --in "$T/no_such_file.csv"
 [ $rc -eq 2 ] && grep -q "no_such_file.csv" "$T/err" && [ ! -s "$T/out" ] \
     && pass "missing --in file: exit 2 naming the file, no output" || fail "missing --in file (rc $rc)"
 
+if [ "$RTL" = rtl ]; then
 # --backend rtl: the generated core in Verilator prints exactly what the C model prints, on a
 # sweep that covers every status (out_of_range legs are never sent to the core)
 RTLIN=$( for x in -130 -128 -64 -3 0 5 90 127; do for z in -128 -100 -40 0 7 127; do
@@ -66,6 +70,12 @@ run "$SEED
 " ik --l1 60 --l2 60 --backend rtl --config ik16 --units 1e-7
 [ $rc -eq 0 ] && grep -q "^8530912,22885015," "$T/out" && pass "--backend rtl --config ik16: the seed example" \
     || fail "--backend rtl ik16 seed (rc $rc)"
+else
+run "$SEED
+" ik --l1 60 --l2 60 --backend rtl
+[ $rc -eq 2 ] && grep -q "no RTL backend" "$T/err" && [ ! -s "$T/out" ] \
+    && pass "build without RTL: --backend rtl exits 2 with a message" || fail "--backend rtl without RTL (rc $rc)"
+fi
 
 run "" fk
 [ $rc -eq 2 ] && grep -q "not yet available in this build" "$T/err" && pass "fk: exit 2, not yet available" || fail "fk (rc $rc)"
