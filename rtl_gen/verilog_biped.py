@@ -140,36 +140,54 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
         P.reg(f"p4_{n}", wd, f"p3_{n}", signed=sg)
     for n in ("va", "vb", "xa", "xb"):
         P.reg(f"p4_{n}", w.VW, f"p3_{n}", signed=True)
-    # st5: exponents e = norm_bits - (bits of the vector's length)
+    # st5: exponents e = norm_bits - (bits of the vector's length), kept as offsets o = e - e_min
+    # from their smallest possible value, so that st6 shifts by a constant (wiring) and then by
+    # a small variable amount: fewer barrel-shifter levels than a signed shift by e
     EW = w.EW
+    h5max = (w.M5W + 1) // 2
+    emin = {"5": Wn - h5max, "6": Wn - w.AW6, "1": Wn - w.VW, "x": Wn - w.VW}
+    omax = {"5": h5max, "6": w.AW6, "1": w.VW, "x": w.VW}
+    OW = {k: _clog2(v + 1) for k, v in omax.items()}
     P.wire(f"wire [{KW5 - 1}:0] b5 = bitlen_m5(p4_M5);")
     P.wire(f"wire [{KW5 - 1}:0] b5h = (b5 + {KW5}'d1) >> 1;  // ceil(bits / 2)")
-    P.reg("p5_e5", EW, f"{EW}'sd{Wn} - $signed({_zx('b5h', KW5, EW)})", signed=True)
-    P.reg("p5_e6", EW, f"{EW}'sd{Wn} - $signed({_zx('p4_b6', KW6, EW)})", signed=True)
-    P.reg("p5_e1", EW, f"{EW}'sd{Wn} - $signed({_zx('p4_b1', KWV, EW)})", signed=True)
-    P.reg("p5_ex", EW, f"{EW}'sd{Wn} - $signed({_zx('p4_bx', KWV, EW)})", signed=True)
+    for k, bits, bw in (("5", "b5h", KW5), ("6", "p4_b6", KW6), ("1", "p4_b1", KWV), ("x", "p4_bx", KWV)):
+        ow = OW[k]
+        P.wire(f"wire [{max(ow, bw)}:0] o{k}_e = {max(ow, bw) + 1}'d{omax[k]} - {_zx(bits, bw, max(ow, bw) + 1)};")
+        P.wire("/* verilator lint_off UNUSEDSIGNAL */")
+        P.wire(f"wire [{max(ow, bw)}:0] o{k}_w = o{k}_e;")
+        P.wire("/* verilator lint_on UNUSEDSIGNAL */")
+        P.reg(f"p5_o{k}", ow, f"o{k}_w[{ow - 1}:0]")
     for n, wd, sg in (("D", w.DW, False), ("c5", w.CW, True), ("c6", w.CW, True), ("fsing", 1, False),
                       ("unreach", 1, False), ("degen", 1, False)):
         P.reg(f"p5_{n}", wd, f"p4_{n}", signed=sg)
     for n in ("va", "vb", "xa", "xb"):
         P.reg(f"p5_{n}", w.VW, f"p4_{n}", signed=True)
-    # st6: scale by 2^e (radicand by 4^e); a negative e shifts right (floor), as the model does
-    XW = max(w.DW, w.R) + 1
-    P.wire(f"wire [{XW - 1}:0] dx = {_zx('p5_D', w.DW, XW)};")
-    CX = max(w.CW, w.CV) + 1
+    # st6: scale by 2^e (radicand by 4^e); e < 0 shifts right, floor, as the model does
     for k in ("5", "6"):
-        e = f"p5_e{k}"
-        P.wire(f"wire [{EW - 1}:0] ne{k} = -{e};")
+        em, ow, om = emin[k], OW[k], omax[k]
+        TW = w.DW + 2 * om + max(0, 2 * em) + 1
         P.wire("/* verilator lint_off UNUSEDSIGNAL */  // bits above the radicand are zero")
-        P.wire(f"wire [{XW - 1}:0] rs{k} = {e}[{EW - 1}] ? (dx >> {{ne{k}, 1'b0}}) : (dx << {{{e}, 1'b0}});")
-        P.wire(f"wire signed [{CX - 1}:0] cx{k} = {_sx(f'p5_c{k}', w.CW, CX)};")
-        P.wire(f"wire signed [{CX - 1}:0] cs{k} = {e}[{EW - 1}] ? (cx{k} >>> ne{k}) : (cx{k} <<< {e});")
+        if em >= 0:
+            P.wire(f"wire [{TW - 1}:0] rt{k} = {{{_zx('p5_D', w.DW, TW - 2 * em)}, {2 * em}'d0}} << {{p5_o{k}, 1'b0}};" if em else
+                   f"wire [{TW - 1}:0] rt{k} = {_zx('p5_D', w.DW, TW)} << {{p5_o{k}, 1'b0}};")
+            P.wire(f"wire [{w.R - 1}:0] rs{k} = rt{k}[{w.R - 1}:0];")
+        else:
+            P.wire(f"wire [{TW - 1}:0] rt{k} = {_zx('p5_D', w.DW, TW)} << {{p5_o{k}, 1'b0}};")
+            P.wire(f"wire [{w.R - 1}:0] rs{k} = rt{k}[{w.R - 1 - 2 * em}:{-2 * em}];")
+        CT = w.CW + om + max(0, em) + 1
+        P.wire(f"wire signed [{CT - 1}:0] ct{k} = {_sx(f'p5_c{k}', w.CW, CT)} <<< {em if em > 0 else 0};")
+        P.wire(f"wire signed [{CT - 1}:0] cu{k} = ct{k} <<< p5_o{k};")
+        if em >= 0:
+            P.wire(f"wire signed [{w.CV - 1}:0] cs{k} = cu{k}[{w.CV - 1}:0];")
+        else:
+            P.wire(f"wire signed [{w.CV - 1}:0] cs{k} = cu{k}[{w.CV - 1 - em}:{-em}];")
         P.wire("/* verilator lint_on UNUSEDSIGNAL */")
-        P.reg(f"p6_rad{k}", w.R, f"rs{k}[{w.R - 1}:0]")
-        P.reg(f"p6_c{k}", w.CV, f"cs{k}[{w.CV - 1}:0]", signed=True)
-    for n, e in (("va", "e1"), ("vb", "e1"), ("xa", "ex"), ("xb", "ex")):
-        P.wire(f"wire signed [{w.CV - 1}:0] {n}_x = {_sx(f'p5_{n}', w.VW, w.CV)};")
-        P.reg(f"p6_{n}", w.CV, f"{n}_x <<< p5_{e}", signed=True)
+        P.reg(f"p6_rad{k}", w.R, f"rs{k}")
+        P.reg(f"p6_c{k}", w.CV, f"cs{k}", signed=True)
+    for n, k in (("va", "1"), ("vb", "1"), ("xa", "x"), ("xb", "x")):
+        em = emin[k]
+        P.wire(f"wire signed [{w.CV - 1}:0] {n}_x = {_sx(f'p5_{n}', w.VW, w.CV)} <<< {em};")
+        P.reg(f"p6_{n}", w.CV, f"{n}_x <<< p5_o{k}", signed=True)
     for n in ("fsing", "unreach", "degen"):
         P.reg(f"p6_{n}", 1, f"p5_{n}")
     n_front = 6
