@@ -37,6 +37,14 @@ def _write(path: str, text: str) -> None:
         f.write(text)
 
 
+def _name_matches_file(path: str, name: str) -> bool:
+    """A spec's name is its file's name: one name per core, everywhere."""
+    stem = os.path.splitext(os.path.basename(path))[0]
+    if stem != name:
+        print(f"rtl_gen: {path}: key 'name' is '{name}' but the file is named '{stem}'", file=sys.stderr)
+    return stem == name
+
+
 def cmd_cordic(args) -> int:
     for sp in args.specs:
         try:
@@ -44,10 +52,7 @@ def cmd_cordic(args) -> int:
         except (cordic.SpecError, OSError) as e:
             print(f"rtl_gen: {e}", file=sys.stderr)
             return 2
-        stem = os.path.splitext(os.path.basename(sp))[0]
-        if stem != c.name:
-            print(f"rtl_gen: {sp}: key 'name' is '{c.name}' but the file is named '{stem}'",
-                  file=sys.stderr)
+        if not _name_matches_file(sp, c.name):
             return 2
         banner = _banner(os.path.relpath(sp), c.spec)
         pipe, lat = verilog_cordic.emit_pipelined(c, banner)
@@ -77,10 +82,7 @@ def cmd_biped(args) -> int:
         except (cordic.SpecError, OSError) as e:
             print(f"rtl_gen: {e}", file=sys.stderr)
             return 2
-        stem = os.path.splitext(os.path.basename(sp))[0]
-        if stem != b.name:
-            print(f"rtl_gen: {sp}: key 'name' is '{b.name}' but the file is named '{stem}'",
-                  file=sys.stderr)
+        if not _name_matches_file(sp, b.name):
             return 2
         d = os.path.join(args.out, b.name)
         os.makedirs(d, exist_ok=True)

@@ -10,11 +10,12 @@ from math import isqrt
 _WORK = 64  # extra bits of working precision beyond the requested fraction
 
 
-def _atan_inv_pow2_scaled(s: int, p: int) -> tuple[int, int]:
-    """floor-ish approximation of atan(2**-s) * 2**p and its error bound (in units of 2**-p).
+def _series_inv_pow2_scaled(s: int, p: int, alternating: bool) -> tuple[int, int]:
+    """sum (+-1)^k t^(2k+1)/(2k+1) * 2**p for t = 2**-s, s >= 1: atan (alternating) or atanh;
+    returns the value and its error bound in units of 2**-p.
 
-    Series atan(t) = sum (-1)^k t^(2k+1)/(2k+1) with t = 2**-s, s >= 1.
-    Each term is truncated toward zero (error < 1 unit each).
+    Each term is truncated toward zero (error < 1 unit each); the remainder is below the next
+    term for atan and below a geometric tail of it for atanh (<= 1 unit either way).
     """
     assert s >= 1
     total, k, terms = 0, 0, 0
@@ -25,28 +26,18 @@ def _atan_inv_pow2_scaled(s: int, p: int) -> tuple[int, int]:
         term = (1 << e) // (2 * k + 1)
         if term == 0:
             break
-        total += -term if k & 1 else term
+        total += -term if (alternating and k & 1) else term
         k += 1
         terms += 1
-    # truncation of each term < 1 unit, remainder of the alternating series < next term <= 1 unit
     return total, terms + 2
+
+
+def _atan_inv_pow2_scaled(s: int, p: int) -> tuple[int, int]:
+    return _series_inv_pow2_scaled(s, p, True)
 
 
 def _atanh_inv_pow2_scaled(s: int, p: int) -> tuple[int, int]:
-    """atanh(2**-s) * 2**p, all terms positive; remainder bounded by a geometric tail."""
-    assert s >= 1
-    total, k, terms = 0, 0, 0
-    while True:
-        e = p - s * (2 * k + 1)
-        if e < 0:
-            break
-        term = (1 << e) // (2 * k + 1)
-        if term == 0:
-            break
-        total += term
-        k += 1
-        terms += 1
-    return total, terms + 2
+    return _series_inv_pow2_scaled(s, p, False)
 
 
 def _pi_scaled(p: int) -> tuple[int, int]:

@@ -260,6 +260,17 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
     return "\n".join(L) + "\n", n_front + sq_latency + cv_latency + 1
 
 
+def _top_ports(b: Biped) -> tuple[list[str], list[str]]:
+    """Ports of both kernel variants (the same, so that one cosimulation drives either) and the
+    names of the ten angle outputs."""
+    names = [n for n, _ in top_outputs(b)][:10]
+    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready"]
+    ports += [f"input  wire [{wd - 1}:0] {n}" for n, wd in top_inputs(b)]
+    ports += ["output wire m_valid", "input  wire m_ready"]
+    ports += [f"output wire [{wd - 1}:0] {n}" for n, wd in top_outputs(b)]
+    return ports, names
+
+
 def top_inputs(b: Biped) -> list:
     return [(f"s_{n}{s}", b.WI if n in "xyz" else b.WL) for s in "rl" for n in ("x", "y", "z", "l1", "l2")]
 
@@ -272,15 +283,7 @@ def emit_top(b: Biped, banner: str, leg_latency: int) -> tuple[str, int]:
     w = _Widths(b)
     WI, WL = b.WI, b.WL
     legs = (("r", 1), ("l", 3))
-    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready"]
-    for s, _ in legs:
-        ports += [f"input  wire [{WI - 1}:0] s_x{s}", f"input  wire [{WI - 1}:0] s_y{s}",
-                  f"input  wire [{WI - 1}:0] s_z{s}", f"input  wire [{WL - 1}:0] s_l1{s}",
-                  f"input  wire [{WL - 1}:0] s_l2{s}"]
-    ports += ["output wire m_valid", "input  wire m_ready"]
-    names = [f"m_th{i}" for i in range(1, 11)]
-    ports += [f"output wire [{w.AO - 1}:0] {n}" for n in names]
-    ports += ["output wire [3:0] m_flags_r", "output wire [3:0] m_flags_l"]
+    ports, names = _top_ports(b)
     L = vpipe.module(f"kh_biped_{b.name}_pipe", banner, ports)
     OB = 10 * w.AO + 8
     L += verilog_cordic.skid_buffer_decls(OB, "leg_valid")
@@ -337,15 +340,7 @@ def emit_fold(b: Biped, banner: str, cv_fold_cycles: int) -> tuple[str, int]:
     XW = max(w.DW, R) + 1
     CX = max(w.CW, w.CV) + 1
     KW6, KWV, KW5 = _clog2(w.AW6 + 1), _clog2(w.VW + 1), _clog2(w.M5W + 1)
-    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready"]
-    for s in "rl":
-        ports += [f"input  wire [{WI - 1}:0] s_x{s}", f"input  wire [{WI - 1}:0] s_y{s}",
-                  f"input  wire [{WI - 1}:0] s_z{s}", f"input  wire [{WL - 1}:0] s_l1{s}",
-                  f"input  wire [{WL - 1}:0] s_l2{s}"]
-    ports += ["output wire m_valid", "input  wire m_ready"]
-    names = [f"m_th{i}" for i in range(1, 11)]
-    ports += [f"output wire [{w.AO - 1}:0] {n}" for n in names]
-    ports += ["output wire [3:0] m_flags_r", "output wire [3:0] m_flags_l"]
+    ports, names = _top_ports(b)
 
     # micro-program of one leg: (kind, args)
     prog = [("mul", "x2", "ax_u", "ax_u"), ("mul", "z2", "az_u", "az_u"), ("mul", "L1", "l1_u", "l1_u"),

@@ -7,6 +7,7 @@ registers combinationally.
 """
 from __future__ import annotations
 
+from . import vpipe
 from .cordic import Cordic
 
 
@@ -63,25 +64,17 @@ class _Ports:
         return [("m_r", c.out_width), ("m_ok", 1)]
 
 
+def _data_ports(c: Cordic) -> tuple[list[str], list[str]]:
+    ins = [f"input  wire [{w - 1}:0] {n}" for n, w in _Ports.inputs(c)]
+    outs = [f"output wire {f'[{w - 1}:0] ' if w > 1 else ''}{n}" for n, w in _Ports.outputs(c)]
+    return ins, outs
+
+
 def _header(c: Cordic, variant: str, banner: str) -> list[str]:
-    L = [f"// {line}" if line else "//" for line in banner.splitlines()]
-    L.append("`default_nettype none")
-    L.append(f"module kh_cordic_{c.name}_{variant} (")
-    L.append("    input  wire clk,")
-    L.append("    input  wire rst,")
-    L.append("    input  wire s_valid,")
-    L.append("    output wire s_ready,")
-    for n, w in _Ports.inputs(c):
-        L.append(f"    input  wire [{w - 1}:0] {n},")
-    L.append("    output wire m_valid,")
-    L.append("    input  wire m_ready,")
-    outs = _Ports.outputs(c)
-    for i, (n, w) in enumerate(outs):
-        sep = "," if i + 1 < len(outs) else ""
-        rng = f"[{w - 1}:0] " if w > 1 else ""
-        L.append(f"    output wire {rng}{n}{sep}")
-    L.append(");")
-    return L
+    ins, outs = _data_ports(c)
+    return vpipe.module(f"kh_cordic_{c.name}_{variant}", banner,
+                        ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready",
+                         *ins, "output wire m_valid", "input  wire m_ready", *outs])
 
 
 def _out_bits(c: Cordic) -> int:
@@ -106,6 +99,17 @@ def _pre_cv(c: Cordic, x: str, y: str, X: str, Y: str, Z: str, L: list[str]):
     L.append(f"    wire signed [{IW - 1}:0] {Y} = !pre_xneg ? pre_y : (!pre_yneg ? -pre_x : pre_x);")
     L.append(f"    wire signed [{ZW - 1}:0] {Z} = !pre_xneg ? {_lit(ZW, 0)} : "
              f"(!pre_yneg ? {_lit(ZW, c.pi_half_z)} : {_lit(ZW, -c.pi_half_z)});")
+
+
+def _hv_pre(c: Cordic, L: list[str]):
+    """Range extension, first step: u = a + |b|, v = a - |b| and the domain test a >= |b|."""
+    W = c.W
+    L.append(f"    wire signed [{W}:0] h_a = {_sext('s_a', W, W + 1)};")
+    L.append(f"    wire signed [{W}:0] h_b = {_sext('s_b', W, W + 1)};")
+    L.append(f"    wire signed [{W}:0] h_babs = h_b[{W}] ? -h_b : h_b;")
+    L.append("    wire h_ok = h_a >= h_babs;")
+    L.append(f"    wire [{W - 1}:0] h_u = h_a[{W - 1}:0] + h_babs[{W - 1}:0];  // < 2^W when ok")
+    L.append(f"    wire [{W}:0] h_v = h_a - h_babs;")
 
 
 def _pre_cr(c: Cordic, x: str, y: str, th: str, X: str, Y: str, Z: str, L: list[str]):
@@ -308,12 +312,7 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
     else:
         W = c.W
         KW = _clog2(W + 1)
-        B.append(f"    wire signed [{W}:0] h_a = {_sext('s_a', W, W + 1)};")
-        B.append(f"    wire signed [{W}:0] h_b = {_sext('s_b', W, W + 1)};")
-        B.append(f"    wire signed [{W}:0] h_babs = h_b[{W}] ? -h_b : h_b;")
-        B.append(f"    wire h_ok = h_a >= h_babs;")
-        B.append(f"    wire [{W - 1}:0] h_u = h_a[{W - 1}:0] + h_babs[{W - 1}:0];  // < 2^W when ok")
-        B.append(f"    wire [{W}:0] h_v = h_a - h_babs;")
+        _hv_pre(c, B)
         P.reg(R(0, "u"), W, "h_u", signed=False)
         P.reg(R(0, "v"), W, f"h_v[{W - 1}:0]", signed=False)
         P.reg(R(0, "zero"), 1, f"!h_ok || (h_v == {W + 1}'d0)", signed=False)
@@ -561,23 +560,10 @@ def skid_buffer_logic(last_data: str, out_concat: str) -> list[str]:
 
 def _bare_header(c: Cordic, banner: str) -> list[str]:
     """Ports of the bare pipeline: no handshake of its own, for composition into kernels."""
-    L = [f"// {line}" if line else "//" for line in banner.splitlines()]
-    L.append("`default_nettype none")
-    L.append(f"module kh_cordic_{c.name}_core (")
-    L.append("    input  wire clk,")
-    L.append("    input  wire rst,")
-    L.append("    input  wire en,")
-    L.append("    input  wire i_valid,")
-    for n, w in _Ports.inputs(c):
-        L.append(f"    input  wire [{w - 1}:0] {n},")
-    L.append("    output wire o_valid,")
-    outs = _Ports.outputs(c)
-    for i, (n, w) in enumerate(outs):
-        sep = "," if i + 1 < len(outs) else ""
-        rng = f"[{w - 1}:0] " if w > 1 else ""
-        L.append(f"    output wire {rng}{n}{sep}")
-    L.append(");")
-    return L
+    ins, outs = _data_ports(c)
+    return vpipe.module(f"kh_cordic_{c.name}_core", banner,
+                        ["input  wire clk", "input  wire rst", "input  wire en", "input  wire i_valid",
+                         *ins, "output wire o_valid", *outs])
 
 
 # ------------------------------------------------------------------------------------------------
@@ -655,12 +641,7 @@ def emit_folded(c: Cordic, banner: str) -> tuple[str, int]:
     elif c.mode == "cr":
         _pre_cr(c, "s_x", "s_y", "s_theta", "pre_X", "pre_Y", "pre_Z", B)
     else:
-        B.append(f"    wire signed [{W}:0] h_a = {_sext('s_a', W, W + 1)};")
-        B.append(f"    wire signed [{W}:0] h_b = {_sext('s_b', W, W + 1)};")
-        B.append(f"    wire signed [{W}:0] h_babs = h_b[{W}] ? -h_b : h_b;")
-        B.append(f"    wire h_ok = h_a >= h_babs;")
-        B.append(f"    wire [{W - 1}:0] h_u = h_a[{W - 1}:0] + h_babs[{W - 1}:0];  // < 2^W when ok")
-        B.append(f"    wire [{W}:0] h_v = h_a - h_babs;")
+        _hv_pre(c, B)
         B.extend(_clz_function(W, KW))
         B.append(f"    wire [{KW - 1}:0] h_dk = clz{W}(hv) - clz{W}(hu);")
         B.append(f"    wire [{KW - 1}:0] h_k = hzero ? {KW}'d0 : (h_dk >> 1);")

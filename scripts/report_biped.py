@@ -93,9 +93,12 @@ def main():
         lat[v] = (int(m.group(1)) if m else None, float(ii.group(1)) if ii else (1.0 if v == "pipe" else None))
     syn = {}
     for v in ("pipe", "fold"):
-        f = os.path.join(b, "synth", f"ik8_{v}.json")
-        if os.path.exists(f):
-            syn[v] = json.load(open(f))
+        # one run with both parts, or separate runs tagged _gen (gates) and _ecp5 (FPGA)
+        for tag in ("", "_gen", "_ecp5"):
+            f = os.path.join(b, "synth", f"ik8_{v}{tag}.json")
+            if os.path.exists(f):
+                for k, val in json.load(open(f)).items():
+                    syn.setdefault(v, {}).setdefault(k, val)
     print("\n## Table 2: latency (us); ours measured in Verilator, in ns at our ECP5 Fmax\n")
     print("| design | theta1 (3) | theta2 (4) | theta5 (8) | theta6 (9) | theta7 (10) | average | results/s |")
     print("|---|---|---|---|---|---|---|---|")

@@ -14,6 +14,20 @@
             (st) |= KH_CORDIC_EINTERNAL;                                                          \
     } while (0)
 
+/* The seed-000 binomial gain step after iteration j (where the schedule has one): multiply by
+   1 - 2^-(2s+1) (circular) or 1 + 2^-(2s+1) (hyperbolic); then the word-width checks of X, Y. */
+static void kh_binomial(const kh_cordic_cfg *c, unsigned j, int hyperbolic, int64_t *X, int64_t *Y,
+                        unsigned *st)
+{
+    const unsigned b = 2u * c->shift[j] + 1u;
+    if (c->binom[j]) {
+        *X += hyperbolic ? kh_asr(*X, b) : -kh_asr(*X, b);
+        *Y += hyperbolic ? kh_asr(*Y, b) : -kh_asr(*Y, b);
+    }
+    KH_CHECK(*st, *X, c->iw);
+    KH_CHECK(*st, *Y, c->iw);
+}
+
 /* Gain compensation of one component (X already carries G guard bits). */
 static int64_t kh_gain(const kh_cordic_cfg *c, int64_t X, unsigned *st)
 {
@@ -75,12 +89,7 @@ cv_iter:
                 Y += xs;
                 Z -= c->atan[j];
             }
-            if (c->binom[j]) {
-                X -= kh_asr(X, 2 * s + 1);
-                Y -= kh_asr(Y, 2 * s + 1);
-            }
-            KH_CHECK(st, X, c->iw);
-            KH_CHECK(st, Y, c->iw);
+            kh_binomial(c, j, 0, &X, &Y, &st);
             KH_CHECK(st, Z, c->zw);
         }
     }
@@ -135,12 +144,7 @@ cr_iter:
                 Y -= xs;
                 Z += c->atan[j];
             }
-            if (c->binom[j]) {
-                X -= kh_asr(X, 2 * s + 1);
-                Y -= kh_asr(Y, 2 * s + 1);
-            }
-            KH_CHECK(st, X, c->iw);
-            KH_CHECK(st, Y, c->iw);
+            kh_binomial(c, j, 0, &X, &Y, &st);
             KH_CHECK(st, Z, c->zw);
         }
     }
@@ -188,12 +192,7 @@ hv_iter:
                 X += ys;
                 Y += xs;
             }
-            if (c->binom[j]) {
-                X += kh_asr(X, 2 * s + 1);
-                Y += kh_asr(Y, 2 * s + 1);
-            }
-            KH_CHECK(st, X, c->iw);
-            KH_CHECK(st, Y, c->iw);
+            kh_binomial(c, j, 1, &X, &Y, &st);
         }
     }
     R = kh_round_shr(kh_gain(c, X, &st), G + 1 + k, c->rounding);
