@@ -334,11 +334,13 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
         P.reg(R(2, "x"), IW, "h_x0"); P.reg(R(2, "y"), IW, "h_y0")
         for v, e in _sub_exprs(c, f"!h_y0[{IW - 1}]").items():
             P.reg(R(2, "s" + v), 1, e, signed=False)
-        P.reg(R(2, "k"), KW, "r1_k", signed=False)
+        SW = _clog2(G + W + 2) + 1
+        # the output shift G + 1 + k, formed here so that the output stages only shift and round
+        P.reg(R(2, "sh"), SW, f"{SW}'d{G + 1} + {{{{{SW - KW}{{1'b0}}}}, r1_k}}", signed=False)
         P.reg(R(2, "zero"), 1, "r1_zero", signed=False)
         P.reg(R(2, "ok"), 1, "r1_ok", signed=False)
         st = 3
-        side = [("k", KW), ("zero", 1), ("ok", 1)]
+        side = [("sh", SW), ("zero", 1), ("ok", 1)]
 
     side = side if c.mode == "hv" else ([("zin", 1)] if c.mode == "cv" else [])
 
@@ -472,12 +474,31 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
         _round_expr(c, "gain_y", mw, G, ow, "rnd_y", B, "ry")
         P.reg(R(st, "out"), _out_bits(c), "{rnd_x, rnd_y}", signed=False)
     else:
-        KW = _clog2(c.W + 1)
-        SW = _clog2(G + c.W + 2) + 1
-        B.append(f"    wire [{SW - 1}:0] h_sh = {SW}'d{G + 1} + {{{{{SW - KW}{{1'b0}}}}, {R(st - 1, 'k')}}};")
-        _round_expr(c, "gain_x", mw, "h_sh", ow, "rnd_r", B, "rr")
+        # two stages: the variable shift (keeping the half bit and a sticky bit), then the rounding
+        sh = R(st - 1, "sh")
+        if c.rounding == "rne":
+            B.append(f"    wire signed [{mw - 1}:0] rr_t = gain_x >>> ({sh} - 1);")
+            B.append(f"    wire [{mw - 1}:0] rr_mask = ~({{{mw}{{1'b1}}}} << ({sh} - 1));")
+            B.append("    wire rr_st = |(gain_x & rr_mask);")
+        else:
+            B.append(f"    wire signed [{mw - 1}:0] rr_t = gain_x >>> {sh};")
+            B.append("    wire rr_st = 1'b0;")
+        P.reg(R(st, "t"), mw, "rr_t", signed=True)
+        P.reg(R(st, "st"), 1, "rr_st", signed=False)
+        for n in ("zero", "ok"):
+            P.reg(R(st, n), 1, R(st - 1, n), signed=False)
+        st += 1
+        t = R(st - 1, "t")
+        B.append("    /* verilator lint_off UNUSEDSIGNAL */  // bits above the output are zero")
+        if c.rounding == "rne":
+            B.append(f"    wire signed [{mw - 1}:0] rr_q = {t} >>> 1;")
+            B.append(f"    wire rr_inc = {t}[0] & ({R(st - 1, 'st')} | rr_q[0]);")
+            B.append(f"    wire signed [{mw - 1}:0] rr_r = rr_q + {{{{{mw - 1}{{1'b0}}}}, rr_inc}};")
+        else:
+            B.append(f"    wire signed [{mw - 1}:0] rr_r = {t};")
+        B.append("    /* verilator lint_on UNUSEDSIGNAL */")
         P.reg(R(st, "out"), _out_bits(c),
-              f"{{{R(st - 1, 'zero')} ? {ow}'d0 : rnd_r, {R(st - 1, 'ok')}}}", signed=False)
+              f"{{{R(st - 1, 'zero')} ? {ow}'d0 : rr_r[{ow - 1}:0], {R(st - 1, 'ok')}}}", signed=False)
     last = st
     st += 1
     nstages = st
