@@ -12,6 +12,7 @@
 //   };
 #pragma once
 
+#include <gtest/gtest.h>
 #include <verilated.h>
 #include <verilated_vcd_c.h>
 
@@ -178,6 +179,21 @@ inline void print_rate(const char* what, const Result& r)
     std::printf("[cosim] %s: %llu vectors, %llu cycles, %llu mismatches, %.0f vectors/s\n", what,
                 (unsigned long long)r.received, (unsigned long long)r.cycles,
                 (unsigned long long)r.mismatches, r.seconds > 0 ? r.received / r.seconds : 0.0);
+}
+
+// Streams ins through a freshly reset core under o and asserts what every cosimulation test
+// asserts: no hang, every result delivered, every result equal to the C model's.
+template <class A>
+Result expect_bit_exact(const std::vector<typename A::In>& ins, const Options& o, const char* what = nullptr)
+{
+    Harness<A> h;
+    h.reset();
+    Result r = h.run(ins, o);
+    if (what) print_rate(what, r);
+    EXPECT_FALSE(r.hung);
+    EXPECT_EQ(r.received, ins.size());
+    EXPECT_EQ(r.mismatches, 0u) << r.first_mismatch;
+    return r;
 }
 
 }  // namespace kh::cosim

@@ -133,33 +133,22 @@ std::vector<Adapter::In> corner_inputs()
 
 TEST(KH_TEST_NAME, BitExactOnRandomInputsWithRandomGapsAndStalls)
 {
-    H h;
-    h.reset();
     kh::cosim::Options o;
     o.seed = kh::cosim::seed_option();
     o.gap_prob = 0.3;
     o.stall_prob = 0.3;
-    auto ins = random_inputs(kh::cosim::vectors_option(), o.seed);
-    auto r = h.run(ins, o);
-    kh::cosim::print_rate("random two-leg inputs, 30% gaps, 30% stalls", r);
-    EXPECT_FALSE(r.hung);
-    EXPECT_EQ(r.received, ins.size());
-    EXPECT_EQ(r.mismatches, 0u) << r.first_mismatch;
+    kh::cosim::expect_bit_exact<Adapter>(random_inputs(kh::cosim::vectors_option(), o.seed), o, "random two-leg inputs, 30% gaps, 30% stalls");
 }
 
 TEST(KH_TEST_NAME, BitExactOnCornersWithAndWithoutStalls)
 {
     auto ins = corner_inputs();
     for (double p : {0.0, 0.5}) {
-        H h;
-        h.reset();
         kh::cosim::Options o;
         o.seed = 11;
         o.gap_prob = p;
         o.stall_prob = p;
-        auto r = h.run(ins, o);
-        EXPECT_EQ(r.received, ins.size());
-        EXPECT_EQ(r.mismatches, 0u) << r.first_mismatch;
+        kh::cosim::expect_bit_exact<Adapter>(ins, o);
     }
 }
 
