@@ -18,6 +18,9 @@ set(KH_STRICT_FLAGS -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 if(KH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # The sanitizer run hunts undefined behaviour, not statistics: the longest sweeps run a tenth
+  # of their iterations there (KH_TEST_SCALE divides them; every branch is still taken).
+  add_compile_definitions(KH_TEST_SCALE=10)
 endif()
 
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
@@ -30,5 +33,6 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 include(cmake/rtl_gen.cmake)
 include(cmake/hls.cmake)
+include(cmake/host_libs.cmake)
 include(tests/tests.cmake)
 include(host/host.cmake OPTIONAL)

@@ -15,7 +15,7 @@ SPEED ?= 8
 VARIANT ?= pipe
 
 DEPS_STAMP := $(BUILD)/.deps-ok
-GEN_INC = $(addprefix -I,$(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/))
+GEN_INC = $(addprefix -I,$(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/))
 STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 
 .PHONY: all build run test test-unit test-cosim test-sanitize test-long rtl lint synth synth-all deps clean
@@ -35,11 +35,12 @@ build: $(BUILD)/release/CMakeCache.txt
 	@mkdir -p $(BUILD)/bin && cp -f $(BUILD)/release/bin/* $(BUILD)/bin/ 2>/dev/null || true
 
 $(BUILD)/asan/CMakeCache.txt: $(DEPS_STAMP)
-	cmake -S . -B $(BUILD)/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DKH_SANITIZE=ON -DKH_WITH_RTL=OFF
+	cmake -S . -B $(BUILD)/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKH_SANITIZE=ON -DKH_WITH_RTL=OFF
 
 rtl: $(DEPS_STAMP)
 	$(PY) -m rtl_gen cordic specs/cordic/*.json --out $(BUILD)/gen/cordic
 	$(PY) -m rtl_gen biped specs/biped/*.json --out $(BUILD)/gen/biped
+	$(PY) -m rtl_gen dh --arith specs/dh/*.json --robot specs/robots/*.yaml --out $(BUILD)/gen/dh
 
 test: build test-sanitize
 	cd $(BUILD)/release && ctest --output-on-failure -j $(JOBS)
@@ -64,6 +65,9 @@ lint: rtl
 	    $$d/kh_cordic_$${k}_cv_core.v $$d/kh_isqrt_$${k}_c5_core.v $$d/kh_isqrt_$${k}_c6_core.v; \
 	  verilator --lint-only -Wall --top-module kh_biped_$${k}_fold $$d/kh_biped_$${k}_fold.v $$d/kh_cordic_$${k}_cv_fold.v; \
 	  n=$$((n+2)); done; echo "lint: $$n biped IK kernels (pipelined and folded, with their submodules) clean"
+	@set -e; n=0; for d in $(BUILD)/gen/dh/*/; do k=$$(basename $$d); \
+	  verilator --lint-only -Wall --top-module kh_dh_$${k}_pipe $$d/kh_dh_$${k}_pipe.v $$d/kh_dh_$${k}_dly.v; \
+	  n=$$((n+1)); done; echo "lint: $$n DH kernels (pipelined, with the delay-line RAM) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \

@@ -2,7 +2,9 @@
 add_library(kh_hls STATIC
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_cordic.c
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_isqrt.c
-  ${CMAKE_SOURCE_DIR}/hls/kernels/kh_biped_ik.c)
+  ${CMAKE_SOURCE_DIR}/hls/primitives/kh_rot.c
+  ${CMAKE_SOURCE_DIR}/hls/kernels/kh_biped_ik.c
+  ${CMAKE_SOURCE_DIR}/hls/kernels/kh_dh_fk.c)
 target_include_directories(kh_hls PUBLIC ${CMAKE_SOURCE_DIR}/hls/primitives ${CMAKE_SOURCE_DIR}/hls/kernels)
 target_compile_options(kh_hls PRIVATE ${KH_STRICT_FLAGS})
 foreach(core ${KH_CORDIC_CORES})
@@ -10,5 +12,8 @@ foreach(core ${KH_CORDIC_CORES})
 endforeach()
 foreach(k ${KH_BIPED_KERNELS})
   target_include_directories(kh_hls PUBLIC ${KH_GEN_DIR}/biped/${k})
+endforeach()
+foreach(k ${KH_DH_KERNELS})
+  target_include_directories(kh_hls PUBLIC ${KH_GEN_DIR}/dh/${k})
 endforeach()
 # (`make lint` also compiles hls/ as C++17 with the same flags: HLS tools compile C as C++.)

@@ -34,3 +34,33 @@ foreach(spec ${KH_BIPED_SPECS})
   get_filename_component(k ${spec} NAME_WE)
   list(APPEND KH_BIPED_KERNELS ${k})
 endforeach()
+
+# DH forward-kinematics kernels: every arithmetic spec for every built-in robot, constants
+# headers and configuration JSON in ${KH_GEN_DIR}/dh/<robot>_<spec>/.
+file(GLOB KH_DH_SPECS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/specs/dh/*.json)
+file(GLOB KH_ROBOT_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/specs/robots/*.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KH_DH_SPECS} ${KH_ROBOT_FILES})
+set(KH_DH_ARITHS "")
+foreach(spec ${KH_DH_SPECS})
+  get_filename_component(a ${spec} NAME_WE)
+  list(APPEND KH_DH_ARITHS ${a})
+endforeach()
+set(KH_ROBOTS "")
+foreach(f ${KH_ROBOT_FILES})
+  get_filename_component(r ${f} NAME_WE)
+  list(APPEND KH_ROBOTS ${r})
+endforeach()
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -m rtl_gen dh --arith ${KH_DH_SPECS} --robot ${KH_ROBOT_FILES}
+          --out ${KH_GEN_DIR}/dh
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "rtl_gen dh failed (${rc})")
+endif()
+set(KH_DH_KERNELS "")
+foreach(r ${KH_ROBOTS})
+  foreach(a ${KH_DH_ARITHS})
+    list(APPEND KH_DH_KERNELS ${r}_${a})
+  endforeach()
+endforeach()

@@ -3,15 +3,29 @@ set(KH_CLI_DIR ${CMAKE_SOURCE_DIR}/host/cli)
 add_executable(kinhls
   ${KH_CLI_DIR}/kinhls.cpp
   ${KH_CLI_DIR}/cmd_ik.cpp
+  ${KH_CLI_DIR}/cmd_fk.cpp
+  ${KH_CLI_DIR}/fk_kernel.cpp
+  ${KH_CLI_DIR}/fk_rtl.cpp
   ${KH_CLI_DIR}/ik_config.cpp
   ${KH_CLI_DIR}/ik_leg.cpp
   ${KH_CLI_DIR}/batch.cpp
   ${KH_CLI_DIR}/common.cpp
   ${KH_CLI_DIR}/csv.cpp
-  ${KH_CLI_DIR}/json.cpp
   ${KH_CLI_DIR}/options.cpp)
 target_include_directories(kinhls PRIVATE ${KH_CLI_DIR} ${CMAKE_SOURCE_DIR}/host/ref)
-target_link_libraries(kinhls PRIVATE kh_hls Eigen3::Eigen)
+target_link_libraries(kinhls PRIVATE kh_hls kh_dh_host kh_robot Eigen3::Eigen)
+# the generator's fingerprint keys the kernel cache, so that a changed rtl_gen never serves a
+# configuration it wrote before (configure re-runs when rtl_gen changes: cmake/rtl_gen.cmake)
+set(gen_text "")
+foreach(f ${KH_RTL_GEN_SOURCES})
+  file(SHA1 ${f} h)
+  string(APPEND gen_text "${h}")
+endforeach()
+string(SHA1 KH_GEN_FINGERPRINT "${gen_text}")
+target_compile_definitions(kinhls PRIVATE KH_GEN_FINGERPRINT="${KH_GEN_FINGERPRINT}"
+  KH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  KH_DH_GEN_DIR="${KH_GEN_DIR}/dh" KH_CACHE_DIR="${CMAKE_BINARY_DIR}/cache"
+  KH_PYTHON="${Python3_EXECUTABLE}")
 target_compile_features(kinhls PRIVATE cxx_std_17)
 set_target_properties(kinhls PROPERTIES CXX_EXTENSIONS OFF)
 # -Wall -Wextra -Werror; the HLS headers it includes carry HLS pragmas and loop labels, which
@@ -41,3 +55,5 @@ else()
 endif()
 add_test(NAME cli_ik COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_ik.sh $<TARGET_FILE:kinhls> ${KH_CLI_TEST_RTL})
 set_tests_properties(cli_ik PROPERTIES LABELS "unit")
+add_test(NAME cli_fk COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fk.sh $<TARGET_FILE:kinhls> ${KH_CLI_TEST_RTL})
+set_tests_properties(cli_fk PROPERTIES LABELS "unit")

@@ -1,6 +1,8 @@
 """rtl_gen command line.
 
     python3 -m rtl_gen cordic SPEC.json [SPEC.json ...] --out DIR
+    python3 -m rtl_gen biped SPEC.json [SPEC.json ...] --out DIR
+    python3 -m rtl_gen dh --arith SPEC.json [...] --robot FILE|NAME [...] --out DIR
 
 For each spec it writes DIR/<name>/:
     kh_cordic_<name>.h          constants for the C model (hls/primitives/kh_cordic.h)
@@ -16,7 +18,7 @@ import json
 import os
 import sys
 
-from . import biped, cordic, emit_c, verilog_biped, verilog_cordic
+from . import biped, cordic, dh, emit_c, robot, verilog_biped, verilog_cordic, verilog_dh
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -100,6 +102,47 @@ def cmd_biped(args) -> int:
     return 0
 
 
+def cmd_dh(args) -> int:
+    """One DH kernel per (robot, arithmetic spec) pair: DIR/<robot>_<spec>/kh_dh_<robot>_<spec>.h
+    and .json (every number of the configuration, for hosts that load robots at run time)."""
+    for sp in args.arith:
+        try:
+            spec = dh.load_spec(sp)
+        except (cordic.SpecError, OSError) as e:
+            print(f"rtl_gen: {e}", file=sys.stderr)
+            return 2
+        for rb in args.robots:
+            try:
+                r = robot.load_any(rb)
+                c = dh.build(spec, r)
+            except robot.RobotError as e:
+                print(f"rtl_gen: {e}", file=sys.stderr)
+                return 2
+            except cordic.SpecError as e:
+                print(f"rtl_gen: {sp} with robot {rb}: {e}", file=sys.stderr)
+                return 2
+            if not _name_matches_file(sp, c.name):
+                return 2
+            tag = f"{r.name}_{c.name}"
+            d = os.path.join(args.out, tag)
+            os.makedirs(d, exist_ok=True)
+            banner = _banner(os.path.relpath(sp), spec) + f"\nrobot: {os.path.relpath(r.path)}"
+            sym = f"KH_DH_{tag.upper()}"
+            pipe, lat = verilog_dh.emit_pipe(c, tag, banner)
+            for fn, text in pipe.items():
+                _write(os.path.join(d, fn), text)
+            extra = ["/* Measured in cosimulation against this number (tests/cosim). */",
+                     f"#define {sym}_PIPE_LATENCY {lat}"]
+            _write(os.path.join(d, f"kh_dh_{tag}.h"), dh.header(c, banner, sym, sym + "_H", extra))
+            ins, outs = verilog_dh.ports(c)
+            m = dh.meta(c)
+            m.update({"name": tag, "kind": "dh", "generated_by": banner, "pipe_latency": lat,
+                      "modules": {"pipe": f"kh_dh_{tag}_pipe"}, "sources": {"pipe": sorted(pipe)},
+                      "inputs": ins, "outputs": outs})
+            _write(os.path.join(d, f"kh_dh_{tag}.json"), json.dumps(m, indent=1) + "\n")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python3 -m rtl_gen", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -112,6 +155,12 @@ def main(argv=None) -> int:
     p.add_argument("specs", nargs="+")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_biped)
+    p = sub.add_parser("dh", help="DH forward-kinematics kernels: robots x arithmetic specs")
+    p.add_argument("--arith", nargs="+", required=True, help="arithmetic specs (specs/dh/*.json)")
+    p.add_argument("--robot", dest="robots", nargs="+", required=True,
+                   help="robot files or built-in names")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_dh)
     args = ap.parse_args(argv)
     return args.func(args)
 

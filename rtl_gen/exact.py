@@ -120,3 +120,30 @@ def csd(n: int) -> list[tuple[int, int]]:
         n >>= 1
         pos += 1
     return digits
+
+
+def sin_cos(x: Fraction, frac: int) -> tuple[int, int]:
+    """(round(sin x * 2**frac), round(cos x * 2**frac)) for a rational x, |x| <= 16.
+
+    |x| is fixed to P = frac + _WORK + 28 bits (error <= 1/2 unit of 2^-P), the series summed with
+    terms truncated toward zero; the total error bound then settles each rounding or the call
+    fails. sin(-x) = -sin(x) gives the negative arguments."""
+    assert abs(x) <= 16
+    P = frac + _WORK + 28
+    X = round(abs(x) * (1 << P))
+    one = 1 << P
+    s_sum, c_sum, term, k = 0, 0, one, 0
+    while term != 0:          # term = X^k / k!, scaled by 2^P, truncated at each step
+        sign = -1 if (k // 2) % 2 else 1
+        if k % 2 == 0:
+            c_sum += sign * term
+        else:
+            s_sum += sign * term
+        k += 1
+        term = (term * X) // (one * k)
+    # each truncated term is < 1 unit off, and that error carries into the next terms with the
+    # factors |x|/k: at most prod_{k<=16} 16/k < 2^20 for |x| <= 16; the input rounding moves
+    # sin and cos by <= 1/2 unit
+    err = (k + 2) << 20
+    s_r, c_r = _round_checked(s_sum, err, P - frac), _round_checked(c_sum, err, P - frac)
+    return (-s_r if x < 0 else s_r), c_r

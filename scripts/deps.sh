@@ -15,6 +15,7 @@ debs=(
   verilator yosys
   libeigen3-dev libgtest-dev libgmock-dev
   libmpfr-dev libyaml-cpp-dev libbenchmark-dev
+  liborocos-kdl-dev python3-yaml
   clang
 )
 # Python packages for the venv (synthesis back end for ECP5, plots).

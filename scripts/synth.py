@@ -135,7 +135,8 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed):
 
 def find_meta(build, core):
     """The generator's description of a core: a CORDIC core or a kinematics kernel."""
-    for kind, fname in (("cordic", f"kh_cordic_{core}.json"), ("biped", f"kh_biped_{core}.json")):
+    for kind, fname in (("cordic", f"kh_cordic_{core}.json"), ("biped", f"kh_biped_{core}.json"),
+                        ("dh", f"kh_dh_{core}.json")):
         p = os.path.join(build, "gen", kind, core, fname)
         if os.path.exists(p):
             return os.path.dirname(p), json.load(open(p))

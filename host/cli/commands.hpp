@@ -8,5 +8,6 @@
 namespace kh::cli {
 
 int cmd_ik(const std::vector<std::string>& args);
+int cmd_fk(const std::vector<std::string>& args);
 
 }  // namespace kh::cli

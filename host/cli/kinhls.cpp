@@ -18,7 +18,7 @@ void print_help()
         "\n"
         "commands:\n"
         "  ik    biped leg inverse kinematics: ten leg angles from the foot positions\n"
-        "  fk    Denavit-Hartenberg forward kinematics (not yet available in this build)\n"
+        "  fk    Denavit-Hartenberg forward kinematics of a robot file: the pose\n"
         "  fp    floating-point unit operations (not yet available in this build)\n"
         "\n"
         "options every command takes (after the command name):\n"
@@ -37,7 +37,7 @@ int main(int argc, char** argv)
     using namespace kh::cli;
     const std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
     if (args.empty()) {
-        std::fprintf(stderr, "kinhls: no command given (ik); see kinhls --help\n");
+        std::fprintf(stderr, "kinhls: no command given (ik, fk); see kinhls --help\n");
         return kExitUsage;
     }
     const std::string& cmd = args[0];
@@ -48,7 +48,9 @@ int main(int argc, char** argv)
     }
     if (cmd == "ik")
         return cmd_ik(rest);
-    if (cmd == "fk" || cmd == "fp") {
+    if (cmd == "fk")
+        return cmd_fk(rest);
+    if (cmd == "fp") {
         std::fprintf(stderr, "kinhls: %s: not yet available in this build\n", cmd.c_str());
         return kExitUsage;
     }

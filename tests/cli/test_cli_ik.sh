@@ -77,8 +77,8 @@ run "$SEED
     && pass "build without RTL: --backend rtl exits 2 with a message" || fail "--backend rtl without RTL (rc $rc)"
 fi
 
-run "" fk
-[ $rc -eq 2 ] && grep -q "not yet available in this build" "$T/err" && pass "fk: exit 2, not yet available" || fail "fk (rc $rc)"
+run "" fp
+[ $rc -eq 2 ] && grep -q "not yet available in this build" "$T/err" && pass "fp: exit 2, not yet available" || fail "fp (rc $rc)"
 
 # --- the seed example (SPEC 1.1) -------------------------------------------------------------
 run "$SEED

@@ -1,0 +1,415 @@
+"""Pipelined DH forward-kinematics core (II = 1) for one robot, constants folded: the program of
+rtl_gen/dh.py laid out as a stall pipeline, bit-exact with hls/kernels/kh_dh_fk.c.
+
+Layout (every register advances on one enable; a valid bit per stage; a two-entry output skid
+buffer gives full backpressure):
+  stage 0      the joint values and each joint's limit check (the out-of-range mask)
+  translations one stage for a group of translations on distinct axes
+  rotation     N iteration stages, then the gain: a tree of the CSD terms, one adder level per
+               stage. A joint's angle path runs ahead of the vectors (offset, 2 pi reductions,
+               pi pre-rotation) so that Z_0 and the pre flag are registers when the vectors
+               arrive; the pre-rotation's ones'-complement negation rides in the first
+               iteration's adders. A constant angle's directions are wiring.
+  quarter turn wiring (ones'-complement negation, absorbed by the next adder's LUTs)
+  output       round half to even; zero when a joint was out of range
+Components known to be constant (the folded start vectors, zeros) stay constants in the Verilog.
+Signals that only wait (joint values, components a rotation does not turn, the out-of-range
+mask) go through delay lines: registers when short, a circular-buffer RAM when long.
+"""
+from __future__ import annotations
+
+from . import vpipe
+from .dh import (DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT,
+                 OP_ROT_QUARTER)
+from .verilog_cordic import skid_buffer_decls, skid_buffer_logic
+
+RAM_MIN_DELAY = 6  # delay lines at least this long become RAMs
+
+
+def _lit(w: int, v: int) -> str:
+    return f"-{w}'sd{-v}" if v < 0 else f"{w}'sd{v}"
+
+
+class Val:
+    """A component: a constant (int) or a signal expression."""
+    __slots__ = ("const", "expr")
+
+    def __init__(self, const: int | None = None, expr: str | None = None):
+        self.const, self.expr = const, expr
+
+    def is_const(self) -> bool:
+        return self.const is not None
+
+    def text(self, w: int) -> str:
+        return _lit(w, self.const) if self.is_const() else self.expr
+
+    def inv(self) -> "Val":
+        """Ones' complement, -x - 1."""
+        return Val(const=-self.const - 1) if self.is_const() else Val(expr=f"(~{self.expr})")
+
+
+class Pipe:
+    def __init__(self, tag: str):
+        self.tag = tag
+        self.wires: list[str] = []
+        self.regs: list[tuple[str, int, str]] = []
+        self.rams: list[tuple[str, int, int, str]] = []
+        self.uid = 0
+
+    def name(self, base: str) -> str:
+        self.uid += 1
+        return f"{base}{self.uid}"
+
+    def reg(self, base: str, w: int, src: str) -> str:
+        nm = self.name(base)
+        self.regs.append((nm, w, src))
+        return nm
+
+    def wire(self, base: str, w: int, expr: str) -> str:
+        nm = self.name(base)
+        self.wires.append(f"    wire signed [{w - 1}:0] {nm} = {expr};" if w > 1 else
+                          f"    wire {nm} = {expr};")
+        return nm
+
+    def delay(self, sigs: list[tuple[str, int]], d: int) -> list[str]:
+        """Signals delayed by d enabled cycles: registers, or one RAM for all of them."""
+        if d <= 0 or not sigs:
+            return [s for s, _ in sigs]
+        if d < RAM_MIN_DELAY:
+            out = []
+            for s, w in sigs:
+                prev = s
+                for _ in range(d):
+                    prev = self.reg("dl", w, prev)
+                out.append(prev)
+            return out
+        width = sum(w for _, w in sigs)
+        nm = self.name("ram")
+        self.rams.append((nm, width, d, "{" + ", ".join(s for s, _ in reversed(sigs)) + "}"))
+        out, lo = [], 0
+        for _, w in sigs:
+            out.append(self.wire("rd", w, f"{nm}_q[{lo + w - 1}:{lo}]") if w > 1 else
+                       self.wire("rd", 1, f"{nm}_q[{lo}]"))
+            lo += w
+        return out
+
+    def addsub(self, a: str, b: str, sub, w: int, top_unused: bool = False) -> str:
+        """sub ? a - b : a + b; sub a constant bool or a 1-bit signal (one carry chain:
+        {a, 1} + {b ^ sub, sub}). top_unused: the caller keeps only the low bits."""
+        off = "    /* verilator lint_off UNUSEDSIGNAL */"
+        on = "    /* verilator lint_on UNUSEDSIGNAL */"
+        if sub is True or sub is False:
+            if top_unused:
+                self.wires.append(off + "  // the value fits fewer bits: the top ones are sign copies")
+            r = self.wire("as", w, f"{a} {'-' if sub else '+'} {b}")
+            if top_unused:
+                self.wires.append(on)
+            return r
+        c = self.name("asc")
+        self.wires.append(off + "  // bit 0 only carries the carry-in" +
+                          ("; the top bits are sign copies" if top_unused else ""))
+        self.wires.append(f"    wire [{w}:0] {c} = {{{a}, 1'b1}} + {{{b} ^ {{{w}{{{sub}}}}}, {sub}}};")
+        if not top_unused:
+            self.wires.append(on)
+        r = self.wire("as", w, f"{c}[{w}:1]")
+        if top_unused:
+            self.wires.append(on)
+        return r
+
+
+def _floor_shift(v: int, s: int) -> int:
+    return v >> s  # Python's >> on ints is floor division, as kh_asr
+
+
+def _rne(v: int, s: int) -> int:
+    t = v >> (s - 1)
+    sticky = (v & ((1 << (s - 1)) - 1)) != 0
+    q = t >> 1
+    return q + (1 if (t & 1) and (sticky or (q & 1)) else 0)
+
+
+def ports(c: DhCore) -> tuple[list[tuple[str, int]], list[tuple[str, int]]]:
+    """(name, width) of the data ports: joint values in; position, rotation (row-major), the
+    out-of-range flag and the mask of the joints outside their limits out."""
+    ins = [(f"s_q{j}", c.Wi) for j in range(c.n_joints)]
+    outs = [(f"m_p{a}", c.Wo) for a in "xyz"] + [(f"m_r{k}", c.Wo) for k in range(9)] + \
+           [("m_oor", 1), ("m_oor_mask", c.n_joints)]
+    return ins, outs
+
+
+def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
+    """{file name: text} (the core and its delay-line RAM) and the latency in cycles."""
+    IW, Wi, Wo, N, n = c.IW, c.Wi, c.Wo, c.N, c.n_joints
+    P = Pipe(tag)
+    top = f"kh_dh_{tag}_pipe"
+    ram_mod = f"kh_dh_{tag}_dly"
+
+    # ---- stage 0: joint values and limit checks ------------------------------------------
+    q0 = [P.reg("q", Wi, f"s_q{j}") for j in range(n)]
+    oor_bits = []
+    for j, jt in enumerate(c.joints):
+        oor_bits.append(f"($signed(s_q{j}) < {_lit(Wi, jt['lo'])}) | "
+                        f"($signed(s_q{j}) > {_lit(Wi, jt['hi'])})")
+    oor0 = P.reg("oor", n, "{" + ", ".join(reversed(oor_bits)) + "}")
+    # prismatic joints: d = (q << LSH) + offset, formed at stage 1 and then delayed
+    dvals = {}
+    for j, jt in enumerate(c.joints):
+        if jt["prismatic"]:
+            qe = P.wire("qe", IW, f"{{{{{IW - Wi}{{{q0[j]}[{Wi - 1}]}}}}, {q0[j]}}}")
+            sh = f"({qe} <<< {c.LSH})" if c.LSH >= 0 else f"({qe} >>> {-c.LSH})"
+            dvals[j] = P.reg("dj", IW, f"{sh} + {_lit(IW, jt['offset'])}")
+    qs = {j: (q0[j], 0) for j in range(n)}            # joint value and the stage it is at
+    ds = {j: (dvals[j], 1) for j in dvals}
+
+    def at(src: dict, j: int, width: int, stage: int) -> str:
+        sig, st = src[j]
+        assert stage >= st, "a joint value is needed before it exists"
+        out = P.delay([(sig, width)], stage - st)[0]
+        src[j] = (out, stage)
+        return out
+
+    state = [[Val(const=v) for v in vec] for vec in c.init]
+    stage = 0
+
+    def advance(keep: set, d: int):
+        """Every signal component not in keep waits d stages (one RAM / register set)."""
+        sigs = [(i, k) for i in range(4) for k in range(3)
+                if (i, k) not in keep and not state[i][k].is_const()]
+        outs = P.delay([(state[i][k].expr, IW) for i, k in sigs], d)
+        for (i, k), o in zip(sigs, outs):
+            state[i][k] = Val(expr=o)
+
+    ops = list(c.ops)
+    k = 0
+    while k < len(ops):
+        op = ops[k]
+        if op.kind in (OP_ADD_CONST, OP_ADD_JOINT):
+            group, axes = [], set()
+            while k < len(ops) and ops[k].kind in (OP_ADD_CONST, OP_ADD_JOINT) and ops[k].axis not in axes:
+                group.append(ops[k])
+                axes.add(ops[k].axis)
+                k += 1
+            if all(o.kind == OP_ADD_CONST for o in group) and all(state[0][o.axis].is_const() for o in group):
+                for o in group:
+                    state[0][o.axis] = Val(const=state[0][o.axis].const + o.value)
+                continue
+            if any(o.kind == OP_ADD_JOINT for o in group) and stage < 1:
+                advance(set(), 1 - stage)   # d = (q << LSH) + offset exists from stage 1
+                stage = 1
+            new = {}
+            for o in group:
+                cur = state[0][o.axis]
+                if o.kind == OP_ADD_CONST and cur.is_const():
+                    new[o.axis] = Val(const=cur.const + o.value)
+                    continue
+                rhs = _lit(IW, o.value) if o.kind == OP_ADD_CONST else at(ds, o.joint, IW, stage)
+                new[o.axis] = Val(expr=P.reg("tr", IW, f"{cur.text(IW)} + {rhs}"))
+            advance({(0, a) for a in new if not new[a].is_const()}, 1)
+            for a, v in new.items():
+                state[0][a] = v
+            stage += 1
+            continue
+        k += 1
+        a = op.axis
+        u, v = (a + 1) % 3, (a + 2) % 3
+        if op.kind == OP_ROT_QUARTER:
+            for vec in state:
+                x, y = vec[u], vec[v]
+                if op.pre == 1:
+                    vec[u], vec[v] = y.inv(), x
+                elif op.pre == 2:
+                    vec[u], vec[v] = x.inv(), y.inv()
+                else:
+                    vec[u], vec[v] = y, x.inv()
+            continue
+
+        # ---- a rotation ----------------------------------------------------------------------
+        turning = [i for i in range(4) if (op.live >> i) & 1]   # dh._liveness
+        if op.kind == OP_ROT_JOINT:
+            jt = c.joints[op.joint]
+            lead = jt["n_red"] + 2        # offset, reductions, pre-rotation
+            if stage < lead:              # the angle path needs these stages before the vectors
+                advance(set(), lead - stage)
+                stage = lead
+            ZW, ZF = c.ZW, c.ZF
+            q = at(qs, op.joint, Wi, stage - lead)
+            ze = P.wire("ze", ZW, f"{{{{{ZW - Wi}{{{q}[{Wi - 1}]}}}}, {q}}}")
+            z = P.reg("za", ZW, f"({ze} <<< {c.AG}) + {_lit(ZW, jt['offset'])}")
+            for _ in range(jt["n_red"]):
+                z = P.reg("zr", ZW, f"({z} > {_lit(ZW, c.pi_z)}) ? {z} - {_lit(ZW, c.two_pi_z)} : "
+                                    f"(({z} < {_lit(ZW, -c.pi_z)}) ? {z} + {_lit(ZW, c.two_pi_z)} : {z})")
+            hi = P.wire("ph", 1, f"{z} > {_lit(ZW, c.pi_half_z)}")
+            lo = P.wire("pl", 1, f"{z} < {_lit(ZW, -c.pi_half_z)}")
+            pre = P.reg("pre", 1, f"{hi} | {lo}")
+            zk = P.reg("z", ZW, f"{hi} ? {z} - {_lit(ZW, c.pi_z)} : ({lo} ? {z} + {_lit(ZW, c.pi_z)} : {z})")
+            zw = ZW
+        else:
+            pre = bool(op.pre)
+        # iterations: stage + 1 .. stage + N
+        cur = {i: [state[i][u], state[i][v]] for i in turning}
+        for j in range(N):
+            if op.kind == OP_ROT_JOINT:
+                zsign = zk if zw == 1 else f"{zk}[{zw - 1}]"
+                sig = P.wire("sg", 1, f"!{zsign}")   # sigma_j = (Z_j >= 0)
+                nsig = P.wire("ns", 1, zsign)
+            else:
+                sig = bool((op.sigma >> j) & 1)
+                nsig = not sig
+            nxt = {}
+            for i in turning:
+                U, V = cur[i]
+                if j == 0 and pre is True:
+                    U, V = U.inv(), V.inv()
+                if U.is_const() and V.is_const() and not isinstance(sig, str):
+                    uu, vv = U.const, V.const
+                    us, vs = _floor_shift(uu, j), _floor_shift(vv, j)
+                    nxt[i] = [Val(const=uu - vs if sig else uu + vs), Val(const=vv + us if sig else vv - us)]
+                    continue
+                ut, vt = U.text(IW), V.text(IW)
+                if j == 0 and isinstance(pre, str):
+                    ut = f"({ut} ^ {{{IW}{{{pre}}}}})"
+                    vt = f"({vt} ^ {{{IW}{{{pre}}}}})"
+                us = ut if j == 0 else P.wire("xs", IW, f"{ut} >>> {j}")
+                vs = vt if j == 0 else P.wire("ys", IW, f"{vt} >>> {j}")
+                nu = P.reg("x", IW, P.addsub(ut, vs, sig, IW))
+                nv = P.reg("y", IW, P.addsub(vt, us, nsig, IW))
+                nxt[i] = [Val(expr=nu), Val(expr=nv)]
+            if op.kind == OP_ROT_JOINT and j + 1 < N:
+                nw = min(c.ZW, c.ZF - (j + 1) + 3)   # |Z_j| < 2^(1-j) rad for j >= 1
+                znew = P.addsub(zk, _lit(zw, c.atan[j]), sig, zw, top_unused=nw < zw or j + 2 == N)
+                if j + 2 == N:   # the last Z only gives its sign
+                    zk, zw = P.reg("z", 1, f"{znew}[{zw - 1}]"), 1
+                else:
+                    zk = P.reg("z", nw, f"{znew}[{nw - 1}:0]")
+                    zw = nw
+            cur = nxt
+        # gain: sum of sign_k (X >> shift_k), a tree with one adder level per stage
+        leaves_of = {}
+        for i in turning:
+            for side in range(2):
+                X = cur[i][side]
+                if X.is_const():
+                    leaves_of[(i, side)] = [(Val(const=sum(s * _floor_shift(X.const, sh) for sh, s in c.csd)), 1)]
+                    continue
+                leaves_of[(i, side)] = [(Val(expr=P.wire("gs", IW, f"{X.expr} >>> {sh}") if sh else X.expr), s)
+                                        for sh, s in c.csd]
+        levels = 0
+        nodes = dict(leaves_of)
+        while any(len(v) > 1 for v in nodes.values()):
+            for key, lst in nodes.items():
+                if len(lst) == 1:
+                    val, sgn = lst[0]
+                    nodes[key] = [(val if val.is_const() else Val(expr=P.reg("gp", IW, val.expr)), sgn)]
+                    continue
+                pos = [x for x in lst if x[1] > 0]
+                neg = [x for x in lst if x[1] < 0]
+                out = []
+                while pos and neg:
+                    (a_, _), (b_, _) = pos.pop(0), neg.pop(0)
+                    out.append((Val(expr=P.reg("g", IW, f"{a_.text(IW)} - {b_.text(IW)}")), 1))
+                for grp, sgn in ((pos, 1), (neg, -1)):
+                    while len(grp) >= 2:
+                        (a_, _), (b_, _) = grp.pop(0), grp.pop(0)
+                        out.append((Val(expr=P.reg("g", IW, f"{a_.text(IW)} + {b_.text(IW)}")), sgn))
+                    if grp:
+                        val, _ = grp.pop(0)
+                        out.append((val if val.is_const() else Val(expr=P.reg("gp", IW, val.expr)), sgn))
+                nodes[key] = out
+            levels += 1
+        for key, lst in nodes.items():
+            val, sgn = lst[0]
+            if sgn < 0:
+                raise ValueError("gain tree ends with a negative node")
+            i, side = key
+            state[i][u if side == 0 else v] = val
+        depth = N + levels
+        advance({(i, u) for i in turning} | {(i, v) for i in turning}, depth)
+        stage += depth
+
+    # ---- output: round, zero when out of range ---------------------------------------------
+    oor = P.delay([(oor0, n)], stage)[0]
+    any_oor = P.wire("anyoor", 1, f"|{oor}")
+    outs = []
+    comps = [(0, a) for a in range(3)] + [(1 + i, kk) for kk in range(3) for i in range(3)]
+    for i, kk in comps:
+        val = state[i][kk]
+        if val.is_const():
+            r = _rne(val.const, c.OS)
+            outs.append(P.reg("o", Wo, f"{any_oor} ? {_lit(Wo, 0)} : {_lit(Wo, r)}"))
+            continue
+        M, s = val.expr, c.OS
+        t = P.wire("rt", IW, f"{M} >>> {s - 1}")
+        st = P.wire("rs", 1, f"|{M}[{s - 2}:0]") if s >= 2 else "1'b0"
+        qq = P.wire("rq", IW, f"{t} >>> 1")
+        inc = P.wire("ri", 1, f"{t}[0] & ({st} | {qq}[0])")
+        P.wires.append("    /* verilator lint_off UNUSEDSIGNAL */  // bits above the output are sign copies")
+        rr = P.wire("rr", IW, f"{qq} + {{{{{IW - 1}{{1'b0}}}}, {inc}}}")
+        P.wires.append("    /* verilator lint_on UNUSEDSIGNAL */")
+        outs.append(P.reg("o", Wo, f"{any_oor} ? {_lit(Wo, 0)} : {rr}[{Wo - 1}:0]"))
+    oor_out = P.reg("om", n, oor)
+    stage += 1
+    nst = stage + 1  # register banks 0..stage
+
+    # ---- text ----------------------------------------------------------------------------
+    ins, outp = ports(c)
+    plist = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready"]
+    plist += [f"input  wire [{w - 1}:0] {nm}" for nm, w in ins]
+    plist += ["output wire m_valid", "input  wire m_ready"]
+    plist += [f"output wire [{w - 1}:0] {nm}" if w > 1 else f"output wire {nm}" for nm, w in outp]
+    L = vpipe.module(top, banner, plist)
+    L.append(f"    // robot '{c.robot.name}', {n} joints; {nst} register stages, then the skid buffer")
+    data_w = 12 * Wo + 1 + n
+    L += skid_buffer_decls(data_w, f"v[{nst - 1}]")
+    L += vpipe.valid_chain(nst, "s_valid")
+    for nm, w, _ in P.regs:
+        L.append(f"    reg signed [{w - 1}:0] {nm};" if w > 1 else f"    reg {nm};")
+    for nm, w, d, _ in P.rams:
+        L.append(f"    wire [{w - 1}:0] {nm}_q;")
+    L += P.wires
+    for nm, w, d, src in P.rams:
+        L.append(f"    {ram_mod} #(.W({w}), .D({d})) {nm}_i (.clk(clk), .rst(rst), .en(en), .d({src}), .q({nm}_q));")
+    L.append("    always @(posedge clk) begin")
+    L.append("        if (en) begin")
+    for nm, _, src in P.regs:
+        L.append(f"            {nm} <= {src};")
+    L.append("        end")
+    L.append("    end")
+    last = "{" + f"{oor_out}, |{oor_out}, " + ", ".join(reversed(outs)) + "}"
+    L.append(f"    wire [{data_w - 1}:0] last_data = {last};")
+    out_cat = "{" + "m_oor_mask, m_oor, " + ", ".join(reversed([nm for nm, _ in outp[:12]])) + "}"
+    L += skid_buffer_logic("last_data", out_cat)
+    L += vpipe.end_module()
+    files = {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": _ram_module(ram_mod, banner)}
+    return files, nst + 1
+
+
+def _ram_module(name: str, banner: str) -> str:
+    L = vpipe.module(name, banner, [
+        "input  wire clk", "input  wire rst", "input  wire en",
+        "input  wire [W-1:0] d", "output reg  [W-1:0] q"])
+    # parameters go before the port list in Verilog-2005: rebuild the header
+    L = [l for l in L]
+    hdr = L.index(f"module {name} (")
+    L[hdr] = f"module {name} #(parameter W = 8, parameter D = 8) ("
+    L += [
+        "    // d delayed by D enabled cycles: D - 1 entries read before they are written, then q",
+        "    localparam N = D - 1;",
+        "    localparam AW = $clog2(N);",
+        "    localparam [AW-1:0] LAST = N - 1;",
+        "    reg [W-1:0] mem [0:N-1];",
+        "    reg [AW-1:0] a;",
+        "    always @(posedge clk) begin",
+        "        if (rst)",
+        "            a <= {AW{1'b0}};",
+        "        else if (en)",
+        "            a <= (a == LAST) ? {AW{1'b0}} : a + {{(AW-1){1'b0}}, 1'b1};",
+        "    end",
+        "    always @(posedge clk) begin",
+        "        if (en) begin",
+        "            mem[a] <= d;",
+        "            q <= mem[a];",
+        "        end",
+        "    end",
+    ]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n"

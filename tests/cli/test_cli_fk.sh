@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# test_cli_fk.sh - `kinhls fk` against its contract (SPEC 3.2, 3.3): one line per check, stop at
+# the first failure. Usage: tests/cli/test_cli_fk.sh path/to/kinhls
+set -u
+K=${1:?usage: $0 path/to/kinhls [rtl|nortl]}
+# rtl (default): also check --backend rtl, which verilates a small robot's core on first use
+RTL=${2:-rtl}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+HEADER='px,py,pz,r11,r12,r13,r21,r22,r23,r31,r32,r33,status'
+PI=3.141592653589793
+n=0
+
+pass() { n=$((n + 1)); echo "ok $n - $1"; }
+fail() {
+    n=$((n + 1))
+    echo "FAIL $n - $1"
+    [ -s "$T/out" ] && { echo "--- stdout"; head -20 "$T/out"; }
+    [ -s "$T/err" ] && { echo "--- stderr"; head -20 "$T/err"; }
+    exit 1
+}
+run() {
+    local input=$1
+    shift
+    printf '%s' "$input" | "$K" "$@" >"$T/out" 2>"$T/err"
+    rc=$?
+}
+field() { awk -F, -v r=$(($1 + 1)) -v c="$2" 'NR == r { print $c }' "$T/out"; }
+rows() { echo $(($(wc -l <"$T/out") - 1)); }
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
+# pose ROW X Y Z TOL: the row's position is (X, Y, Z) within TOL
+pose() { near "$(field "$1" 1)" "$2" "$5" && near "$(field "$1" 2)" "$3" "$5" && near "$(field "$1" 3)" "$4" "$5"; }
+
+"$K" fk --help >"$T/out" 2>"$T/err" && grep -q 'out_of_range' "$T/out" && pass "kinhls fk --help exits 0" || fail "fk --help"
+
+# --- published poses (SPEC 5; 6 decimals, so 5e-7 m) through both backends -------------------
+for b in model ref; do
+    run "0 0 0 0 0 0
+0 0.7853981633974483 -$PI 0 0.7853981633974483 0
+" fk --robot puma560 --backend $b
+    [ $rc -eq 0 ] && [ "$(head -1 "$T/out")" = "$HEADER" ] && [ "$(rows)" -eq 2 ] \
+        && pose 1 0.4521 -0.15005 1.10363 5e-7 && pose 2 0.596303 -0.15005 0.657476 5e-7 \
+        && [ "$(field 1 13)" = ok ] && pass "puma560 published poses, backend $b" || fail "puma560 poses ($b, rc $rc)"
+    run "0 0 0 0 0 0
+" fk --robot ur5 --backend $b
+    [ $rc -eq 0 ] && pose 1 -0.81725 -0.19145 -0.005191 5e-7 && pass "ur5 q = 0, backend $b" || fail "ur5 ($b)"
+    run "0 -0.3 0 -2.2 0 2 0.7853981633974483
+" fk --robot panda --backend $b
+    [ $rc -eq 0 ] && pose 1 0.484007 0 0.413028 5e-7 && pass "panda published pose, backend $b" || fail "panda ($b)"
+done
+
+# the model agrees with the reference to the written bound (1e-7 x reach; puma560 reach 1.70578 m)
+run "0.3 1.2 -0.5 2.0 -1.1 4.0
+" fk --robot puma560
+cp "$T/out" "$T/model"
+run "0.3 1.2 -0.5 2.0 -1.1 4.0
+" fk --robot puma560 --backend ref
+ok=1
+for c in 1 2 3; do near "$(awk -F, 'NR == 2 { print $'$c' }' "$T/model")" "$(field 1 $c)" 1.7e-7 || ok=0; done
+for c in 4 5 6 7 8 9 10 11 12; do near "$(awk -F, 'NR == 2 { print $'$c' }' "$T/model")" "$(field 1 $c)" 1e-7 || ok=0; done
+[ $ok -eq 1 ] && [ "$(field 1 13)" = ok ] && grep -q ",ok$" "$T/model" && pass "model within 1e-7 x reach of the reference on a pose using the 2 pi reduction" || fail "model vs ref"
+
+# --- limits: out_of_range, never a pose ------------------------------------------------------
+run "0 0 $PI 0 0 0
+0 0 0 0 0 4.7
+0 0 0 0 0 0
+" fk --robot puma560
+[ $rc -eq 0 ] && [ "$(rows)" -eq 3 ] && [ "$(field 1 13)" = out_of_range ] && [ "$(field 1 1)" = nan ] \
+    && [ "$(field 2 13)" = out_of_range ] && [ "$(field 3 13)" = ok ] \
+    && pass "joint values outside the limits: out_of_range with nan, the next row still ok" || fail "limits"
+run "0 0 200 0 0
+0 0 800 0 0
+" fk --robot sanchez5
+[ $rc -eq 0 ] && [ "$(field 1 13)" = ok ] && [ "$(field 2 13)" = out_of_range ] \
+    && pass "prismatic joint outside [160, 760] mm: out_of_range" || fail "prismatic limits"
+
+# --- malformed input -------------------------------------------------------------------------
+run "0 0 0 0 0 0
+1 2 3
+0 0 0 0 0 x
+0 0 0 0 0 0
+" fk --robot puma560
+[ $rc -eq 2 ] && [ "$(rows)" -eq 2 ] && grep -q "line 2: expected 6 joint values, got 3" "$T/err" \
+    && grep -q "line 3: field 6 'x' is not a finite decimal number" "$T/err" \
+    && pass "malformed lines: exit 2, line numbers, no row for them, the others kept" || fail "malformed (rc $rc)"
+
+# --- robot files -----------------------------------------------------------------------------
+run "" fk --robot nosuchrobot
+[ $rc -eq 2 ] && grep -q "unknown robot 'nosuchrobot'" "$T/err" && [ ! -s "$T/out" ] && pass "unknown built-in name: exit 2" || fail "unknown robot"
+run "" fk --robot "$ROOT/tests/robots/invalid/05_unknown_link_key.yaml"
+[ $rc -eq 2 ] && grep -q "links\[1\].mass: unknown key" "$T/err" && pass "invalid robot file: exit 2 naming the key" || fail "invalid file"
+run "" fk
+[ $rc -eq 2 ] && grep -q "robot" "$T/err" && pass "no --robot: exit 2" || fail "no robot"
+# a comment unique to this run: the kernel cache is keyed by the file's contents, and this
+# check wants a file the cache has not seen
+cat >"$T/arm.yaml" <<YAML
+# run $$-$RANDOM-$(date +%s%N)
+name: arm2
+angle_unit: deg
+links:
+  - {joint: revolute, a: 1, limits: [-90, 90]}
+  - {joint: revolute, a: 1, alpha: 30}
+YAML
+run "0 0
+0.5235987755982988 -0.5235987755982988
+" fk --robot "$T/arm.yaml"
+# q = (30 deg, -30 deg): p = (cos 30 + 1, sin 30, 0)
+[ $rc -eq 0 ] && pose 1 2 0 0 2e-7 && pose 2 1.8660254037844386 0.5 0 2e-7 && grep -q "generating the DH kernel" "$T/err" \
+    && pass "a new robot file: generated on first use (message on stderr), right poses" || fail "new robot (rc $rc)"
+run "0 0
+" fk --robot "$T/arm.yaml"
+[ $rc -eq 0 ] && ! grep -q "generating" "$T/err" && pass "second use: from the cache, no message" || fail "cache"
+
+# --- options ---------------------------------------------------------------------------------
+run "0 0 0 0 0 0
+" fk --robot puma560 --arith fp32
+[ $rc -eq 2 ] && grep -q "not yet available" "$T/err" && pass "--arith fp32 (not built yet): exit 2 with a message" || fail "arith fp32"
+run "" fk --robot puma560 --arith bogus
+[ $rc -eq 2 ] && grep -q "expected cordic" "$T/err" && pass "--arith bogus: exit 2" || fail "arith bogus"
+if [ "$RTL" = rtl ]; then
+    ROWS="0 0
+0.5235987755982988 -0.5235987755982988
+-1.2 2.5
+1.5707963267948966 3.141592653589793
+2 0
+"
+    run "$ROWS" fk --robot "$T/arm.yaml"
+    cp "$T/out" "$T/model"
+    run "$ROWS" fk --robot "$T/arm.yaml" --backend rtl
+    [ $rc -eq 0 ] && cmp -s "$T/out" "$T/model" && grep -q "building the RTL core" "$T/err" \
+        && pass "--backend rtl: verilated on first use (message on stderr), rows identical to the model's" \
+        || fail "backend rtl (rc $rc)"
+fi
+run "0 0 300 0 0
+" fk --robot sanchez5 --config "$ROOT/specs/dh/d12.json"
+[ $rc -eq 0 ] && pose 1 -300 -130 106 0.1 && pass "--config d12 (seed 001's 12/16 bits)" || fail "d12"
+run "" fk --robot puma560 --config /nonexistent.json
+[ $rc -eq 2 ] && grep -q "cannot read" "$T/err" && pass "unreadable --config: exit 2" || fail "bad config"
+echo "all $n checks passed"

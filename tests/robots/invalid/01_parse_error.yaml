@@ -1,0 +1,4 @@
+# expect-prefix: (top): not valid YAML:
+name: [unclosed
+links:
+  - {joint: revolute}

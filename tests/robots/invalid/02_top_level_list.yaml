@@ -1,0 +1,3 @@
+# expect: (top): expected a mapping
+- name: listed
+- links: []

@@ -1,0 +1,5 @@
+# expect: colour: unknown key
+name: painted
+colour: red
+links:
+  - {joint: revolute}

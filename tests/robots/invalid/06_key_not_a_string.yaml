@@ -1,0 +1,5 @@
+# expect: 3: unknown key
+name: numbered
+links:
+  - {joint: revolute}
+3: three

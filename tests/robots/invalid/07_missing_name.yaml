@@ -1,0 +1,3 @@
+# expect: name: missing
+links:
+  - {joint: revolute}

@@ -1,0 +1,2 @@
+# expect: links: missing
+name: nothing

@@ -1,0 +1,3 @@
+# expect: links: expected a list of 1 to 8 links
+name: empty
+links: []

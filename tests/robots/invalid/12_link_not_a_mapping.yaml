@@ -1,0 +1,5 @@
+# expect: links[1]: expected a mapping
+name: bare
+links:
+  - {joint: revolute}
+  - revolute

@@ -1,0 +1,5 @@
+# expect: convention: expected one of standard, modified
+name: craig
+convention: craig
+links:
+  - {joint: revolute}

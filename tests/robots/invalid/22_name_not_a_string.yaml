@@ -1,0 +1,4 @@
+# expect: name: expected a string
+name: 560
+links:
+  - {joint: revolute}

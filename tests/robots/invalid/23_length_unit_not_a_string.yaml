@@ -1,0 +1,5 @@
+# expect: length_unit: expected a string
+name: listed_unit
+length_unit: [m]
+links:
+  - {joint: revolute}

@@ -1,0 +1,4 @@
+# expect: name: expected letters, digits, '_' or '-'
+name: my robot
+links:
+  - {joint: revolute}

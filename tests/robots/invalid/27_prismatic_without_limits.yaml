@@ -1,0 +1,4 @@
+# expect: links[0].limits: missing
+name: endless
+links:
+  - {joint: prismatic}

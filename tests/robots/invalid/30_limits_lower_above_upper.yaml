@@ -1,0 +1,4 @@
+# expect: links[0].limits: lower > upper
+name: reversed
+links:
+  - {joint: revolute, limits: [1, -1]}

@@ -1,0 +1,8 @@
+# expect: tool: expected 4 rows of 4 numbers
+name: short_tool
+links:
+  - {joint: revolute}
+tool:
+  - [1, 0, 0, 0]
+  - [0, 1, 0, 0]
+  - [0, 0, 1, 0.1]

@@ -1,0 +1,5 @@
+# expect: base: expected 4 rows of 4 numbers
+name: named_base
+links:
+  - {joint: revolute}
+base: identity
