@@ -67,7 +67,8 @@ lint: rtl
 	  n=$$((n+2)); done; echo "lint: $$n biped IK kernels (pipelined and folded, with their submodules) clean"
 	@set -e; n=0; for d in $(BUILD)/gen/dh/*/; do k=$$(basename $$d); \
 	  verilator --lint-only -Wall --top-module kh_dh_$${k}_pipe $$d/kh_dh_$${k}_pipe.v $$d/kh_dh_$${k}_dly.v; \
-	  n=$$((n+1)); done; echo "lint: $$n DH kernels (pipelined, with the delay-line RAM) clean"
+	  verilator --lint-only -Wall $$d/kh_dh_$${k}_fold.v; \
+	  n=$$((n+2)); done; echo "lint: $$n DH kernels (pipelined with the delay-line RAM, and folded) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \

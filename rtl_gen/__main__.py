@@ -18,7 +18,7 @@ import json
 import os
 import sys
 
-from . import biped, cordic, dh, emit_c, robot, verilog_biped, verilog_cordic, verilog_dh
+from . import biped, cordic, dh, emit_c, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_fold
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -131,13 +131,18 @@ def cmd_dh(args) -> int:
             pipe, lat = verilog_dh.emit_pipe(c, tag, banner)
             for fn, text in pipe.items():
                 _write(os.path.join(d, fn), text)
-            extra = ["/* Measured in cosimulation against this number (tests/cosim). */",
-                     f"#define {sym}_PIPE_LATENCY {lat}"]
+            fold, flat, cyc = verilog_dh_fold.emit_fold(c, tag, banner)
+            _write(os.path.join(d, f"kh_dh_{tag}_fold.v"), fold)
+            extra = ["/* Measured in cosimulation against these numbers (tests/cosim). */",
+                     f"#define {sym}_PIPE_LATENCY {lat}", f"#define {sym}_FOLD_LATENCY {flat}",
+                     f"#define {sym}_FOLD_CYCLES {cyc}"]
             _write(os.path.join(d, f"kh_dh_{tag}.h"), dh.header(c, banner, sym, sym + "_H", extra))
             ins, outs = verilog_dh.ports(c)
             m = dh.meta(c)
             m.update({"name": tag, "kind": "dh", "generated_by": banner, "pipe_latency": lat,
-                      "modules": {"pipe": f"kh_dh_{tag}_pipe"}, "sources": {"pipe": sorted(pipe)},
+                      "fold_latency": flat, "fold_cycles": cyc,
+                      "modules": {"pipe": f"kh_dh_{tag}_pipe", "fold": f"kh_dh_{tag}_fold"},
+                      "sources": {"pipe": sorted(pipe), "fold": [f"kh_dh_{tag}_fold.v"]},
                       "inputs": ins, "outputs": outs})
             _write(os.path.join(d, f"kh_dh_{tag}.json"), json.dumps(m, indent=1) + "\n")
     return 0

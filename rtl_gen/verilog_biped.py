@@ -124,17 +124,20 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
         P.reg(f"p3_{n}", wd, f"p2_{n}", signed=n in ("c5", "c6"))
     for n in ("va", "vb", "xa", "xb"):
         P.reg(f"p3_{n}", w.VW, f"p2_{n}", signed=True)
+        # magnitudes one stage ahead of their bit lengths: negation, compare and priority
+        # encoder in one stage were the core's critical path (107.8 MHz on ECP5)
+        P.reg(f"p3_m{n}", w.VW, f"p2_{n}[{w.VW - 1}] ? -p2_{n} : p2_{n}")
     # st4: D = u v, M5 = 4 l1^2 q (|(s, c5)|^2), bit lengths
     P.reg("p4_D", w.DW, f"{_zx('p3_u', w.UW, w.DW)} * {_zx('p3_v', w.UW, w.DW)}")
     P.reg("p4_M5", w.M5W, f"{_zx('p3_L14', w.LL + 2, w.M5W)} * {_zx('p3_q', w.Q, w.M5W)}")
-    P.wire(f"wire [{w.VW - 1}:0] mva = p3_va[{w.VW - 1}] ? -p3_va : p3_va;")
-    P.wire(f"wire [{w.VW - 1}:0] mvb = p3_vb[{w.VW - 1}] ? -p3_vb : p3_vb;")
-    P.wire(f"wire [{w.VW - 1}:0] mxa = p3_xa[{w.VW - 1}] ? -p3_xa : p3_xa;")
-    P.wire(f"wire [{w.VW - 1}:0] mxb = p3_xb[{w.VW - 1}] ? -p3_xb : p3_xb;")
     KW6, KWV, KW5 = _clog2(w.AW6 + 1), _clog2(w.VW + 1), _clog2(w.M5W + 1)
+    # bits of max(|a|, |b|) = max(bits of |a|, bits of |b|): two encoders side by side, then a
+    # compare of two short counts instead of a compare of the words before one encoder
+    for n in ("va", "vb", "xa", "xb"):
+        P.wire(f"wire [{KWV - 1}:0] k{n} = bitlen_v(p3_m{n});")
     P.reg("p4_b6", KW6, "bitlen_a6(p3_A6)")
-    P.reg("p4_b1", KWV, "bitlen_v(mva > mvb ? mva : mvb)")
-    P.reg("p4_bx", KWV, "bitlen_v(mxa > mxb ? mxa : mxb)")
+    P.reg("p4_b1", KWV, "kva > kvb ? kva : kvb")
+    P.reg("p4_bx", KWV, "kxa > kxb ? kxa : kxb")
     for n, wd, sg in (("c5", w.CW, True), ("c6", w.CW, True), ("fsing", 1, False),
                       ("unreach", 1, False), ("degen", 1, False)):
         P.reg(f"p4_{n}", wd, f"p3_{n}", signed=sg)

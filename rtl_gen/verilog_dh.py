@@ -367,7 +367,10 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
         L.append(f"    wire [{w - 1}:0] {nm}_q;")
     L += P.wires
     for nm, w, d, src in P.rams:
-        L.append(f"    {ram_mod} #(.W({w}), .D({d})) {nm}_i (.clk(clk), .rst(rst), .en(en), .d({src}), .q({nm}_q));")
+        # the RAM's input as an unsigned wire of its own: Yosys 0.23 asserts on a signed
+        # signal (a one-element concatenation) bound to an unsigned port
+        L.append(f"    wire [{w - 1}:0] {nm}_d = {src};")
+        L.append(f"    {ram_mod} #(.W({w}), .D({d})) {nm}_i (.clk(clk), .rst(rst), .en(en), .d({nm}_d), .q({nm}_q));")
     L.append("    always @(posedge clk) begin")
     L.append("        if (en) begin")
     for nm, _, src in P.regs:

@@ -1,6 +1,7 @@
-// test_dh_cosim.cpp - the generated pipelined DH forward-kinematics RTL == the C model, bit for
-// bit. Built once per robot and arithmetic spec with KH_VTOP / KH_VTOP_H, KH_CFG / KH_CFG_H,
-// KH_CYCLES (latency), KH_TEST_NAME.
+// test_dh_cosim.cpp - the generated DH forward-kinematics RTL == the C model, bit for bit. Built
+// once per robot, arithmetic spec and variant with KH_VTOP / KH_VTOP_H, KH_CFG / KH_CFG_H,
+// KH_PIPE (1 pipelined, 0 folded), KH_CYCLES (latency; folded: clocks per pose, with KH_FOLD_LATENCY),
+// KH_TEST_NAME.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -76,13 +77,13 @@ struct Adapter {
 
 using H = kh::cosim::Harness<Adapter>;
 
-// within the limits, except one input in ten drawn from the whole input word
-std::vector<Adapter::In> random_inputs(uint64_t n, uint64_t seed)
+// within the limits, except (wild) one input in ten drawn from the whole input word
+std::vector<Adapter::In> random_inputs(uint64_t n, uint64_t seed, bool wild_ones = true)
 {
     std::mt19937_64 g(seed);
     std::vector<Adapter::In> v(n);
     for (auto& in : v) {
-        const bool wild = g() % 10 == 0;
+        const bool wild = wild_ones && g() % 10 == 0;
         for (unsigned j = 0; j < C.n_joints; j++) {
             if (wild && g() % 2)
                 in.q[j] = sext(g(), C.in_width);
@@ -145,14 +146,23 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     H h;
     h.reset();
     kh::cosim::Options o;
-    const uint64_t n = 2000;
-    auto ins = random_inputs(n, 5);
+    const uint64_t n = KH_PIPE ? 2000 : 300;
+    auto ins = random_inputs(n, 5, false);
     auto r = h.run(ins, o);
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
+#if KH_PIPE
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
     EXPECT_EQ(r.cycles, n + KH_CYCLES) << "II = 1: n poses in n + latency cycles";
     std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = 1)\n",
                 (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles);
+#else
+    // without stalls and with every joint in range, each pose takes the generator's count
+    const double ii = (double)r.cycles / (double)n;
+    std::printf("[cosim] measured latency %llu cycles, %.2f clocks per pose (generator: %d, %d)\n",
+                (unsigned long long)r.first_latency, ii, KH_FOLD_LATENCY, KH_CYCLES);
+    EXPECT_EQ(r.first_latency, (uint64_t)KH_FOLD_LATENCY);
+    EXPECT_EQ(r.cycles, n * KH_CYCLES) << "n poses in n times the clocks per pose";
+#endif
 }
 
 }  // namespace
