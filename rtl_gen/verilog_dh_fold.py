@@ -16,11 +16,7 @@ from __future__ import annotations
 from . import vpipe
 from .dh import (DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT,
                  OP_ROT_QUARTER)
-from .verilog_dh import ports
-
-
-def _lit(w: int, v: int) -> str:
-    return f"-{w}'sd{-v}" if v < 0 else f"{w}'sd{v}"
+from .verilog_dh import _lit, ports
 
 
 def _bits(n: int) -> int:

@@ -88,6 +88,9 @@ if(KH_WITH_RTL)
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       verilate(${t} SOURCES ${vsrc} TOP_MODULE ${top} PREFIX V${top} TRACE
                VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
+      # the DH cores are large: -O1 halves the compile time of their generated C++, and the
+      # simulations are short (100k vectors in seconds either way)
+      target_compile_options(${t} PRIVATE -O1)
       add_test(NAME ${t} COMMAND ${t})
       set_tests_properties(${t} PROPERTIES LABELS "cosim")
     endforeach()

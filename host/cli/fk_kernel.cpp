@@ -36,6 +36,10 @@ uint64_t fnv1a(const std::string& text, uint64_t h = 14695981039346656037ull)
     return h;
 }
 
+std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
+
+}  // namespace
+
 std::string shell_quote(const std::string& s)
 {
     std::string out = "'";
@@ -47,10 +51,6 @@ std::string shell_quote(const std::string& s)
     }
     return out + "'";
 }
-
-std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
-
-}  // namespace
 
 bool fk_kernel(const FkKernelRequest& req, kh_dh_cfg& cfg, std::string& error, std::string* gen_dir)
 {

@@ -16,6 +16,9 @@ struct FkKernelRequest {
     std::string spec_file;  // --config (an arithmetic spec, specs/dh/*.json); empty: d32
 };
 
+// s quoted for /bin/sh (the cache paths and user file names go into generator commands).
+std::string shell_quote(const std::string& s);
+
 // Fills cfg; false with a message for the user (the generator's own message included). With
 // gen_dir, the kernel always comes from the cache (built-ins included) and *gen_dir receives the
 // directory of its generated files (header, JSON, Verilog).

@@ -18,13 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string shell_quote(const std::string& s)
-{
-    std::string out = "'";
-    for (char ch : s) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-    return out + "'";
-}
-
 class ChildCore : public FkRtl {
 public:
     ChildCore(pid_t pid, FILE* to, FILE* from) : pid_(pid), to_(to), from_(from) {}

@@ -6,29 +6,9 @@ K=${1:?usage: $0 path/to/kinhls [rtl|nortl]}
 # rtl (default): also check --backend rtl, which verilates a small robot's core on first use
 RTL=${2:-rtl}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
+. "$(dirname "$0")/lib.sh"
 HEADER='px,py,pz,r11,r12,r13,r21,r22,r23,r31,r32,r33,status'
 PI=3.141592653589793
-n=0
-
-pass() { n=$((n + 1)); echo "ok $n - $1"; }
-fail() {
-    n=$((n + 1))
-    echo "FAIL $n - $1"
-    [ -s "$T/out" ] && { echo "--- stdout"; head -20 "$T/out"; }
-    [ -s "$T/err" ] && { echo "--- stderr"; head -20 "$T/err"; }
-    exit 1
-}
-run() {
-    local input=$1
-    shift
-    printf '%s' "$input" | "$K" "$@" >"$T/out" 2>"$T/err"
-    rc=$?
-}
-field() { awk -F, -v r=$(($1 + 1)) -v c="$2" 'NR == r { print $c }' "$T/out"; }
-rows() { echo $(($(wc -l <"$T/out") - 1)); }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
 # pose ROW X Y Z TOL: the row's position is (X, Y, Z) within TOL
 pose() { near "$(field "$1" 1)" "$2" "$5" && near "$(field "$1" 2)" "$3" "$5" && near "$(field "$1" 3)" "$4" "$5"; }
 
