@@ -125,13 +125,18 @@ def _pre_cr(c: Cordic, x: str, y: str, th: str, X: str, Y: str, Z: str, L: list[
              f"(pre_lo ? pre_z + {_lit(ZW, c.pi_z)} : pre_z);")
 
 
-def _addsub(L: list[str], out: str, a: str, b: str, sub: str, width: int):
+def _addsub(L: list[str], out: str, a: str, b: str, sub: str, width: int, top_unused: bool = False):
     """out = sub ? a - b : a + b on one carry chain: {a, 1} + {b ^ sub, sub} (the carry-in rides
-    on an extra low bit), instead of two adders and a multiplexer."""
-    L.append("    /* verilator lint_off UNUSEDSIGNAL */  // bit 0 only carries the carry-in")
+    on an extra low bit), instead of two adders and a multiplexer. top_unused: the caller keeps
+    only the low bits of out (the value fits fewer bits; the top ones are sign copies)."""
+    L.append("    /* verilator lint_off UNUSEDSIGNAL */  // bit 0 only carries the carry-in" +
+             ("; the top bits are sign copies" if top_unused else ""))
     L.append(f"    wire [{width}:0] {out}_c = {{{a}, 1'b1}} + {{{b} ^ {{{width}{{{sub}}}}}, {sub}}};")
-    L.append("    /* verilator lint_on UNUSEDSIGNAL */")
+    if not top_unused:
+        L.append("    /* verilator lint_on UNUSEDSIGNAL */")
     L.append(f"    wire signed [{width - 1}:0] {out} = {out}_c[{width}:1];")
+    if top_unused:
+        L.append("    /* verilator lint_on UNUSEDSIGNAL */")
 
 
 def _sub_exprs(c: Cordic, d: str) -> dict:

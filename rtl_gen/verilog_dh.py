@@ -21,7 +21,7 @@ from __future__ import annotations
 from . import vpipe
 from .dh import (DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT,
                  OP_ROT_QUARTER)
-from .verilog_cordic import skid_buffer_decls, skid_buffer_logic
+from .verilog_cordic import _addsub, skid_buffer_decls, skid_buffer_logic
 
 RAM_MIN_DELAY = 6  # delay lines at least this long become RAMs
 
@@ -105,20 +105,25 @@ class Pipe:
             if top_unused:
                 self.wires.append(on)
             return r
-        c = self.name("asc")
-        self.wires.append(off + "  // bit 0 only carries the carry-in" +
-                          ("; the top bits are sign copies" if top_unused else ""))
-        self.wires.append(f"    wire [{w}:0] {c} = {{{a}, 1'b1}} + {{{b} ^ {{{w}{{{sub}}}}}, {sub}}};")
-        if not top_unused:
-            self.wires.append(on)
-        r = self.wire("as", w, f"{c}[{w}:1]")
-        if top_unused:
-            self.wires.append(on)
+        r = self.name("as")
+        _addsub(self.wires, r, a, b, sub, w, top_unused)
         return r
 
 
 def _floor_shift(v: int, s: int) -> int:
     return v >> s  # Python's >> on ints is floor division, as kh_asr
+
+
+def rne_lines(M: str, IW: int, s: int, Wo: int, nm: str) -> tuple[list[str], str]:
+    """Verilog that rounds the IW-bit signal M by s >= 1 bits, half to even (kh_round_shr), into
+    an Wo-bit result: (wire lines with names from the prefix nm, the result expression)."""
+    L = [f"    wire signed [{IW - 1}:0] {nm}t = {M} >>> {s - 1};",
+         f"    wire {nm}st = |{M}[{s - 2}:0];" if s >= 2 else f"    wire {nm}st = 1'b0;",
+         f"    wire signed [{IW - 1}:0] {nm}q = {nm}t >>> 1;",
+         "    /* verilator lint_off UNUSEDSIGNAL */  // bits above the output are sign copies",
+         f"    wire signed [{IW - 1}:0] {nm}r = {nm}q + {{{{{IW - 1}{{1'b0}}}}, {nm}t[0] & ({nm}st | {nm}q[0])}};",
+         "    /* verilator lint_on UNUSEDSIGNAL */"]
+    return L, f"{nm}r[{Wo - 1}:0]"
 
 
 def _rne(v: int, s: int) -> int:
@@ -337,15 +342,9 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
             r = _rne(val.const, c.OS)
             outs.append(P.reg("o", Wo, f"{any_oor} ? {_lit(Wo, 0)} : {_lit(Wo, r)}"))
             continue
-        M, s = val.expr, c.OS
-        t = P.wire("rt", IW, f"{M} >>> {s - 1}")
-        st = P.wire("rs", 1, f"|{M}[{s - 2}:0]") if s >= 2 else "1'b0"
-        qq = P.wire("rq", IW, f"{t} >>> 1")
-        inc = P.wire("ri", 1, f"{t}[0] & ({st} | {qq}[0])")
-        P.wires.append("    /* verilator lint_off UNUSEDSIGNAL */  // bits above the output are sign copies")
-        rr = P.wire("rr", IW, f"{qq} + {{{{{IW - 1}{{1'b0}}}}, {inc}}}")
-        P.wires.append("    /* verilator lint_on UNUSEDSIGNAL */")
-        outs.append(P.reg("o", Wo, f"{any_oor} ? {_lit(Wo, 0)} : {rr}[{Wo - 1}:0]"))
+        lines, rounded = rne_lines(val.expr, IW, c.OS, Wo, P.name("rn"))
+        P.wires += lines
+        outs.append(P.reg("o", Wo, f"{any_oor} ? {_lit(Wo, 0)} : {rounded}"))
     oor_out = P.reg("om", n, oor)
     stage += 1
     nst = stage + 1  # register banks 0..stage

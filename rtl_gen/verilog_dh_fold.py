@@ -16,7 +16,7 @@ from __future__ import annotations
 from . import vpipe
 from .dh import (DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT,
                  OP_ROT_QUARTER)
-from .verilog_dh import _lit, ports
+from .verilog_dh import _lit, ports, rne_lines
 
 
 def _bits(n: int) -> int:
@@ -177,14 +177,20 @@ def emit_fold(c: DhCore, tag: str, banner: str) -> tuple[str, int, int]:
     # rounding of the outputs
     rnd = []
     for i, k in [(0, 0), (0, 1), (0, 2)] + [(1 + a, k) for k in range(3) for a in range(3)]:
-        M, s, nm = comps[i][k], c.OS, f"o{i}{k}"
-        L.append(f"    wire signed [{IW - 1}:0] {nm}t = {M} >>> {s - 1};")
-        L.append(f"    wire {nm}st = |{M}[{s - 2}:0];" if s >= 2 else f"    wire {nm}st = 1'b0;")
-        L.append(f"    wire signed [{IW - 1}:0] {nm}q = {nm}t >>> 1;")
-        L.append("    /* verilator lint_off UNUSEDSIGNAL */  // bits above the output are sign copies")
-        L.append(f"    wire signed [{IW - 1}:0] {nm}r = {nm}q + {{{{{IW - 1}{{1'b0}}}}, {nm}t[0] & ({nm}st | {nm}q[0])}};")
-        L.append("    /* verilator lint_on UNUSEDSIGNAL */")
-        rnd.append(f"{nm}r[{Wo - 1}:0]")
+        lines, rounded = rne_lines(comps[i][k], IW, c.OS, Wo, f"o{i}{k}")
+        L += lines
+        rnd.append(rounded)
+
+    def write_back(indent: int) -> list[str]:
+        """The live vectors' turned pair <- (nu, nv), the pair chosen by the axis."""
+        sp, out = " " * indent, []
+        for i in range(4):
+            x, y, zc = comps[i]
+            out.append(f"{sp}if (r_live[{i}]) begin")
+            for ax, (uu, vv) in enumerate([(y, zc), (zc, x), (x, y)]):
+                out.append(f"{sp}    if (r_axis == 2'd{ax}) begin {uu} <= nu{i}; {vv} <= nv{i}; end")
+            out.append(f"{sp}end")
+        return out
 
     # ---- control and state ------------------------------------------------------------------
     oor_bits = [f"($signed(s_q{j}) < {_lit(Wi, jt['lo'])}) | ($signed(s_q{j}) > {_lit(Wi, jt['hi'])})"
@@ -248,12 +254,7 @@ def emit_fold(c: DhCore, tag: str, banner: str) -> tuple[str, int, int]:
     L.append(f"                        cnt <= {CW}'d0;")
     L.append("                    end else if (iter_now) begin")
     L.append("                        z <= z_it;")
-    for i in range(4):
-        x, y, zc = comps[i]
-        L.append(f"                        if (r_live[{i}]) begin")
-        for ax, (uu, vv) in enumerate([(y, zc), (zc, x), (x, y)]):
-            L.append(f"                            if (r_axis == 2'd{ax}) begin {uu} <= nu{i}; {vv} <= nv{i}; end")
-        L.append("                        end")
+    L += write_back(24)
     L.append(f"                        if (cnt == {CW}'d{N - 1}) begin")
     L.append("                            ph <= P_GAIN;")
     L.append(f"                            cnt <= {CW}'d0;")
@@ -266,12 +267,7 @@ def emit_fold(c: DhCore, tag: str, banner: str) -> tuple[str, int, int]:
         L.append(f"                        a{i}u <= nu{i};")
         L.append(f"                        a{i}v <= nv{i};")
     L.append(f"                        if (cnt == {CW}'d{NC - 1}) begin")
-    for i in range(4):
-        x, y, zc = comps[i]
-        L.append(f"                            if (r_live[{i}]) begin")
-        for ax, (uu, vv) in enumerate([(y, zc), (zc, x), (x, y)]):
-            L.append(f"                                if (r_axis == 2'd{ax}) begin {uu} <= nu{i}; {vv} <= nv{i}; end")
-        L.append("                            end")
+    L += write_back(28)
     L.append(f"                            pc <= pc + {PW}'d1;")
     L.append("                            ph <= P_START;")
     L.append(f"                            cnt <= {CW}'d0;")

@@ -107,9 +107,12 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
     req.robot_file = req.builtin ? std::string(KH_SOURCE_DIR) + "/specs/robots/" + req.robot + ".yaml"
                                  : req.robot;
     req.spec_file = opts.value_or("config", "");
-    if (run.backend != Backend::kRef && !fk_kernel(req, run.cfg, error))
+    // the rtl backend takes its kernel from the cache, where the generated Verilog is
+    std::string gen_dir;
+    const bool rtl = run.backend == Backend::kRtl;
+    if (run.backend != Backend::kRef && !fk_kernel(req, run.cfg, error, rtl ? &gen_dir : nullptr))
         return false;
-    if (run.backend == Backend::kRtl && !(run.rtl = make_fk_rtl(req, run.cfg, error)))
+    if (rtl && !(run.rtl = make_fk_rtl(req, run.cfg, gen_dir, error)))
         return false;
     if (run.backend != Backend::kRef && run.cfg.n_joints != run.robot.links.size()) {
         error = "the generated kernel has " + std::to_string(run.cfg.n_joints) + " joints, the robot " +
@@ -182,31 +185,11 @@ RowResult fk_row(FkRun& run, const std::vector<std::string>& fields)
 
 int cmd_fk(const std::vector<std::string>& args)
 {
-    std::vector<OptionSpec> specs = common_option_specs();
-    specs.insert(specs.end(), {{"robot", true}, {"arith", true}, {"config", true}});
-    Options opts;
-    std::string error;
-    if (!parse_options(args, specs, opts, error)) {
-        report(kCommand, error + " (see kinhls fk --help)");
-        return kExitUsage;
-    }
-    if (opts.has("help")) {
-        print_help();
-        return kExitOk;
-    }
     FkRun run;
-    if (!configure(opts, run, error)) {
-        report(kCommand, error);
-        return kExitUsage;
-    }
-    std::ifstream file;
-    std::istream* in = nullptr;
-    if (!open_input(opts, file, in, error)) {
-        report(kCommand, error);
-        return kExitUsage;
-    }
-    return run_batch(*in, kCommand, kHeader,
-                     [&run](const std::vector<std::string>& fields) { return fk_row(run, fields); });
+    return run_command(
+        kCommand, args, {{"robot", true}, {"arith", true}, {"config", true}}, print_help,
+        [&run](const Options& opts, std::string& error) { return configure(opts, run, error); }, kHeader,
+        [&run](const std::vector<std::string>& fields) { return fk_row(run, fields); });
 }
 
 }  // namespace kh::cli

@@ -199,31 +199,11 @@ RowResult ik_row(IkRun& run, const std::vector<std::string>& fields)
 
 int cmd_ik(const std::vector<std::string>& args)
 {
-    std::vector<OptionSpec> specs = common_option_specs();
-    specs.insert(specs.end(), {{"l1", true}, {"l2", true}, {"config", true}, {"units", true}});
-    Options opts;
-    std::string error;
-    if (!parse_options(args, specs, opts, error)) {
-        report(kCommand, error + " (see kinhls ik --help)");
-        return kExitUsage;
-    }
-    if (opts.has("help")) {
-        print_help();
-        return kExitOk;
-    }
     IkRun run;
-    if (!configure(opts, run, error)) {
-        report(kCommand, error);
-        return kExitUsage;
-    }
-    std::ifstream file;
-    std::istream* in = nullptr;
-    if (!open_input(opts, file, in, error)) {
-        report(kCommand, error);
-        return kExitUsage;
-    }
-    return run_batch(*in, kCommand, kHeader,
-                     [&run](const std::vector<std::string>& fields) { return ik_row(run, fields); });
+    return run_command(
+        kCommand, args, {{"l1", true}, {"l2", true}, {"config", true}, {"units", true}}, print_help,
+        [&run](const Options& opts, std::string& error) { return configure(opts, run, error); }, kHeader,
+        [&run](const std::vector<std::string>& fields) { return ik_row(run, fields); });
 }
 
 }  // namespace kh::cli

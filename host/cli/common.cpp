@@ -68,4 +68,34 @@ std::string format_int(int64_t v)
     return std::to_string(v);
 }
 
+int run_command(const std::string& command, const std::vector<std::string>& args,
+                const std::vector<OptionSpec>& own_options, void (*print_help)(),
+                const std::function<bool(const Options&, std::string&)>& configure,
+                const std::string& header, const RowHandler& handle)
+{
+    std::vector<OptionSpec> specs = common_option_specs();
+    specs.insert(specs.end(), own_options.begin(), own_options.end());
+    Options opts;
+    std::string error;
+    if (!parse_options(args, specs, opts, error)) {
+        report(command, error + " (see kinhls " + command + " --help)");
+        return kExitUsage;
+    }
+    if (opts.has("help")) {
+        print_help();
+        return kExitOk;
+    }
+    if (!configure(opts, error)) {
+        report(command, error);
+        return kExitUsage;
+    }
+    std::ifstream file;
+    std::istream* in = nullptr;
+    if (!open_input(opts, file, in, error)) {
+        report(command, error);
+        return kExitUsage;
+    }
+    return run_batch(*in, command, header, handle);
+}
+
 }  // namespace kh::cli

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "batch.hpp"
 #include "options.hpp"
 
 namespace kh::cli {
@@ -28,5 +29,13 @@ bool open_input(const Options& opts, std::ifstream& file, std::istream*& in, std
 // whatever its sign bit.
 std::string format_real(double v);
 std::string format_int(int64_t v);
+
+// A subcommand from its arguments to its exit status: its own options beside the common ones,
+// --help (print_help), configure (false with a message: exit 2), the input, then the batch of
+// rows through handle.
+int run_command(const std::string& command, const std::vector<std::string>& args,
+                const std::vector<OptionSpec>& own_options, void (*print_help)(),
+                const std::function<bool(const Options&, std::string&)>& configure,
+                const std::string& header, const RowHandler& handle);
 
 }  // namespace kh::cli

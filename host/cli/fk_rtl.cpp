@@ -62,13 +62,10 @@ private:
 
 }  // namespace
 
-std::unique_ptr<FkRtl> make_fk_rtl(const FkKernelRequest& req, const kh_dh_cfg& cfg, std::string& error)
+std::unique_ptr<FkRtl> make_fk_rtl(const FkKernelRequest& req, const kh_dh_cfg& cfg,
+                                   const std::string& gen_dir, std::string& error)
 {
-    kh_dh_cfg c2;
-    std::string gen;
-    if (!fk_kernel(req, c2, error, &gen))
-        return nullptr;
-    const fs::path g(gen), dir = g.parent_path().parent_path();
+    const fs::path g(gen_dir), dir = g.parent_path().parent_path();
     const std::string tag = g.filename().string();
     const fs::path exe = dir / "rtl" / "fk_rtl";
     if (!fs::exists(exe)) {

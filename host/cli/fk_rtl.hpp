@@ -23,8 +23,9 @@ public:
     virtual bool pose(const int64_t* q, unsigned n, FkRtlPose& out, std::string& error) = 0;
 };
 
-// Generates (if needed) and verilates (if needed) the core for req; nullptr with a message when
-// that fails (no Verilator on this machine, generator errors).
-std::unique_ptr<FkRtl> make_fk_rtl(const FkKernelRequest& req, const kh_dh_cfg& cfg, std::string& error);
+// Verilates (if needed) the core whose generated files fk_kernel put in gen_dir; nullptr with a
+// message when that fails (no Verilator on this machine).
+std::unique_ptr<FkRtl> make_fk_rtl(const FkKernelRequest& req, const kh_dh_cfg& cfg,
+                                   const std::string& gen_dir, std::string& error);
 
 }  // namespace kh::cli
