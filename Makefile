@@ -66,9 +66,9 @@ lint: rtl
 	  verilator --lint-only -Wall --top-module kh_biped_$${k}_fold $$d/kh_biped_$${k}_fold.v $$d/kh_cordic_$${k}_cv_fold.v; \
 	  n=$$((n+2)); done; echo "lint: $$n biped IK kernels (pipelined and folded, with their submodules) clean"
 	@set -e; n=0; for d in $(BUILD)/gen/dh/*/; do k=$$(basename $$d); \
-	  verilator --lint-only -Wall --top-module kh_dh_$${k}_pipe $$d/kh_dh_$${k}_pipe.v $$d/kh_dh_$${k}_dly.v; \
+	  verilator --lint-only -Wall -y $$d --top-module kh_dh_$${k}_pipe $$d/kh_dh_$${k}_pipe.v; \
 	  verilator --lint-only -Wall $$d/kh_dh_$${k}_fold.v; \
-	  n=$$((n+2)); done; echo "lint: $$n DH kernels (pipelined with the delay-line RAM, and folded) clean"
+	  n=$$((n+2)); done; echo "lint: $$n DH kernels (pipelined with its delay-line RAM and add/subtract modules, and folded) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \

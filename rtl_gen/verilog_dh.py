@@ -21,7 +21,8 @@ from __future__ import annotations
 from . import vpipe
 from .dh import (DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT,
                  OP_ROT_QUARTER)
-from .verilog_cordic import _addsub, skid_buffer_decls, skid_buffer_logic
+from .verilog_addsub import addsub_module, addsub_module_name
+from .verilog_cordic import skid_buffer_decls, skid_buffer_logic
 
 RAM_MIN_DELAY = 6  # delay lines at least this long become RAMs
 
@@ -51,6 +52,7 @@ class Val:
 class Pipe:
     def __init__(self, tag: str):
         self.tag = tag
+        self.tag_addsub = addsub_module_name(tag)
         self.wires: list[str] = []
         self.regs: list[tuple[str, int, str]] = []
         self.rams: list[tuple[str, int, int, str]] = []
@@ -94,19 +96,20 @@ class Pipe:
         return out
 
     def addsub(self, a: str, b: str, sub, w: int, top_unused: bool = False) -> str:
-        """sub ? a - b : a + b; sub a constant bool or a 1-bit signal (one carry chain:
-        {a, 1} + {b ^ sub, sub}). top_unused: the caller keeps only the low bits."""
+        """sub ? a - b : a + b; sub a constant bool or a 1-bit signal (then one carry chain, the
+        core's add/subtract module). top_unused: the caller keeps only the low bits."""
         off = "    /* verilator lint_off UNUSEDSIGNAL */"
         on = "    /* verilator lint_on UNUSEDSIGNAL */"
+        if top_unused:
+            self.wires.append(off + "  // the value fits fewer bits: the top ones are sign copies")
         if sub is True or sub is False:
-            if top_unused:
-                self.wires.append(off + "  // the value fits fewer bits: the top ones are sign copies")
             r = self.wire("as", w, f"{a} {'-' if sub else '+'} {b}")
-            if top_unused:
-                self.wires.append(on)
-            return r
-        r = self.name("as")
-        _addsub(self.wires, r, a, b, sub, w, top_unused)
+        else:
+            r = self.name("as")
+            self.wires.append(f"    wire signed [{w - 1}:0] {r};")
+            self.wires.append(f"    {self.tag_addsub} #(.W({w})) {r}_i (.a({a}), .b({b}), .sub({sub}), .y({r}));")
+        if top_unused:
+            self.wires.append(on)
         return r
 
 
@@ -381,7 +384,8 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
     out_cat = "{" + "m_oor_mask, m_oor, " + ", ".join(reversed([nm for nm, _ in outp[:12]])) + "}"
     L += skid_buffer_logic("last_data", out_cat)
     L += vpipe.end_module()
-    files = {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": _ram_module(ram_mod, banner)}
+    files = {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": _ram_module(ram_mod, banner),
+             f"{P.tag_addsub}.v": addsub_module(P.tag_addsub, banner)}
     return files, nst + 1
 
 

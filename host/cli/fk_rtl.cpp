@@ -87,9 +87,8 @@ std::unique_ptr<FkRtl> make_fk_rtl(const FkKernelRequest& req, const kh_dh_cfg& 
         const std::string log = (dir / "rtl" / "verilator.log").string();
         const std::string cmd =
             "cd " + shell_quote((dir / "rtl").string()) + " && verilator --cc --exe --build -O3 -j 2 " +
-            "--top-module kh_dh_" + tag + "_pipe --Mdir obj -o fk_rtl " +
-            shell_quote((g / ("kh_dh_" + tag + "_pipe.v")).string()) + " " +
-            shell_quote((g / ("kh_dh_" + tag + "_dly.v")).string()) + " fk_rtl_main.cpp > " +
+            "--top-module kh_dh_" + tag + "_pipe --Mdir obj -o fk_rtl -y " + shell_quote(g.string()) + " " +
+            shell_quote((g / ("kh_dh_" + tag + "_pipe.v")).string()) + " fk_rtl_main.cpp > " +
             shell_quote(log) + " 2>&1 && mv obj/fk_rtl fk_rtl";
         if (std::system(cmd.c_str()) != 0 || !fs::exists(exe)) {
             error = "building the RTL core failed (is verilator installed? scripts/deps.sh); log: " + log;
