@@ -37,7 +37,7 @@ import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from . import exact
+from . import cfr, exact
 from .cordic import SpecError
 from .robot import Robot
 
@@ -50,7 +50,10 @@ SNAP = 1e-12  # angles this close to a multiple of pi/2 are that multiple (a fil
 _PP = 240     # bits of the exact folding of constant operations
 
 _SPEC_KEYS = {"name": str, "in_width": int, "out_width": int, "frac": int, "iterations": int,
-              "angle_guard": int, "doc": str}
+              "angle_guard": int, "doc": str,
+              # optional cores beside the pipelined and folded ones (docs/dh_fk.md):
+              "serial": bool,             # the bit-serial datapath (same C model)
+              "cfr_estimate_frac": int}   # the CFR-CORDIC pipeline (its own C model), t
 
 OP_ROT_JOINT, OP_ROT_CONST, OP_ROT_QUARTER, OP_ADD_CONST, OP_ADD_JOINT = range(5)
 OP_NAMES = ("KH_DH_ROT_JOINT", "KH_DH_ROT_CONST", "KH_DH_ROT_QUARTER", "KH_DH_ADD_CONST",
@@ -100,6 +103,8 @@ class DhCore:
     atan: list[int] = field(default_factory=list)
     csd: list[tuple[int, int]] = field(default_factory=list)
     joints: list[dict] = field(default_factory=list)
+    cfr: "cfr.Cfr | None" = None       # the CFR-CORDIC core's part (spec cfr_estimate_frac)
+    cfr_live: list[int] = field(default_factory=list)
 
     IW = property(lambda s: s.F + 2)
     PF = property(lambda s: s.F - s.eB)
@@ -226,13 +231,16 @@ def _fold(core: DhCore, ops: list[Op]) -> list[Op]:
     return ops[k:]
 
 
-def _liveness(c: DhCore) -> None:
-    """Which vectors each rotation turns. A pair known to be (0, 0) stays (0, 0) under a
-    rotation, so the RTL builds no datapath for it; the model skips it too (with the
-    ones'-complement pre-rotation it would otherwise become (-1, -1)). Known values are tracked
-    exactly through translations and quarter turns; a rotation makes its live pairs unknown."""
+def _liveness(c: DhCore, neg_off: int = 1) -> list[int]:
+    """Which vectors each rotation turns (a mask per operation). A pair known to be (0, 0) stays
+    (0, 0) under a rotation, so the RTL builds no datapath for it; the model skips it too (with
+    the ones'-complement pre-rotation it would otherwise become (-1, -1)). Known values are
+    tracked exactly through translations and quarter turns, whose negation is -x - neg_off (1:
+    conventional, 2: carry-save); a rotation makes its live pairs unknown."""
     val = [[v for v in vec] for vec in c.init]   # int: known; None: depends on the joints
+    lives = []
     for op in c.ops:
+        lives.append(0)
         a = op.axis
         u, v = (a + 1) % 3, (a + 2) % 3
         if op.kind == OP_ADD_CONST:
@@ -240,23 +248,23 @@ def _liveness(c: DhCore) -> None:
         elif op.kind == OP_ADD_JOINT:
             val[0][a] = None
         elif op.kind == OP_ROT_QUARTER:
-            inv = lambda x: None if x is None else -x - 1
+            inv = lambda x: None if x is None else -x - neg_off
             for w in val:
                 x, y = w[u], w[v]
                 w[u], w[v] = {1: (inv(y), x), 2: (inv(x), inv(y)), 3: (y, inv(x))}[op.pre]
         else:
-            op.live = 0
             for i, w in enumerate(val):
                 if not (w[u] == 0 and w[v] == 0):
-                    op.live |= 1 << i
+                    lives[-1] |= 1 << i
                     w[u] = w[v] = None
+    return lives
 
 
 def build(spec: dict, robot: Robot) -> DhCore:
     for k, v in spec.items():
         if k not in _SPEC_KEYS:
             raise SpecError(f"unknown key '{k}'")
-        if not isinstance(v, _SPEC_KEYS[k]) or isinstance(v, bool):
+        if not isinstance(v, _SPEC_KEYS[k]) or (isinstance(v, bool) and _SPEC_KEYS[k] is not bool):
             raise SpecError(f"key '{k}' must be {_SPEC_KEYS[k].__name__}")
     for k in ("name", "in_width", "out_width", "frac", "iterations"):
         if k not in spec:
@@ -331,9 +339,17 @@ def build(spec: dict, robot: Robot) -> DhCore:
         if robot.base[r][3] != 0:
             ops.append(Op(OP_ADD_CONST, r, value=_rne(Fraction(robot.base[r][3]) * (1 << c.PF))))
     c.ops = _fold(c, ops)
-    _liveness(c)
+    for op, live in zip(c.ops, _liveness(c)):
+        if op.kind in (OP_ROT_JOINT, OP_ROT_CONST):
+            op.live = live
     if len(c.ops) > MAX_OPS:
         raise SpecError("too many operations")
+    if "cfr_estimate_frac" in spec:
+        c.cfr = cfr.Cfr(spec["cfr_estimate_frac"], c.N, c.IW, c.ZF, c.atan)
+        c.cfr_live = _liveness(c, 2)
+        for d in (c.csd, c.cfr.csd):
+            if 2 * sum(1 for _, g in d if g < 0) > 2 * len(d) - 2 or len(d) > MAX_CSD:
+                raise SpecError("gain constant: too many (negative) CSD digits for the carry-save chain")
     return c
 
 
@@ -389,8 +405,33 @@ def header(c: DhCore, banner: str, symbol: str, guard: str, extra: list[str]) ->
                  f" UINT64_C({op.sigma:#x}), {_i64(op.value)}}},")
     L.append("    }")
     L.append("};")
+    if c.cfr is not None:
+        L += [""] + cfr_header(c, symbol + "_CFR")
     L += [""] + extra + ["", f"#endif /* {guard} */"]
     return "\n".join(L) + "\n"
+
+
+def cfr_header(c: DhCore, symbol: str) -> list[str]:
+    x = c.cfr
+    M = cfr.MAX_MICRO
+    st = x.steps
+    pad = lambda v, n: v + [0] * (n - len(v))
+    L = ['#include "kh_dh_fk_cfr.h"',
+         f"/* CFR-CORDIC core: t = {x.t} estimate fraction bits, {len(st)} micro-steps per joint"
+         f" rotation ({len(st) - x.n} correcting) */",
+         f"static const kh_dh_cfr_cfg {symbol} = {{",
+         f"    /* cw */ {x.CW},",
+         f"    /* sched: uw, est_frac, est_shift, est_width, n_micro */ {{{x.UW}, {x.t}, {x.ES}, {x.EW}, {len(st)},",
+         f"        /* shift */ {_list(pad([k for k, _, _ in st], M), per=16)},",
+         f"        /* corr */ {_list(pad([int(cr) for _, cr, _ in st], M), per=16)},",
+         f"        /* three */ {_list(pad([int(tv) for _, _, tv in st], M), per=16)},",
+         f"        /* uconst */ {_list(pad(x.const, M), _i64, 4)}}},",
+         f"    /* n_csd */ {len(x.csd)},",
+         f"    /* csd_shift */ {_list(pad([s for s, _ in x.csd], MAX_CSD), per=16)},",
+         f"    /* csd_sign */ {_list(pad([g for _, g in x.csd], MAX_CSD), per=16)},",
+         f"    /* live */ {_list(pad(c.cfr_live, MAX_OPS), per=16)}",
+         "};"]
+    return L
 
 
 def meta(c: DhCore) -> dict:
@@ -406,4 +447,10 @@ def meta(c: DhCore) -> dict:
         "ops": [{"kind": o.kind, "axis": o.axis, "joint": o.joint, "pre": o.pre, "live": o.live,
                  "sigma": f"{o.sigma:#x}", "value": o.value} for o in c.ops],
         "bound": c.bound,
+        **({"cfr": {"t": c.cfr.t, "cw": c.cfr.CW, "uw": c.cfr.UW, "est_shift": c.cfr.ES,
+                    "est_width": c.cfr.EW,
+                    "steps": [{"shift": k, "corr": int(cr), "three": int(tv), "uconst": u}
+                              for (k, cr, tv), u in zip(c.cfr.steps, c.cfr.const)],
+                    "csd": [list(d) for d in c.cfr.csd], "live": c.cfr_live}}
+           if c.cfr is not None else {}),
     }

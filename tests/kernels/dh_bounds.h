@@ -67,6 +67,37 @@ static inline double dh_input_bound(const kh_dh_cfg *c, double lever)
     return e;
 }
 
+/* The CFR-CORDIC model (kh_dh_fk_cfr, rtl_gen/cfr.py), the same budget with its differences:
+ *   joint rotations take M = n_micro micro-steps; their residual angle is at most 2^-(N-1) rad
+ *     (test_dh_cfr.cpp checks it on every reachable angle); a sigma = 0 step (only at
+ *     k >= N/2) leaves the gain off by less than 2^(-2k-1), all of them by less than 2^-N;
+ *   every shift floors both carry-save parts, and so does each gain term: 2 units where the
+ *     conventional datapath has 1; the negation is -x - 2 (2 units) in quarter turns and
+ *     pre-rotations, counted once per operation. */
+#include "kh_dh_fk_cfr.h"
+
+static inline double dh_cfr_arith_bound(const kh_dh_cfg *c, const kh_dh_cfr_cfg *x, double bound,
+                                        int frac, int out_frac)
+{
+    const double N = c->iters, M = x->sched.n_micro, unit = ldexp(1.0, -frac);
+    const double zu = ldexp(1.0, -(int)(c->angle_frac + c->angle_guard) - 1);
+    const double joint = bound * (ldexp(1.0, 1 - (int)c->iters) + (M + 2) * zu + ldexp(1.0, 1 - (int)c->iw) +
+                                  ldexp(1.0, -(int)c->iters)) +
+                         sqrt(2.0) * (2 * M + 2 * x->n_csd + 2) * unit;
+    const double cons = bound * (ldexp(1.0, 1 - (int)c->iters) + (N + 2) * zu + ldexp(1.0, 1 - (int)c->iw)) +
+                        sqrt(2.0) * (2 * N + 2 * c->n_csd + 2) * unit;
+    return dh_rot_count(c) * (joint > cons ? joint : cons) + 2.0 * (c->n_ops + 1) * unit +
+           0.5 * ldexp(1.0, -out_frac);
+}
+static inline double dh_cfr_pos_bound(const kh_dh_cfg *c, const kh_dh_cfr_cfg *x, double bound)
+{
+    return dh_cfr_arith_bound(c, x, bound, c->pos_frac, c->pos_out_frac);
+}
+static inline double dh_cfr_rot_bound(const kh_dh_cfg *c, const kh_dh_cfr_cfg *x)
+{
+    return dh_cfr_arith_bound(c, x, 1.0, c->axis_frac, c->axis_out_frac);
+}
+
 /* The issue-4 acceptance for the 32-bit configuration (SPEC 3.3: bounds relative to the reach). */
 #define DH_D32_POS_REL 1e-7
 #define DH_D32_ROT 1e-7

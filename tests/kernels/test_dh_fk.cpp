@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dh_bounds.h"
+#include "dh_sweep.h"
 #include "kh_dh_config.hpp"
 #include "kh_dh_fk.h"
 #include "kh_ref_dh.hpp"
@@ -26,6 +27,12 @@
 
 namespace {
 
+using namespace dh_test;
+
+const auto conventional = [](const kh_dh_cfg *c, const int64_t *q, int64_t *p, int64_t *r, uint32_t *oor) {
+    return kh_dh_fk(c, q, p, r, oor);
+};
+
 struct Kernel {
     const char *robot, *arith;
     const kh_dh_cfg *cfg;
@@ -39,83 +46,6 @@ const std::vector<Kernel> &builtin_kernels()
 #undef KH_DH_KERNEL
     };
     return k;
-}
-
-double chain_bound(const kh::Robot &r)
-{
-    return r.reach() + r.base.block<3, 1>(0, 3).norm() + r.tool.block<3, 1>(0, 3).norm();
-}
-
-// q rounded half to even to the input format, as kinhls does
-int64_t to_input(const kh_dh_cfg *c, unsigned j, double q)
-{
-    return static_cast<int64_t>(std::nearbyint(std::ldexp(q, c->prismatic[j] ? c->len_frac : c->angle_frac)));
-}
-double from_input(const kh_dh_cfg *c, unsigned j, int64_t v)
-{
-    return std::ldexp(static_cast<double>(v), -(c->prismatic[j] ? c->len_frac : c->angle_frac));
-}
-
-struct Errors {
-    double pos = 0, rot = 0, pos_e2e = 0, rot_e2e = 0, pos_sum = 0;
-    long n = 0, bad_status = 0;
-};
-
-// One configuration: the model at the rounded q against the reference at the rounded q
-// (arithmetic) and at the exact q (end to end).
-void run_one(const kh_dh_cfg *c, const kh::Robot &r, const double *q, Errors &e)
-{
-    int64_t qi[KH_DH_MAX_JOINTS] = {0}, p[3], rr[9];
-    double qr[KH_DH_MAX_JOINTS] = {0};
-    for (unsigned j = 0; j < c->n_joints; j++) {
-        qi[j] = to_input(c, j, q[j]);
-        qr[j] = from_input(c, j, qi[j]);
-    }
-    uint32_t oor = 0;
-    const unsigned st = kh_dh_fk(c, qi, p, rr, &oor);
-    if (st != KH_DH_OK) {
-        e.bad_status++;
-        return;
-    }
-    const Eigen::Isometry3d T = kh::ref_fk(r, qr), T2 = kh::ref_fk(r, q);
-    for (int k = 0; k < 3; k++) {
-        const double pk = std::ldexp(static_cast<double>(p[k]), -c->pos_out_frac);
-        e.pos = std::max(e.pos, std::fabs(pk - T.translation()(k)));
-        e.pos_e2e = std::max(e.pos_e2e, std::fabs(pk - T2.translation()(k)));
-        e.pos_sum += std::fabs(pk - T.translation()(k));
-        for (int i = 0; i < 3; i++) {
-            const double rk = std::ldexp(static_cast<double>(rr[3 * k + i]), -c->axis_out_frac);
-            e.rot = std::max(e.rot, std::fabs(rk - T.linear()(k, i)));
-            e.rot_e2e = std::max(e.rot_e2e, std::fabs(rk - T2.linear()(k, i)));
-        }
-    }
-    e.n++;
-}
-
-Errors sweep(const kh_dh_cfg *c, const kh::Robot &r, long count, uint64_t seed)
-{
-    Errors e;
-    std::mt19937_64 g(seed);
-    const std::size_t n = r.links.size();
-    std::vector<double> q(n);
-    // corners: every joint at each limit and at 0 (if inside), in all 3^n combinations for small n
-    // (capped), then uniform random values within the limits
-    long corners = 1;
-    for (std::size_t j = 0; j < n && corners < 6561; j++) corners *= 3;
-    for (long k = 0; k < corners; k++) {
-        long m = k;
-        for (std::size_t j = 0; j < n; j++, m /= 3) {
-            const kh::RobotLink &l = r.links[j];
-            q[j] = m % 3 == 0 ? l.lo : m % 3 == 1 ? l.hi : std::min(std::max(0.0, l.lo), l.hi);
-        }
-        run_one(c, r, q.data(), e);
-    }
-    for (long t = 0; t < count; t++) {
-        for (std::size_t j = 0; j < n; j++)
-            q[j] = std::uniform_real_distribution<double>(r.links[j].lo, r.links[j].hi)(g);
-        run_one(c, r, q.data(), e);
-    }
-    return e;
 }
 
 void expect_within_bounds(const kh_dh_cfg *c, const kh::Robot &r, const Errors &e, const char *arith)
@@ -144,7 +74,7 @@ TEST(DhFkModel, BuiltinRobotsEveryConfigurationWithinTheWrittenBoundOn100kPoses)
         SCOPED_TRACE(std::string(k.robot) + "_" + k.arith);
         const kh::Robot r = kh::load_robot(k.robot);
         ASSERT_EQ(r.links.size(), k.cfg->n_joints);
-        expect_within_bounds(k.cfg, r, sweep(k.cfg, r, 100000 / KH_TEST_SCALE, 42), k.arith);
+        expect_within_bounds(k.cfg, r, sweep(conventional, k.cfg, r, 100000 / KH_TEST_SCALE, 42), k.arith);
     }
 }
 
@@ -162,7 +92,7 @@ TEST(DhFkModel, RandomRobotsThroughRunTimeConfigurationsWithinTheWrittenBound)
         kh_dh_cfg c;
         std::string err;
         ASSERT_TRUE(kh::dh_config_from_file(base + "_d32/kh_dh_rand_" + std::to_string(k) + "_d32.json", c, err)) << err;
-        const Errors e = sweep(&c, r, 10000 / KH_TEST_SCALE, 1000 + k);
+        const Errors e = sweep(conventional, &c, r, 10000 / KH_TEST_SCALE, 1000 + k);
         expect_within_bounds(&c, r, e, "d32");
         robots++;
         poses += e.n;
@@ -248,7 +178,7 @@ TEST(DhFkModel, TheRejectionIsNotAStub)
             c.ops[n].value += c.ops[n].value / 1000 + 1000;
             break;
         }
-    const Errors e = sweep(&c, r, 1000, 7);
+    const Errors e = sweep(conventional, &c, r, 1000, 7);
     EXPECT_GT(e.pos, dh_pos_bound(&c, chain_bound(r)));
 }
 
