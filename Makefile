@@ -6,6 +6,7 @@
 #   make lint     verilator --lint-only -Wall on all generated RTL; hls/ as C99 and C++17, -Werror
 #   make synth    CORE=<core> [VARIANT=pipe|fold]: Yosys gate count and ECP5 P&R -> build/synth
 #   make test-long  the cosimulations with 10x the vectors
+#   make bench    poses/s of the DH references (Eigen, KDL) and C models on this CPU -> build/bench
 SHELL := /bin/bash
 BUILD ?= build
 JOBS ?= $(shell nproc)
@@ -18,7 +19,7 @@ DEPS_STAMP := $(BUILD)/.deps-ok
 GEN_INC = $(addprefix -I,$(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/))
 STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 
-.PHONY: all build run test test-unit test-cosim test-sanitize test-long rtl lint synth synth-all deps clean
+.PHONY: all build run test test-unit test-cosim test-sanitize test-long rtl lint synth synth-all bench deps clean
 
 all: build
 
@@ -68,7 +69,11 @@ lint: rtl
 	@set -e; n=0; for d in $(BUILD)/gen/dh/*/; do k=$$(basename $$d); \
 	  verilator --lint-only -Wall -y $$d --top-module kh_dh_$${k}_pipe $$d/kh_dh_$${k}_pipe.v; \
 	  verilator --lint-only -Wall $$d/kh_dh_$${k}_fold.v; \
-	  n=$$((n+2)); done; echo "lint: $$n DH kernels (pipelined with its delay-line RAM and add/subtract modules, and folded) clean"
+	  n=$$((n+2)); if [ -f $$d/kh_dh_$${k}_serial.v ]; then \
+	    verilator --lint-only -Wall $$d/kh_dh_$${k}_serial.v; n=$$((n+1)); fi; \
+	  if [ -f $$d/kh_dh_$${k}_cfr.v ]; then \
+	    verilator --lint-only -Wall -y $$d --top-module kh_dh_$${k}_cfr $$d/kh_dh_$${k}_cfr.v; n=$$((n+1)); fi; \
+	  done; echo "lint: $$n DH kernels (pipelined with its delay-line RAM and add/subtract modules, folded, bit-serial, CFR-CORDIC) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \
@@ -76,6 +81,10 @@ lint: rtl
 
 synth: rtl
 	$(PY) scripts/synth.py --core $(CORE) --variant $(VARIANT) --speed $(SPEED) --build $(BUILD)
+
+bench: build
+	@mkdir -p $(BUILD)/bench
+	$(BUILD)/release/bin/bench_dh --benchmark_out=$(BUILD)/bench/bench_dh.json --benchmark_out_format=json
 
 synth-all: rtl
 	$(PY) scripts/synth.py --all --build $(BUILD)

@@ -18,7 +18,8 @@ import json
 import os
 import sys
 
-from . import biped, cordic, dh, emit_c, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_fold
+from . import (biped, cordic, dh, emit_c, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
+               verilog_dh_fold, verilog_dh_serial)
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -136,6 +137,18 @@ def cmd_dh(args) -> int:
             extra = ["/* Measured in cosimulation against these numbers (tests/cosim). */",
                      f"#define {sym}_PIPE_LATENCY {lat}", f"#define {sym}_FOLD_LATENCY {flat}",
                      f"#define {sym}_FOLD_CYCLES {cyc}"]
+            serial = None
+            if spec.get("serial"):
+                serial = verilog_dh_serial.emit_serial(c, tag, banner)
+                _write(os.path.join(d, f"kh_dh_{tag}_serial.v"), serial[0])
+                extra += [f"#define {sym}_SERIAL_LATENCY {serial[1]}",
+                          f"#define {sym}_SERIAL_CYCLES {serial[2]}"]
+            cfr_core = None
+            if c.cfr is not None:
+                cfr_core = verilog_dh_cfr.emit_cfr(c, tag, banner)
+                for fn, text in cfr_core[0].items():
+                    _write(os.path.join(d, fn), text)
+                extra += [f"#define {sym}_CFR_LATENCY {cfr_core[1]}"]
             _write(os.path.join(d, f"kh_dh_{tag}.h"), dh.header(c, banner, sym, sym + "_H", extra))
             ins, outs = verilog_dh.ports(c)
             m = dh.meta(c)
@@ -144,6 +157,14 @@ def cmd_dh(args) -> int:
                       "modules": {"pipe": f"kh_dh_{tag}_pipe", "fold": f"kh_dh_{tag}_fold"},
                       "sources": {"pipe": sorted(pipe), "fold": [f"kh_dh_{tag}_fold.v"]},
                       "inputs": ins, "outputs": outs})
+            if serial:
+                m["modules"]["serial"] = f"kh_dh_{tag}_serial"
+                m["sources"]["serial"] = [f"kh_dh_{tag}_serial.v"]
+                m.update({"serial_latency": serial[1], "serial_cycles": serial[2]})
+            if cfr_core:
+                m["modules"]["cfr"] = f"kh_dh_{tag}_cfr"
+                m["sources"]["cfr"] = sorted(cfr_core[0])
+                m["cfr_latency"] = cfr_core[1]
             _write(os.path.join(d, f"kh_dh_{tag}.json"), json.dumps(m, indent=1) + "\n")
     return 0
 

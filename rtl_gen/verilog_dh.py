@@ -57,6 +57,7 @@ class Pipe:
         self.regs: list[tuple[str, int, str]] = []
         self.rams: list[tuple[str, int, int, str]] = []
         self.uid = 0
+        self.partly_used: set[str] = set()  # registers of which only some bits are read
 
     def name(self, base: str) -> str:
         self.uid += 1
@@ -334,7 +335,18 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
         advance({(i, u) for i in turning} | {(i, v) for i in turning}, depth)
         stage += depth
 
-    # ---- output: round, zero when out of range ---------------------------------------------
+    outs, oor_out, stage = output_stage(P, c, state, oor0, stage)
+    nst = stage + 1  # register banks 0..stage
+    L = module_text(P, c, top, ram_mod, banner, nst, outs, oor_out)
+    files = {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": ram_module(ram_mod, banner),
+             f"{P.tag_addsub}.v": addsub_module(P.tag_addsub, banner)}
+    return files, nst + 1
+
+
+def output_stage(P: Pipe, c: DhCore, state, oor0: str, stage: int):
+    """Round every pose component (IW-bit values in state) half to even, zero when a joint was
+    out of range: one stage. Returns (output registers, out-of-range mask register, stage)."""
+    n, Wo, IW = c.n_joints, c.Wo, c.IW
     oor = P.delay([(oor0, n)], stage)[0]
     any_oor = P.wire("anyoor", 1, f"|{oor}")
     outs = []
@@ -349,10 +361,14 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
         P.wires += lines
         outs.append(P.reg("o", Wo, f"{any_oor} ? {_lit(Wo, 0)} : {rounded}"))
     oor_out = P.reg("om", n, oor)
-    stage += 1
-    nst = stage + 1  # register banks 0..stage
+    return outs, oor_out, stage + 1
 
-    # ---- text ----------------------------------------------------------------------------
+
+def module_text(P: Pipe, c: DhCore, top: str, ram_mod: str, banner: str, nst: int, outs, oor_out) -> list[str]:
+    """The pipelined core's module: ports, the valid chain of nst stages, every register, wire
+    and delay-line RAM of P, and the output skid buffer."""
+    n = c.n_joints
+    Wo = c.Wo
     ins, outp = ports(c)
     plist = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready"]
     plist += [f"input  wire [{w - 1}:0] {nm}" for nm, w in ins]
@@ -364,7 +380,10 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
     L += skid_buffer_decls(data_w, f"v[{nst - 1}]")
     L += vpipe.valid_chain(nst, "s_valid")
     for nm, w, _ in P.regs:
-        L.append(f"    reg signed [{w - 1}:0] {nm};" if w > 1 else f"    reg {nm};")
+        decl = f"    reg signed [{w - 1}:0] {nm};" if w > 1 else f"    reg {nm};"
+        if nm in P.partly_used:
+            decl = f"    /* verilator lint_off UNUSEDSIGNAL */{decl[3:]}  /* verilator lint_on UNUSEDSIGNAL */"
+        L.append(decl)
     for nm, w, d, _ in P.rams:
         L.append(f"    wire [{w - 1}:0] {nm}_q;")
     L += P.wires
@@ -384,12 +403,10 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
     out_cat = "{" + "m_oor_mask, m_oor, " + ", ".join(reversed([nm for nm, _ in outp[:12]])) + "}"
     L += skid_buffer_logic("last_data", out_cat)
     L += vpipe.end_module()
-    files = {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": _ram_module(ram_mod, banner),
-             f"{P.tag_addsub}.v": addsub_module(P.tag_addsub, banner)}
-    return files, nst + 1
+    return L
 
 
-def _ram_module(name: str, banner: str) -> str:
+def ram_module(name: str, banner: str) -> str:
     L = vpipe.module(name, banner, [
         "input  wire clk", "input  wire rst", "input  wire en",
         "input  wire [W-1:0] d", "output reg  [W-1:0] q"])

@@ -158,8 +158,9 @@ def one(core, variant, args):
            "yosys": subprocess.run(["yosys", "-V"], capture_output=True, text=True).stdout.strip(),
            "spec": {k: meta[k] for k in ("mode", "width", "iterations", "guard", "gain", "rounding")
                     if k in meta},
-           "latency_cycles": meta["pipe_latency"] if variant == "pipe" else meta["fold_cycles"],
-           "ii_cycles": 1 if variant == "pipe" else meta["fold_cycles"]}
+           # pipelined cores (pipe, cfr): a pose per clock; folded and bit-serial: one at a time
+           "latency_cycles": meta[f"{variant}_latency"] if variant in ("pipe", "cfr") else meta[f"{variant}_cycles"],
+           "ii_cycles": 1 if variant in ("pipe", "cfr") else meta[f"{variant}_cycles"]}
     if not args.no_generic:
         res["operators"] = operators(verilog, top, d)
         res["generic"] = generic(verilog, top, d)
@@ -178,7 +179,7 @@ def one(core, variant, args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--core")
-    ap.add_argument("--variant", choices=("pipe", "fold"), default="pipe")
+    ap.add_argument("--variant", choices=("pipe", "fold", "serial", "cfr"), default="pipe")
     ap.add_argument("--all", action="store_true", help="every generated core, both variants")
     ap.add_argument("--build", default=os.path.join(TOP, "build"))
     ap.add_argument("--freq", type=float, default=150.0, help="nextpnr target in MHz")

@@ -1,6 +1,6 @@
 // test_dh_cosim.cpp - the generated DH forward-kinematics RTL == the C model, bit for bit. Built
 // once per robot, arithmetic spec and variant with KH_VTOP / KH_VTOP_H, KH_CFG / KH_CFG_H,
-// KH_PIPE (1 pipelined, 0 folded), KH_CYCLES (latency; folded: clocks per pose, with KH_FOLD_LATENCY),
+// KH_PIPE (1 pipelined, 0 folded), KH_MODEL_CFR (1: the CFR-CORDIC model kh_dh_fk_cfr), KH_CYCLES (latency; folded: clocks per pose, with KH_FOLD_LATENCY),
 // KH_TEST_NAME.
 #include <gtest/gtest.h>
 
@@ -17,6 +17,11 @@
 namespace {
 
 const kh_dh_cfg& C = KH_CFG;
+#if KH_MODEL_CFR
+#define KH_CAT2(a, b) a##b
+#define KH_CAT(a, b) KH_CAT2(a, b)
+const kh_dh_cfr_cfg& CFR = KH_CAT(KH_CFG, _CFR);  // the CFR-CORDIC core's own model
+#endif
 
 int64_t sext(uint64_t v, unsigned w) { return (int64_t)(v << (64 - w)) >> (64 - w); }
 uint64_t mask(int64_t v, unsigned w) { return (uint64_t)v & ((1ull << w) - 1); }
@@ -51,7 +56,11 @@ struct Adapter {
     {
         int64_t p[3], r[9];
         uint32_t oor = 0;
+#if KH_MODEL_CFR
+        const unsigned st = kh_dh_fk_cfr(&C, &CFR, in.q.data(), p, r, &oor);
+#else
         const unsigned st = kh_dh_fk(&C, in.q.data(), p, r, &oor);
+#endif
         EXPECT_EQ(st & KH_DH_EINTERNAL, 0u) << show(in);
         Out o;
         for (int i = 0; i < 3; i++) o.v[i] = p[i];

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "kh_ref_dh.hpp"
+#include "kh_ref_kdl.hpp"
 #include "kh_robot.hpp"
 
 namespace {
@@ -171,41 +172,6 @@ TEST(Sanchez5ClosedForm, SeedEquation5AsPrintedIsCaughtAsWrong)
 
 // ---- against Orocos KDL ----
 
-KDL::Frame kdl_frame(const Eigen::Matrix4d &m)
-{
-    return KDL::Frame(KDL::Rotation(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)),
-                      KDL::Vector(m(0, 3), m(1, 3), m(2, 3)));
-}
-
-// A KDL segment applies its joint's motion, then its fixed frame. KDL's Segment takes that frame
-// relative to the joint at q = 0 (it stores joint.pose(0)^-1 * f_tip), so a KDL joint offset
-// would cancel out; the offset goes into the fixed frame instead, where it belongs anyway:
-// Rz(q) Rz(offset) = Rz(q + offset), and Rz, Tz commute. Standard DH then fits one segment per
-// link: Rz(q) or Tz(q), then Frame::DH = Rz(theta0) Tz(d0) Tx(a) Rx(alpha). A modified link's
-// fixed part Rx(alpha) Tx(a) comes before the motion, so it is a segment of its own,
-// Frame::DH_Craig1989 = Rx(alpha) Tx(a) Rz(theta0) Tz(d0), followed by the bare joint. Base and
-// tool are fixed segments at the ends.
-KDL::Chain kdl_chain(const kh::Robot &r)
-{
-    using KDL::Frame;
-    using KDL::Joint;
-    using KDL::Segment;
-    KDL::Chain c;
-    c.addSegment(Segment(Joint(Joint::Fixed), kdl_frame(r.base)));
-    for (const kh::RobotLink &l : r.links) {
-        const Joint moving(l.prismatic ? Joint::TransZ : Joint::RotZ);
-        const double theta0 = l.prismatic ? l.theta : l.offset, d0 = l.prismatic ? l.offset : l.d;
-        if (r.modified) {
-            c.addSegment(Segment(Joint(Joint::Fixed), Frame::DH_Craig1989(l.a, l.alpha, d0, theta0)));
-            c.addSegment(Segment(moving, Frame::Identity()));
-        } else {
-            c.addSegment(Segment(moving, Frame::DH(l.a, l.alpha, d0, theta0)));
-        }
-    }
-    c.addSegment(Segment(Joint(Joint::Fixed), kdl_frame(r.tool)));
-    return c;
-}
-
 Eigen::Matrix<double, 3, 4> kdl_fk(KDL::ChainFkSolverPos_recursive &solver, const std::vector<double> &q)
 {
     KDL::JntArray jq(static_cast<unsigned>(q.size()));
@@ -234,7 +200,7 @@ constexpr double kKdlTol = 1e-12;
 
 Worst compare_with_kdl(const kh::Robot &r, int configurations, std::mt19937_64 &g)
 {
-    const KDL::Chain c = kdl_chain(r);
+    const KDL::Chain c = kh::kdl_chain(r);
     EXPECT_EQ(c.getNrOfJoints(), r.links.size());
     KDL::ChainFkSolverPos_recursive solver(c);
     Worst w;

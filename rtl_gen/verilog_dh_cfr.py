@@ -1,0 +1,384 @@
+"""Pipelined CFR-CORDIC DH core (II = 1) for one robot, constants folded: seed 001's "parallel
+(CFR)" processing element, bit-exact with hls/kernels/kh_dh_fk_cfr.c (contract: rtl_gen/cfr.py).
+
+No carry propagates inside the chain: every component is a carry-save pair (s: CW bits, c:
+CW - 2 bits), and every stage is at most two carry-save adders and a 2-bit fixup. Layout:
+  stage 0      the joint values and their limit checks (as the conventional core)
+  translations one carry-save adder and the fixup per component, a stage per group
+  joint angle  offset, 2 pi steps and the pi pre-rotation (carry-propagate: the input side),
+               then the redundant recurrence U, one micro-step per stage, running one stage
+               ahead of the vectors: each stage estimates a few top bits of U (a short
+               addition), selects sigma in {-1, 0, +1} and registers it with the next U
+  micro-step   u -= sigma (v >> k), v += sigma (u >> k): two carry-save adders each (the
+               shifted sum and carry words), then the fixup; a constant angle's directions
+               are wiring
+  gain         the chain of carry-save adders over the CSD terms, two per stage
+  quarter turn wiring and a 2-bit decrement (the -x - 2 negation)
+  output       one carry-propagate addition s + c, then round half to even (two stages)
+Components known to be constant are folded with rtl_gen/cfr.py's own word functions, so the
+constants in the Verilog are the pairs the C model has at that point.
+"""
+from __future__ import annotations
+
+from . import cfr
+from .dh import DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT, OP_ROT_QUARTER
+from .verilog_dh import Pipe, Val, _lit, module_text, output_stage, ram_module
+
+
+def _u(w: int, v: int) -> str:
+    """Unsigned w-bit literal of v mod 2^w."""
+    return f"{w}'d{cfr.mask(v, w)}"
+
+
+class CsVal:
+    """A carry-save component: a constant pair (ints) or a pair of signal names."""
+    __slots__ = ("k", "s", "c")
+
+    def __init__(self, k: tuple[int, int] | None = None, s: str | None = None, c: str | None = None):
+        self.k, self.s, self.c = k, s, c
+
+    def is_const(self) -> bool:
+        return self.k is not None
+
+
+class CfrPipe(Pipe):
+    def __init__(self, tag: str, cw: int):
+        super().__init__(tag)
+        self.cw = cw
+        self.cs = cfr.CS(cw)
+
+    # words as Verilog expressions (unsigned, CW bits)
+    def s_text(self, x: CsVal) -> str:
+        return _u(self.cw, x.k[0]) if x.is_const() else x.s
+
+    def c_text(self, x: CsVal) -> str:
+        """The carry word zero-extended to CW bits."""
+        return _u(self.cw, x.k[1]) if x.is_const() else f"{{2'b00, {x.c}}}"
+
+    def uwire(self, base: str, w: int, expr: str, partial: bool = False) -> str:
+        """An unsigned wire; partial: only some of its bits are read (lint waiver)."""
+        nm = self.name(base)
+        line = f"    wire [{w - 1}:0] {nm} = {expr};"
+        if partial:
+            line = f"    /* verilator lint_off UNUSEDSIGNAL */{line[3:]}  /* verilator lint_on UNUSEDSIGNAL */"
+        self.wires.append(line)
+        return nm
+
+    def shr_words(self, x: CsVal, k: int) -> tuple[str, str]:
+        """(s >>> k, c >> k) as CW-bit expressions."""
+        W = self.cw
+        if x.is_const():
+            s, c = cfr.CS.shr(x.k, k)
+            return _u(W, s), _u(W, c)
+        if k == 0:
+            return x.s, f"{{2'b00, {x.c}}}"
+        s = f"{{{{{k}{{{x.s}[{W - 1}]}}}}, {x.s}[{W - 1}:{k}]}}"
+        c = f"{{{k + 2}'d0, {x.c}[{W - 3}:{k}]}}" if k <= W - 3 else _u(W, 0)
+        return s, c
+
+    def csa(self, a: str, b: str, d: str, cin: str) -> tuple[str, str]:
+        """Raw carry-save adder of three CW-bit words: (sum, carry << 1 | cin) wires."""
+        W = self.cw
+        s = self.uwire("cs", W, f"{a} ^ {b} ^ {d}")
+        # (the top majority bit leaves the word)
+        m = self.uwire("cm", W, f"({a} & {b}) | ({a} & {d}) | ({b} & {d})", partial=True)
+        c = self.uwire("cc", W, f"{{{m}[{W - 2}:0], {cin}}}")
+        return s, c
+
+    def fixup_reg(self, s: str, c: str) -> CsVal:
+        """The invariant back (2-bit add of the top bits), registered."""
+        W = self.cw
+        top = self.uwire("ft", 2, f"{s}[{W - 1}:{W - 2}] + {c}[{W - 1}:{W - 2}]")
+        cl = self.uwire("fc", W - 2, f"{c}[{W - 3}:0]")
+        rs = self.reg("s", W, f"{{{top}, {s}[{W - 3}:0]}}")
+        rc = self.reg("c", W - 2, cl)
+        return CsVal(s=rs, c=rc)
+
+    def neg(self, x: CsVal) -> CsVal:
+        """-x - 2: wiring and a 2-bit decrement of s's top bits."""
+        if x.is_const():
+            return CsVal(k=self.cs.neg(x.k))
+        W = self.cw
+        top = self.uwire("nt", 2, f"~{x.s}[{W - 1}:{W - 2}] - 2'd1")
+        s = self.uwire("ns", W, f"{{{top}, ~{x.s}[{W - 3}:0]}}")
+        c = self.uwire("nc", W - 2, f"~{x.c}")
+        return CsVal(s=s, c=c)
+
+    def cond_neg(self, x: CsVal, pre: str) -> CsVal:
+        """pre ? -x - 2 : x."""
+        n = self.neg(x)
+        W = self.cw
+        if x.is_const():
+            s = self.uwire("ps", W, f"{pre} ? {_u(W, n.k[0])} : {_u(W, x.k[0])}")
+            c = self.uwire("pc", W - 2, f"{pre} ? {_u(W - 2, n.k[1])} : {_u(W - 2, x.k[1])}")
+        else:
+            s = self.uwire("ps", W, f"{pre} ? {n.s} : {x.s}")
+            c = self.uwire("pc", W - 2, f"{pre} ? {n.c} : {x.c}")
+        return CsVal(s=s, c=c)
+
+    def add_cs(self, x: CsVal, y: tuple[str, str], nz: str, inv: str) -> CsVal:
+        """x + (nz ? (inv ? -y : y) : 0), y a pair of CW-bit word expressions; nz and inv
+        Verilog booleans (1'b0 / 1'b1 when constant)."""
+        W = self.cw
+        if nz == "1'b0":
+            b1 = b2 = _u(W, 0)
+            cin = "1'b0"
+        elif nz == "1'b1" and inv in ("1'b0", "1'b1"):
+            b1 = f"(~{y[0]})" if inv == "1'b1" else y[0]
+            b2 = f"(~{y[1]})" if inv == "1'b1" else y[1]
+            cin = inv
+        else:
+            b1 = f"({{{W}{{{nz}}}}} & ({y[0]} ^ {{{W}{{{inv}}}}}))"
+            b2 = f"({{{W}{{{nz}}}}} & ({y[1]} ^ {{{W}{{{inv}}}}}))"
+            cin = f"({nz} & {inv})"
+        s1, c1 = self.csa(self.s_text(x), self.c_text(x), b1, cin)
+        s2, c2 = self.csa(s1, c1, b2, cin)
+        return self.fixup_reg(s2, c2)
+
+    def add_word(self, x: CsVal, k: str) -> CsVal:
+        s, c = self.csa(self.s_text(x), self.c_text(x), k, "1'b0")
+        return self.fixup_reg(s, c)
+
+
+def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
+    """{file name: text} (the core and its delay-line RAM) and the latency in cycles."""
+    x = c.cfr
+    IW, Wi, N, n, W = c.IW, c.Wi, c.N, c.n_joints, x.CW
+    P = CfrPipe(tag + "_cfr", W)
+    top = f"kh_dh_{tag}_cfr"
+    ram_mod = f"kh_dh_{tag}_cfr_dly"
+    CS = P.cs
+
+    # ---- stage 0: joint values and limit checks (as the conventional core) -----------------
+    q0 = [P.reg("q", Wi, f"s_q{j}") for j in range(n)]
+    oor_bits = [f"($signed(s_q{j}) < {_lit(Wi, jt['lo'])}) | ($signed(s_q{j}) > {_lit(Wi, jt['hi'])})"
+                for j, jt in enumerate(c.joints)]
+    oor0 = P.reg("oor", n, "{" + ", ".join(reversed(oor_bits)) + "}")
+    dvals = {}
+    for j, jt in enumerate(c.joints):
+        if jt["prismatic"]:
+            qe = P.wire("qe", IW, f"{{{{{IW - Wi}{{{q0[j]}[{Wi - 1}]}}}}, {q0[j]}}}")
+            sh = f"({qe} <<< {c.LSH})" if c.LSH >= 0 else f"({qe} >>> {-c.LSH})"
+            dvals[j] = P.reg("dj", IW, f"{sh} + {_lit(IW, jt['offset'])}")
+    qs = {j: (q0[j], 0) for j in range(n)}
+    ds = {j: (dvals[j], 1) for j in dvals}
+
+    def at(src: dict, j: int, width: int, stage: int) -> str:
+        sig, st = src[j]
+        assert stage >= st, "a joint value is needed before it exists"
+        out = P.delay([(sig, width)], stage - st)[0]
+        src[j] = (out, stage)
+        return out
+
+    state = [[CsVal(k=(v, 0)) for v in vec] for vec in c.init]
+    stage = 0
+
+    def advance(keep: set, d: int):
+        """Every signal component not in keep waits d stages."""
+        sigs = [(i, k) for i in range(4) for k in range(3) if (i, k) not in keep and not state[i][k].is_const()]
+        words = []
+        for i, k in sigs:
+            words += [(state[i][k].s, W), (state[i][k].c, W - 2)]
+        outs = P.delay(words, d)
+        for m, (i, k) in enumerate(sigs):
+            state[i][k] = CsVal(s=outs[2 * m], c=outs[2 * m + 1])
+
+    def ext(sig: str, w: int) -> str:
+        """A w-bit signed signal sign-extended to CW bits."""
+        return f"{{{{{W - w}{{{sig}[{w - 1}]}}}}, {sig}}}" if W > w else sig
+
+    ops = list(c.ops)
+    k = 0
+    while k < len(ops):
+        op = ops[k]
+        live = c.cfr_live[k]
+        if op.kind in (OP_ADD_CONST, OP_ADD_JOINT):
+            group, axes = [], set()
+            while k < len(ops) and ops[k].kind in (OP_ADD_CONST, OP_ADD_JOINT) and ops[k].axis not in axes:
+                group.append(ops[k])
+                axes.add(ops[k].axis)
+                k += 1
+            if all(o.kind == OP_ADD_CONST for o in group) and all(state[0][o.axis].is_const() for o in group):
+                for o in group:
+                    state[0][o.axis] = CsVal(k=CS.add_word(state[0][o.axis].k, o.value))
+                continue
+            if any(o.kind == OP_ADD_JOINT for o in group) and stage < 1:
+                advance(set(), 1 - stage)
+                stage = 1
+            new = {}
+            for o in group:
+                cur = state[0][o.axis]
+                if o.kind == OP_ADD_CONST and cur.is_const():
+                    new[o.axis] = CsVal(k=CS.add_word(cur.k, o.value))
+                    continue
+                kw = _u(W, o.value) if o.kind == OP_ADD_CONST else ext(at(ds, o.joint, IW, stage), IW)
+                new[o.axis] = P.add_word(cur, kw)
+            advance({(0, a) for a in new if not new[a].is_const()}, 1)
+            for a, v in new.items():
+                state[0][a] = v
+            stage += 1
+            continue
+        k += 1
+        a = op.axis
+        u, v = (a + 1) % 3, (a + 2) % 3
+        if op.kind == OP_ROT_QUARTER:
+            for vec in state:
+                xu, xv = vec[u], vec[v]
+                if op.pre == 1:
+                    vec[u], vec[v] = P.neg(xv), xu
+                elif op.pre == 2:
+                    vec[u], vec[v] = P.neg(xu), P.neg(xv)
+                else:
+                    vec[u], vec[v] = xv, P.neg(xu)
+            continue
+
+        # ---- a rotation --------------------------------------------------------------------
+        turning = [i for i in range(4) if (live >> i) & 1]
+        if op.kind == OP_ROT_JOINT:
+            jt = c.joints[op.joint]
+            lead = jt["n_red"] + 3        # offset, reductions, pre-rotation, the first sigma
+            if stage < lead:
+                advance(set(), lead - stage)
+                stage = lead
+            ZW, UW = c.ZW, x.UW
+            q = at(qs, op.joint, Wi, stage - lead)
+            ze = P.wire("ze", ZW, f"{{{{{ZW - Wi}{{{q}[{Wi - 1}]}}}}, {q}}}")
+            z = P.reg("za", ZW, f"({ze} <<< {c.AG}) + {_lit(ZW, jt['offset'])}")
+            for _ in range(jt["n_red"]):
+                z = P.reg("zr", ZW, f"({z} > {_lit(ZW, c.pi_z)}) ? {z} - {_lit(ZW, c.two_pi_z)} : "
+                                    f"(({z} < {_lit(ZW, -c.pi_z)}) ? {z} + {_lit(ZW, c.two_pi_z)} : {z})")
+            hi = P.wire("ph", 1, f"{z} > {_lit(ZW, c.pi_half_z)}")
+            lo = P.wire("pl", 1, f"{z} < {_lit(ZW, -c.pi_half_z)}")
+            pre_r = P.reg("pre", 1, f"{hi} | {lo}")
+            z0 = P.reg("z", ZW, f"{hi} ? {z} - {_lit(ZW, c.pi_z)} : ({lo} ? {z} + {_lit(ZW, c.pi_z)} : {z})")
+            # the redundant recurrence: stage t computes sigma_t from U_t and U_(t+1)
+            if UW > ZW:
+                us = P.uwire("u0", UW, f"{{{{{UW - ZW}{{{z0}[{ZW - 1}]}}}}, {z0}}}")
+            else:   # |Z_0| <= pi/2 needs fewer bits than the reductions before it
+                P.partly_used.add(z0)
+                us = P.uwire("u0", UW, f"{z0}[{UW - 1}:0]")
+            uc = P.uwire("uc0", UW, _u(UW, 0))
+            pre = P.delay([(pre_r, 1)], 1)[0]
+            sig = []                       # (pos, neg) registers of each micro-step
+            E, ES, EW = x.EW, x.ES, x.EW
+            half = 1 << (x.t - 1)
+            for m, (kk, corr, three) in enumerate(x.steps):
+                e = P.uwire("e", E, f"{us}[{UW - 1}:{ES}] + {uc}[{UW - 1}:{ES}]", partial=not three)
+                if three:
+                    pos = P.wire("sp", 1, f"$signed({e}) >= {_lit(EW, half)}")
+                    neg = P.wire("sn", 1, f"$signed({e}) < {_lit(EW, -half)}")
+                else:
+                    pos = P.wire("sp", 1, f"!{e}[{E - 1}]")
+                    neg = P.wire("sn", 1, f"{e}[{E - 1}]")
+                # delay each sigma to its micro-step's stage (micro-step m runs at stage + 1 + m)
+                sig.append((P.reg("sgp", 1, pos), P.reg("sgn", 1, neg)))
+                if m + 1 < len(x.steps):
+                    A = x.const[m]
+                    d = P.uwire("ud", UW, f"{pos} ? {_u(UW, ~A)} : ({neg} ? {_u(UW, A)} : {_u(UW, 0)})")
+                    # (the doubling shifts the top bits out)
+                    ts = P.uwire("ts", UW, f"{us} ^ {uc} ^ {d}", partial=True)
+                    tm = P.uwire("tm", UW, f"({us} & {uc}) | ({us} & {d}) | ({uc} & {d})", partial=True)
+                    tc = P.uwire("tc", UW, f"{{{tm}[{UW - 2}:0], {pos}}}", partial=True)
+                    if corr:
+                        us, uc = P.reg("us", UW, ts), P.reg("uc", UW, tc)
+                    else:
+                        us = P.reg("us", UW, f"{{{ts}[{UW - 2}:0], 1'b0}}")
+                        uc = P.reg("uc", UW, f"{{{tc}[{UW - 2}:0], 1'b0}}")
+                    if m + 2 == len(x.steps):   # the last U only gives its estimate
+                        P.partly_used |= {us, uc}
+            steps = [(kk, sig[m][0], sig[m][1], m) for m, (kk, _, _) in enumerate(x.steps)]
+            csd = x.csd
+        else:
+            pre = "1'b1" if op.pre else "1'b0"
+            steps = [(j, "1'b1" if (op.sigma >> j) & 1 else "1'b0", "1'b0" if (op.sigma >> j) & 1 else "1'b1", j)
+                     for j in range(N)]
+            csd = c.csd
+        # micro-steps: stage + 1 .. stage + M
+        cur = {i: [state[i][u], state[i][v]] for i in turning}
+        for t, (kk, pos, neg, m) in enumerate(steps):
+            nxt = {}   # (a joint's sigma_t registers are at stage + t already)
+            for i in turning:
+                U, V = cur[i]
+                if t == 0 and pre != "1'b0":
+                    if pre == "1'b1":
+                        U, V = P.neg(U), P.neg(V)
+                    else:
+                        U, V = P.cond_neg(U, pre), P.cond_neg(V, pre)
+                sg = 0 if pos == neg == "1'b0" else (1 if pos == "1'b1" else (-1 if neg == "1'b1" else None))
+                if U.is_const() and V.is_const() and sg is not None:
+                    nu, nv = CS.rotate(U.k, V.k, sg, kk)
+                    nxt[i] = [CsVal(k=nu), CsVal(k=nv)]
+                    continue
+                nz = "1'b1" if sg in (1, -1) else ("1'b0" if sg == 0 else P.wire("nz", 1, f"{pos} | {neg}"))
+                bu, bv = P.shr_words(U, kk), P.shr_words(V, kk)
+                nu = P.add_cs(U, bv, nz, pos)    # u -= sigma (v >> k)
+                nv = P.add_cs(V, bu, nz, neg)    # v += sigma (u >> k)
+                nxt[i] = [nu, nv]
+            cur = nxt
+        M = len(steps)
+        # gain: the carry-save chain over the CSD terms, two adders per stage
+        nneg = sum(1 for _, g in csd if g < 0)
+        assert len(csd) >= 2, "a gain of one CSD digit is a power of two"
+        n_csa = 2 * len(csd) - 2
+        gstages = (n_csa + 1) // 2
+        for i in turning:
+            for side in range(2):
+                X = cur[i][side]
+                if X.is_const():
+                    cur[i][side] = CsVal(k=CS.gain(X.k, csd))
+                    continue
+                words = []
+                for g, (sh, sgn) in enumerate(csd):
+                    ws, wc = P.shr_words(X, sh)
+                    if sgn < 0:
+                        ws, wc = f"(~{ws})", f"(~{wc})"
+                    words.append((ws, wc))
+                acc_s, acc_c = P.uwire("gs", W, words[0][0]), P.uwire("gc", W, words[0][1])
+                flat = [w for pair in words[1:] for w in pair]
+                Xs, Xc = X.s, X.c
+                for gst in range(gstages):
+                    # this stage's words from X delayed by gst stages (one more register each)
+                    if gst > 0:
+                        Xs, Xc = P.delay([(Xs, W), (Xc, W - 2)], 1)
+                        P.partly_used |= {Xs, Xc}   # later terms use only the shifted bits
+                        Xd = CsVal(s=Xs, c=Xc)
+                        words_d = []
+                        for sh, sgn in csd:
+                            ws, wc = P.shr_words(Xd, sh)
+                            if sgn < 0:
+                                ws, wc = f"(~{ws})", f"(~{wc})"
+                            words_d += [ws, wc]
+                        flat_d = words_d[2:]
+                    else:
+                        flat_d = flat
+                    for r in range(2):
+                        idx = 2 * gst + r
+                        if idx >= n_csa:
+                            break
+                        acc_s, acc_c = P.csa(acc_s, acc_c, flat_d[idx], "1'b1" if idx < 2 * nneg else "1'b0")
+                    if gst + 1 < gstages:
+                        acc_s, acc_c = P.reg("gs", W, acc_s), P.reg("gc", W, acc_c)
+                cur[i][side] = P.fixup_reg(acc_s, acc_c)
+        for i in turning:
+            state[i][u], state[i][v] = cur[i]
+        depth = M + gstages
+        advance({(i, u) for i in turning} | {(i, v) for i in turning}, depth)
+        stage += depth
+
+    # ---- output: one carry-propagate addition, then the rounding ------------------------------
+    vals = [[None] * 3 for _ in range(4)]
+    for i in range(4):
+        for kk in range(3):
+            xv = state[i][kk]
+            if xv.is_const():
+                vals[i][kk] = Val(const=CS.value(xv.k))
+            else:
+                P.wires.append("    /* verilator lint_off UNUSEDSIGNAL */  // the sum fits IW bits")
+                sm = P.uwire("sum", W, f"{xv.s} + {{2'b00, {xv.c}}}")
+                P.wires.append("    /* verilator lint_on UNUSEDSIGNAL */")
+                vals[i][kk] = Val(expr=P.reg("v", IW, f"{sm}[{IW - 1}:0]"))
+    stage += 1
+    outs, oor_out, stage = output_stage(P, c, vals, oor0, stage)
+    nst = stage + 1
+    L = module_text(P, c, top, ram_mod, banner, nst, outs, oor_out)
+    return {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": ram_module(ram_mod, banner)}, nst + 1
