@@ -57,6 +57,8 @@ run: build
 	scripts/report_cores.py --build $(BUILD)
 	@echo
 	scripts/report_biped.py --build $(BUILD)
+	@echo
+	scripts/report_dh.py --build $(BUILD)
 
 lint: rtl
 	@set -e; n=0; for f in $(BUILD)/gen/cordic/*/*.v; do \

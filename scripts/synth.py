@@ -6,7 +6,9 @@
 
 1. Yosys 0.23 (Debian): synth; dfflegalize to plain D flip-flops (enables and resets become gates,
    as in a standard-cell library without enable flops); abc -g NAND.
-   GE = NAND + 0.5 * NOT + 6 * FF.
+   GE = NAND + 0.5 * NOT + 6 * FF; transistors ~ 4 GE (a CMOS NAND2 has four), as seed 001's
+   Table 1 counts them. Logic depth per clock: Yosys ltp -noff, the longest path in NAND/NOT
+   gates between registers (a full adder's carry is two NAND levels, seed 001's Delta).
 2. Yosys synth_ecp5 of the bare core: LUT4, CCU2C (carry cells, 2 LUT4 each), FF, MULT18X18D.
 3. nextpnr-ecp5 (the build venv's yowasp package) for an LFE5U-85F, CABGA381, fixed placer seed,
    on the core inside an out-of-context wrapper: every core input comes from a register of a
@@ -64,16 +66,21 @@ def operators(verilog, top, d):
 
 def generic(verilog, top, d):
     stat = os.path.join(d, "generic_stat.txt")
+    ltp = os.path.join(d, "generic_ltp.txt")
     script = (f"read_verilog {READ} {verilog}; synth -flatten -top {top}; dfflegalize -cell $_DFF_P_ 01; "
-              f"abc -g NAND; opt_clean; tee -o {stat} stat")
+              f"abc -g NAND; opt_clean; tee -o {stat} stat; tee -q -o {ltp} ltp -noff")
     secs = run(["yosys", "-q", "-p", script], os.path.join(d, "generic.log"), d)
     c = cells(open(stat).read())
+    # logic depth per clock: the longest path of NAND/NOT gates between registers (ports count
+    # as registers: the cores register their inputs and outputs)
+    m = re.search(r"Longest topological path in \S+ \(length=(\d+)\)", open(ltp).read())
     other = {k: v for k, v in c.items() if k not in ("$_NAND_", "$_NOT_", "$_DFF_P_")}
     if other:
         sys.exit(f"synth: unexpected cells after abc -g NAND: {other}")
     nand, inv, ff = c.get("$_NAND_", 0), c.get("$_NOT_", 0), c.get("$_DFF_P_", 0)
-    return {"nand": nand, "not": inv, "ff": ff, "ge": nand + 0.5 * inv + 6 * ff,
-            "seconds": round(secs, 1)}
+    ge = nand + 0.5 * inv + 6 * ff
+    return {"nand": nand, "not": inv, "ff": ff, "ge": ge, "transistors_est": 4 * ge,
+            "logic_depth_gates": int(m.group(1)) if m else None, "seconds": round(secs, 1)}
 
 
 def wrapper(meta, top, path):
