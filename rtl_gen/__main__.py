@@ -124,7 +124,8 @@ def cmd_dh(args) -> int:
                 return 2
             if not _name_matches_file(sp, c.name):
                 return 2
-            tag = f"{r.name}_{c.name}"
+            # a robot name may hold '-' (docs/robot_files.md); Verilog and C identifiers may not
+            tag = f"{r.name.replace('-', '_')}_{c.name}"
             d = os.path.join(args.out, tag)
             os.makedirs(d, exist_ok=True)
             banner = _banner(os.path.relpath(sp), spec) + f"\nrobot: {os.path.relpath(r.path)}"

@@ -76,7 +76,7 @@ run "" fk
 # check wants a file the cache has not seen
 cat >"$T/arm.yaml" <<YAML
 # run $$-$RANDOM-$(date +%s%N)
-name: arm2
+name: arm-2   # a hyphen: allowed in names, not in Verilog or C identifiers
 angle_unit: deg
 links:
   - {joint: revolute, a: 1, limits: [-90, 90]}
