@@ -140,7 +140,11 @@ def cmd_dh(args) -> int:
                      f"#define {sym}_FOLD_CYCLES {cyc}"]
             serial = None
             if spec.get("serial"):
-                serial = verilog_dh_serial.emit_serial(c, tag, banner)
+                try:
+                    serial = verilog_dh_serial.emit_serial(c, tag, banner)
+                except cordic.SpecError as e:
+                    print(f"rtl_gen: {sp} with robot {rb}: {e}", file=sys.stderr)
+                    return 2
                 _write(os.path.join(d, f"kh_dh_{tag}_serial.v"), serial[0])
                 extra += [f"#define {sym}_SERIAL_LATENCY {serial[1]}",
                           f"#define {sym}_SERIAL_CYCLES {serial[2]}"]
