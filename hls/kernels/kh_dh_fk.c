@@ -5,8 +5,7 @@
  */
 #include "kh_dh_fk.h"
 
-/* The joint angle in Z units, reduced to [-pi, pi] by the configured number of 2 pi steps. */
-static int64_t kh_dh_angle(const kh_dh_cfg *c, unsigned j, int64_t q)
+int64_t kh_dh_joint_angle(const kh_dh_cfg *c, unsigned j, int64_t q)
 {
     int64_t z = kh_shl(q, c->angle_guard) + c->offset[j];
     unsigned k;
@@ -23,6 +22,39 @@ angle_reduce:
     return z;
 }
 
+int64_t kh_dh_joint_length(const kh_dh_cfg *c, unsigned j, int64_t q)
+{
+    return (c->len_shift >= 0 ? kh_shl(q, (unsigned)c->len_shift) : kh_asr(q, (unsigned)-c->len_shift)) +
+           c->offset[j];
+}
+
+uint32_t kh_dh_limits(const kh_dh_cfg *c, const int64_t q[KH_DH_MAX_JOINTS], int64_t p[3], int64_t r[9])
+{
+    unsigned i, k;
+    uint32_t oor = 0;
+clear:
+    for (k = 0; k < 9; k++) {
+#pragma HLS UNROLL
+        if (k < 3)
+            p[k] = 0;
+        r[k] = 0;
+    }
+limits:
+    for (i = 0; i < KH_DH_MAX_JOINTS; i++) {
+#pragma HLS UNROLL
+        if (i < c->n_joints && (q[i] < c->lo[i] || q[i] > c->hi[i]))
+            oor |= (uint32_t)1 << i;
+    }
+    return oor;
+}
+
+int64_t kh_dh_output(const kh_dh_cfg *c, int64_t v, unsigned *st)
+{
+    const int64_t o = kh_round_shr(v, c->out_shift, KH_ROUND_RNE);
+    *st |= kh_fits_signed(o, c->out_width) ? 0u : KH_DH_EINTERNAL;
+    return o;
+}
+
 /* One operation of the program on the four vectors; returns status bits. */
 static unsigned kh_dh_step(const kh_dh_cfg *c, const kh_dh_op *op, const int64_t q[KH_DH_MAX_JOINTS],
                            int64_t vec[KH_ROT_VECTORS][3])
@@ -36,9 +68,7 @@ static unsigned kh_dh_step(const kh_dh_cfg *c, const kh_dh_op *op, const int64_t
         return st;
     }
     if (op->kind == KH_DH_ADD_JOINT) {
-        int64_t d = c->len_shift >= 0 ? kh_shl(q[op->joint], (unsigned)c->len_shift)
-                                      : kh_asr(q[op->joint], (unsigned)-c->len_shift);
-        vec[0][a] += d + c->offset[op->joint];
+        vec[0][a] += kh_dh_joint_length(c, op->joint, q[op->joint]);
         st |= kh_fits_signed(vec[0][a], c->iw) ? 0u : KH_DH_EINTERNAL;
         return st;
     }
@@ -69,7 +99,7 @@ gather:
         uint64_t sigma = op->sigma;
         unsigned pre = op->pre;
         if (op->kind == KH_DH_ROT_JOINT) {
-            int64_t z = kh_dh_angle(c, op->joint, q[op->joint]), z_end;
+            int64_t z = kh_dh_joint_angle(c, op->joint, q[op->joint]), z_end;
             st |= kh_fits_signed(z, c->zw) ? 0u : KH_DH_EINTERNAL;
             sigma = kh_rot_sigma(c->atan, c->iters, c->pi_half_z, c->pi_z, z, &pre, &z_end);
             st |= kh_fits_signed(z_end, c->zw) ? 0u : KH_DH_EINTERNAL;
@@ -91,21 +121,8 @@ unsigned kh_dh_fk(const kh_dh_cfg *c, const int64_t q[KH_DH_MAX_JOINTS], int64_t
 {
     int64_t vec[KH_ROT_VECTORS][3];
     unsigned st = KH_DH_OK, i, k, n;
-    uint32_t oor = 0;
+    const uint32_t oor = kh_dh_limits(c, q, p, r);
 
-clear:
-    for (k = 0; k < 9; k++) {
-#pragma HLS UNROLL
-        if (k < 3)
-            p[k] = 0;
-        r[k] = 0;
-    }
-limits:
-    for (i = 0; i < KH_DH_MAX_JOINTS; i++) {
-#pragma HLS UNROLL
-        if (i < c->n_joints && (q[i] < c->lo[i] || q[i] > c->hi[i]))
-            oor |= (uint32_t)1 << i;
-    }
     *oor_joints = oor;
     if (oor)
         return KH_DH_OUT_OF_RANGE;
@@ -130,13 +147,11 @@ program:
 outputs:
     for (k = 0; k < 3; k++) {
 #pragma HLS UNROLL
-        p[k] = kh_round_shr(vec[0][k], c->out_shift, KH_ROUND_RNE);
-        st |= kh_fits_signed(p[k], c->out_width) ? 0u : KH_DH_EINTERNAL;
+        p[k] = kh_dh_output(c, vec[0][k], &st);
     outputs_axes:
         for (i = 0; i < 3; i++) { /* r[k][i] = axis i, component k */
 #pragma HLS UNROLL
-            r[3 * k + i] = kh_round_shr(vec[1 + i][k], c->out_shift, KH_ROUND_RNE);
-            st |= kh_fits_signed(r[3 * k + i], c->out_width) ? 0u : KH_DH_EINTERNAL;
+            r[3 * k + i] = kh_dh_output(c, vec[1 + i][k], &st);
         }
     }
     return st;

@@ -74,6 +74,17 @@ typedef struct {
 unsigned kh_dh_fk(const kh_dh_cfg *c, const int64_t q[KH_DH_MAX_JOINTS], int64_t p[3],
                   int64_t r[9], uint32_t *oor_joints);
 
+/* Pieces shared with the other models of the same program (kh_dh_fk_cfr.c):
+   the joint angle in Z units, reduced to [-pi, pi] by the configured number of 2 pi steps; */
+int64_t kh_dh_joint_angle(const kh_dh_cfg *c, unsigned j, int64_t q);
+/* a prismatic joint's translation, (q << len_shift) + offset, pos_frac fraction bits; */
+int64_t kh_dh_joint_length(const kh_dh_cfg *c, unsigned j, int64_t q);
+/* p and r cleared, and the mask of the joints outside their limits; */
+uint32_t kh_dh_limits(const kh_dh_cfg *c, const int64_t q[KH_DH_MAX_JOINTS], int64_t p[3], int64_t r[9]);
+/* an internal value rounded half to even to the output word (KH_DH_EINTERNAL into *st if it
+   does not fit). */
+int64_t kh_dh_output(const kh_dh_cfg *c, int64_t v, unsigned *st);
+
 #ifdef __cplusplus
 }
 #endif

@@ -5,23 +5,6 @@
  */
 #include "kh_dh_fk_cfr.h"
 
-static int64_t kh_dh_cfr_angle(const kh_dh_cfg *c, unsigned j, int64_t q)
-{
-    int64_t z = kh_shl(q, c->angle_guard) + c->offset[j];
-    unsigned k;
-cfr_angle_reduce:
-    for (k = 0; k < 4; k++) {
-#pragma HLS UNROLL
-        if (k < c->n_red[j]) {
-            if (z > c->pi_z)
-                z -= c->two_pi_z;
-            else if (z < -c->pi_z)
-                z += c->two_pi_z;
-        }
-    }
-    return z;
-}
-
 static unsigned kh_dh_cfr_step(const kh_dh_cfg *c, const kh_dh_cfr_cfg *x, unsigned n,
                                const int64_t q[KH_DH_MAX_JOINTS], kh_cs vec[KH_ROT_VECTORS][3])
 {
@@ -30,10 +13,7 @@ static unsigned kh_dh_cfr_step(const kh_dh_cfg *c, const kh_dh_cfr_cfg *x, unsig
     unsigned st = KH_DH_OK, i, j;
     kh_cs u[KH_ROT_VECTORS], v[KH_ROT_VECTORS];
     if (op->kind == KH_DH_ADD_CONST || op->kind == KH_DH_ADD_JOINT) {
-        int64_t k = op->value;
-        if (op->kind == KH_DH_ADD_JOINT)
-            k = (c->len_shift >= 0 ? kh_shl(q[op->joint], (unsigned)c->len_shift)
-                                   : kh_asr(q[op->joint], (unsigned)-c->len_shift)) + c->offset[op->joint];
+        const int64_t k = op->kind == KH_DH_ADD_JOINT ? kh_dh_joint_length(c, op->joint, q[op->joint]) : op->value;
         st |= kh_fits_signed(k, c->iw) ? 0u : KH_DH_EINTERNAL;
         vec[0][a] = kh_cs_add_word(vec[0][a], k, cw);
         st |= kh_fits_signed(kh_cs_value(vec[0][a]), c->iw) ? 0u : KH_DH_EINTERNAL;
@@ -63,7 +43,7 @@ cfr_gather:
         }
     } else if (op->kind == KH_DH_ROT_JOINT) {
         int8_t sigma[KH_CFR_MAX_MICRO];
-        int64_t z = kh_dh_cfr_angle(c, op->joint, q[op->joint]);
+        int64_t z = kh_dh_joint_angle(c, op->joint, q[op->joint]);
         unsigned pre = 0;
         st |= kh_fits_signed(z, c->zw) ? 0u : KH_DH_EINTERNAL;
         if (z > c->pi_half_z) {
@@ -105,21 +85,8 @@ unsigned kh_dh_fk_cfr(const kh_dh_cfg *c, const kh_dh_cfr_cfg *x, const int64_t 
 {
     kh_cs vec[KH_ROT_VECTORS][3];
     unsigned st = KH_DH_OK, i, k, n;
-    uint32_t oor = 0;
+    const uint32_t oor = kh_dh_limits(c, q, p, r);
 
-cfr_clear:
-    for (k = 0; k < 9; k++) {
-#pragma HLS UNROLL
-        if (k < 3)
-            p[k] = 0;
-        r[k] = 0;
-    }
-cfr_limits:
-    for (i = 0; i < KH_DH_MAX_JOINTS; i++) {
-#pragma HLS UNROLL
-        if (i < c->n_joints && (q[i] < c->lo[i] || q[i] > c->hi[i]))
-            oor |= (uint32_t)1 << i;
-    }
     *oor_joints = oor;
     if (oor)
         return KH_DH_OUT_OF_RANGE;
@@ -147,15 +114,13 @@ cfr_outputs:
         /* the one carry-propagate addition per component, then the rounding */
         const int64_t pv = kh_cs_value(vec[0][k]);
         st |= kh_fits_signed(pv, c->iw) ? 0u : KH_DH_EINTERNAL;
-        p[k] = kh_round_shr(pv, c->out_shift, KH_ROUND_RNE);
-        st |= kh_fits_signed(p[k], c->out_width) ? 0u : KH_DH_EINTERNAL;
+        p[k] = kh_dh_output(c, pv, &st);
     cfr_outputs_axes:
         for (i = 0; i < 3; i++) {
 #pragma HLS UNROLL
             const int64_t av = kh_cs_value(vec[1 + i][k]);
             st |= kh_fits_signed(av, c->iw) ? 0u : KH_DH_EINTERNAL;
-            r[3 * k + i] = kh_round_shr(av, c->out_shift, KH_ROUND_RNE);
-            st |= kh_fits_signed(r[3 * k + i], c->out_width) ? 0u : KH_DH_EINTERNAL;
+            r[3 * k + i] = kh_dh_output(c, av, &st);
         }
     }
     return st;
