@@ -19,9 +19,7 @@ def addsub_module_name(tag: str) -> str:
 
 def addsub_module(name: str, banner: str) -> str:
     L = vpipe.module(name, banner, ["input  wire [W-1:0] a", "input  wire [W-1:0] b",
-                                    "input  wire sub", "output wire [W-1:0] y"])
-    hdr = L.index(f"module {name} (")
-    L[hdr] = f"module {name} #(parameter W = 8) ("
+                                    "input  wire sub", "output wire [W-1:0] y"], "parameter W = 8")
     L += [
         "`ifdef KH_YOSYS_ALU",
         "    // Yosys only (read_verilog -icells): B inverted and a carry-in of 1 when sub",

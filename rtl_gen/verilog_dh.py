@@ -146,14 +146,31 @@ def ports(c: DhCore) -> tuple[list[tuple[str, int]], list[tuple[str, int]]]:
     return ins, outs
 
 
-def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
-    """{file name: text} (the core and its delay-line RAM) and the latency in cycles."""
-    IW, Wi, Wo, N, n = c.IW, c.Wi, c.Wo, c.N, c.n_joints
-    P = Pipe(tag)
-    top = f"kh_dh_{tag}_pipe"
-    ram_mod = f"kh_dh_{tag}_dly"
+class JointInputs:
+    """The joint values (registered at stage 0) and the prismatic translations (q << LSH) +
+    offset (stage 1), delayed on demand to the stage that needs them."""
 
-    # ---- stage 0: joint values and limit checks ------------------------------------------
+    def __init__(self, P: Pipe, q: dict, d: dict, Wi: int, IW: int):
+        self.P, self.q, self.d, self.Wi, self.IW = P, q, d, Wi, IW
+
+    @staticmethod
+    def _at(P: Pipe, src: dict, j: int, width: int, stage: int) -> str:
+        sig, st = src[j]
+        assert stage >= st, "a joint value is needed before it exists"
+        out = P.delay([(sig, width)], stage - st)[0]
+        src[j] = (out, stage)
+        return out
+
+    def angle(self, j: int, stage: int) -> str:
+        return self._at(self.P, self.q, j, self.Wi, stage)
+
+    def length(self, j: int, stage: int) -> str:
+        return self._at(self.P, self.d, j, self.IW, stage)
+
+
+def joint_inputs(P: Pipe, c: DhCore) -> tuple[str, JointInputs]:
+    """Stage 0 of a pipelined core: the joint registers and the out-of-range mask register."""
+    Wi, IW, n = c.Wi, c.IW, c.n_joints
     q0 = [P.reg("q", Wi, f"s_q{j}") for j in range(n)]
     oor_bits = []
     for j, jt in enumerate(c.joints):
@@ -167,16 +184,35 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
             qe = P.wire("qe", IW, f"{{{{{IW - Wi}{{{q0[j]}[{Wi - 1}]}}}}, {q0[j]}}}")
             sh = f"({qe} <<< {c.LSH})" if c.LSH >= 0 else f"({qe} >>> {-c.LSH})"
             dvals[j] = P.reg("dj", IW, f"{sh} + {_lit(IW, jt['offset'])}")
-    qs = {j: (q0[j], 0) for j in range(n)}            # joint value and the stage it is at
-    ds = {j: (dvals[j], 1) for j in dvals}
+    # joint value and the stage it is at
+    return oor0, JointInputs(P, {j: (q0[j], 0) for j in range(n)}, {j: (dvals[j], 1) for j in dvals}, Wi, IW)
 
-    def at(src: dict, j: int, width: int, stage: int) -> str:
-        sig, st = src[j]
-        assert stage >= st, "a joint value is needed before it exists"
-        out = P.delay([(sig, width)], stage - st)[0]
-        src[j] = (out, stage)
-        return out
 
+def angle_input(P: Pipe, c: DhCore, joint: int, q: str) -> tuple[str, str]:
+    """A joint's angle path: offset, n_red steps of 2 pi, the pi pre-rotation, one register
+    each. Returns the registers (pre-rotation flag, Z_0)."""
+    ZW, Wi, jt = c.ZW, c.Wi, c.joints[joint]
+    ze = P.wire("ze", ZW, f"{{{{{ZW - Wi}{{{q}[{Wi - 1}]}}}}, {q}}}")
+    z = P.reg("za", ZW, f"({ze} <<< {c.AG}) + {_lit(ZW, jt['offset'])}")
+    for _ in range(jt["n_red"]):
+        z = P.reg("zr", ZW, f"({z} > {_lit(ZW, c.pi_z)}) ? {z} - {_lit(ZW, c.two_pi_z)} : "
+                            f"(({z} < {_lit(ZW, -c.pi_z)}) ? {z} + {_lit(ZW, c.two_pi_z)} : {z})")
+    hi = P.wire("ph", 1, f"{z} > {_lit(ZW, c.pi_half_z)}")
+    lo = P.wire("pl", 1, f"{z} < {_lit(ZW, -c.pi_half_z)}")
+    pre = P.reg("pre", 1, f"{hi} | {lo}")
+    zk = P.reg("z", ZW, f"{hi} ? {z} - {_lit(ZW, c.pi_z)} : ({lo} ? {z} + {_lit(ZW, c.pi_z)} : {z})")
+    return pre, zk
+
+
+def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
+    """{file name: text} (the core and its delay-line RAM) and the latency in cycles."""
+    IW, N = c.IW, c.N
+    P = Pipe(tag)
+    top = f"kh_dh_{tag}_pipe"
+    ram_mod = f"kh_dh_{tag}_dly"
+
+    # ---- stage 0: joint values and limit checks ------------------------------------------
+    oor0, J = joint_inputs(P, c)
     state = [[Val(const=v) for v in vec] for vec in c.init]
     stage = 0
 
@@ -211,7 +247,7 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
                 if o.kind == OP_ADD_CONST and cur.is_const():
                     new[o.axis] = Val(const=cur.const + o.value)
                     continue
-                rhs = _lit(IW, o.value) if o.kind == OP_ADD_CONST else at(ds, o.joint, IW, stage)
+                rhs = _lit(IW, o.value) if o.kind == OP_ADD_CONST else J.length(o.joint, stage)
                 new[o.axis] = Val(expr=P.reg("tr", IW, f"{cur.text(IW)} + {rhs}"))
             advance({(0, a) for a in new if not new[a].is_const()}, 1)
             for a, v in new.items():
@@ -240,18 +276,8 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
             if stage < lead:              # the angle path needs these stages before the vectors
                 advance(set(), lead - stage)
                 stage = lead
-            ZW, ZF = c.ZW, c.ZF
-            q = at(qs, op.joint, Wi, stage - lead)
-            ze = P.wire("ze", ZW, f"{{{{{ZW - Wi}{{{q}[{Wi - 1}]}}}}, {q}}}")
-            z = P.reg("za", ZW, f"({ze} <<< {c.AG}) + {_lit(ZW, jt['offset'])}")
-            for _ in range(jt["n_red"]):
-                z = P.reg("zr", ZW, f"({z} > {_lit(ZW, c.pi_z)}) ? {z} - {_lit(ZW, c.two_pi_z)} : "
-                                    f"(({z} < {_lit(ZW, -c.pi_z)}) ? {z} + {_lit(ZW, c.two_pi_z)} : {z})")
-            hi = P.wire("ph", 1, f"{z} > {_lit(ZW, c.pi_half_z)}")
-            lo = P.wire("pl", 1, f"{z} < {_lit(ZW, -c.pi_half_z)}")
-            pre = P.reg("pre", 1, f"{hi} | {lo}")
-            zk = P.reg("z", ZW, f"{hi} ? {z} - {_lit(ZW, c.pi_z)} : ({lo} ? {z} + {_lit(ZW, c.pi_z)} : {z})")
-            zw = ZW
+            pre, zk = angle_input(P, c, op.joint, J.angle(op.joint, stage - lead))
+            zw = c.ZW
         else:
             pre = bool(op.pre)
         # iterations: stage + 1 .. stage + N
@@ -409,11 +435,7 @@ def module_text(P: Pipe, c: DhCore, top: str, ram_mod: str, banner: str, nst: in
 def ram_module(name: str, banner: str) -> str:
     L = vpipe.module(name, banner, [
         "input  wire clk", "input  wire rst", "input  wire en",
-        "input  wire [W-1:0] d", "output reg  [W-1:0] q"])
-    # parameters go before the port list in Verilog-2005: rebuild the header
-    L = [l for l in L]
-    hdr = L.index(f"module {name} (")
-    L[hdr] = f"module {name} #(parameter W = 8, parameter D = 8) ("
+        "input  wire [W-1:0] d", "output reg  [W-1:0] q"], "parameter W = 8, parameter D = 8")
     L += [
         "    // d delayed by D enabled cycles: D - 1 entries read before they are written, then q",
         "    localparam N = D - 1;",

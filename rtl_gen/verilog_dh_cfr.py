@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from . import cfr
 from .dh import DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT, OP_ROT_QUARTER
-from .verilog_dh import Pipe, Val, _lit, module_text, output_stage, ram_module
+from .verilog_dh import Pipe, Val, _lit, angle_input, joint_inputs, module_text, output_stage, ram_module
 
 
 def _u(w: int, v: int) -> str:
@@ -143,32 +143,14 @@ class CfrPipe(Pipe):
 def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
     """{file name: text} (the core and its delay-line RAM) and the latency in cycles."""
     x = c.cfr
-    IW, Wi, N, n, W = c.IW, c.Wi, c.N, c.n_joints, x.CW
+    IW, N, W = c.IW, c.N, x.CW
     P = CfrPipe(tag + "_cfr", W)
     top = f"kh_dh_{tag}_cfr"
     ram_mod = f"kh_dh_{tag}_cfr_dly"
     CS = P.cs
 
     # ---- stage 0: joint values and limit checks (as the conventional core) -----------------
-    q0 = [P.reg("q", Wi, f"s_q{j}") for j in range(n)]
-    oor_bits = [f"($signed(s_q{j}) < {_lit(Wi, jt['lo'])}) | ($signed(s_q{j}) > {_lit(Wi, jt['hi'])})"
-                for j, jt in enumerate(c.joints)]
-    oor0 = P.reg("oor", n, "{" + ", ".join(reversed(oor_bits)) + "}")
-    dvals = {}
-    for j, jt in enumerate(c.joints):
-        if jt["prismatic"]:
-            qe = P.wire("qe", IW, f"{{{{{IW - Wi}{{{q0[j]}[{Wi - 1}]}}}}, {q0[j]}}}")
-            sh = f"({qe} <<< {c.LSH})" if c.LSH >= 0 else f"({qe} >>> {-c.LSH})"
-            dvals[j] = P.reg("dj", IW, f"{sh} + {_lit(IW, jt['offset'])}")
-    qs = {j: (q0[j], 0) for j in range(n)}
-    ds = {j: (dvals[j], 1) for j in dvals}
-
-    def at(src: dict, j: int, width: int, stage: int) -> str:
-        sig, st = src[j]
-        assert stage >= st, "a joint value is needed before it exists"
-        out = P.delay([(sig, width)], stage - st)[0]
-        src[j] = (out, stage)
-        return out
+    oor0, J = joint_inputs(P, c)
 
     state = [[CsVal(k=(v, 0)) for v in vec] for vec in c.init]
     stage = 0
@@ -211,7 +193,7 @@ def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
                 if o.kind == OP_ADD_CONST and cur.is_const():
                     new[o.axis] = CsVal(k=CS.add_word(cur.k, o.value))
                     continue
-                kw = _u(W, o.value) if o.kind == OP_ADD_CONST else ext(at(ds, o.joint, IW, stage), IW)
+                kw = _u(W, o.value) if o.kind == OP_ADD_CONST else ext(J.length(o.joint, stage), IW)
                 new[o.axis] = P.add_word(cur, kw)
             advance({(0, a) for a in new if not new[a].is_const()}, 1)
             for a, v in new.items():
@@ -241,16 +223,7 @@ def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
                 advance(set(), lead - stage)
                 stage = lead
             ZW, UW = c.ZW, x.UW
-            q = at(qs, op.joint, Wi, stage - lead)
-            ze = P.wire("ze", ZW, f"{{{{{ZW - Wi}{{{q}[{Wi - 1}]}}}}, {q}}}")
-            z = P.reg("za", ZW, f"({ze} <<< {c.AG}) + {_lit(ZW, jt['offset'])}")
-            for _ in range(jt["n_red"]):
-                z = P.reg("zr", ZW, f"({z} > {_lit(ZW, c.pi_z)}) ? {z} - {_lit(ZW, c.two_pi_z)} : "
-                                    f"(({z} < {_lit(ZW, -c.pi_z)}) ? {z} + {_lit(ZW, c.two_pi_z)} : {z})")
-            hi = P.wire("ph", 1, f"{z} > {_lit(ZW, c.pi_half_z)}")
-            lo = P.wire("pl", 1, f"{z} < {_lit(ZW, -c.pi_half_z)}")
-            pre_r = P.reg("pre", 1, f"{hi} | {lo}")
-            z0 = P.reg("z", ZW, f"{hi} ? {z} - {_lit(ZW, c.pi_z)} : ({lo} ? {z} + {_lit(ZW, c.pi_z)} : {z})")
+            pre_r, z0 = angle_input(P, c, op.joint, J.angle(op.joint, stage - lead))
             # the redundant recurrence: stage t computes sigma_t from U_t and U_(t+1)
             if UW > ZW:
                 us = P.uwire("u0", UW, f"{{{{{UW - ZW}{{{z0}[{ZW - 1}]}}}}, {z0}}}")

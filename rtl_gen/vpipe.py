@@ -45,10 +45,11 @@ def valid_chain(n: int, src: str = "i_valid", name: str = "v") -> list[str]:
     return L
 
 
-def module(name: str, banner: str, ports: list[str]) -> list[str]:
+def module(name: str, banner: str, ports: list[str], params: str = "") -> list[str]:
+    """Module header: the banner as comments, ANSI ports; params e.g. "parameter W = 8"."""
     L = [f"// {line}" if line else "//" for line in banner.splitlines()]
     L.append("`default_nettype none")
-    L.append(f"module {name} (")
+    L.append(f"module {name} #({params}) (" if params else f"module {name} (")
     for i, p in enumerate(ports):
         L.append(f"    {p}{',' if i + 1 < len(ports) else ''}")
     L.append(");")
