@@ -9,7 +9,8 @@ kh_biped_<n>_leg (bare, one leg):
   then two square-root pipelines (D 4^e5, D 4^e6) while the two integer vectors go through their
   CORDIC vectoring and wait; then the two square-root vectors through theirs; one final stage
   forms theta1, theta2 = pi - theta1, theta5 = a5 - ax, theta6, theta7 = pi - theta5 - theta6.
-kh_biped_<n>_pipe: both legs and the output skid buffer; valid/ready with full backpressure.
+kh_biped_<n>_pipe: both legs (enable tied high: they run free) and the output FIFO whose credits
+                  drive s_ready (vpipe.credit_fifo); valid/ready with full backpressure.
 """
 from __future__ import annotations
 
@@ -289,14 +290,17 @@ def emit_top(b: Biped, banner: str, leg_latency: int) -> tuple[str, int]:
     ports, names = _top_ports(b)
     L = vpipe.module(f"kh_biped_{b.name}_pipe", banner, ports)
     OB = 10 * w.AO + 8
-    L += verilog_cordic.skid_buffer_decls(OB, "leg_valid")
+    cat = "{r_f0, r_f1, l_f0, l_f1, r_s0, r_s1, r_s2, l_s0, l_s1, l_s2, r_flags, l_flags}"
+    outs = "{" + ", ".join(names) + ", m_flags_r, m_flags_l}"
+    fifo, latency = vpipe.credit_fifo(OB, leg_latency, "leg_valid", "leg_data", outs)
+    L += fifo
     L.append("    wire leg_valid, leg_valid_l_unused;")
     for s, _ in legs:
         L.append(f"    wire [{w.AO - 1}:0] {s}_f0, {s}_f1, {s}_s0, {s}_s1, {s}_s2;")
         L.append(f"    wire [3:0] {s}_flags;")
     for s, _ in legs:
         ov = "leg_valid" if s == "r" else "leg_valid_l"
-        L.append(f"    kh_biped_{b.name}_leg leg_{s} (.clk(clk), .rst(rst), .en(en), .i_valid(s_valid), "
+        L.append(f"    kh_biped_{b.name}_leg leg_{s} (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), "
                  f".x(s_x{s}), .y(s_y{s}), .z(s_z{s}), .l1(s_l1{s}), .l2(s_l2{s}), .o_valid({ov}), "
                  f".th_front0({s}_f0), .th_front1({s}_f1), .th_side0({s}_s0), .th_side1({s}_s1), "
                  f".th_side2({s}_s2), .flags({s}_flags));")
@@ -305,12 +309,9 @@ def emit_top(b: Biped, banner: str, leg_latency: int) -> tuple[str, int]:
     L.append("    /* verilator lint_on UNUSEDSIGNAL */")
     L.append("    assign leg_valid_l_unused = leg_valid_l;")
     # theta1..10: r front (1, 2), l front (3, 4), r side (5, 6, 7), l side (8, 9, 10)
-    cat = "{r_f0, r_f1, l_f0, l_f1, r_s0, r_s1, r_s2, l_s0, l_s1, l_s2, r_flags, l_flags}"
     L.append(f"    wire [{OB - 1}:0] leg_data = {cat};")
-    outs = "{" + ", ".join(names) + ", m_flags_r, m_flags_l}"
-    L += verilog_cordic.skid_buffer_logic("leg_data", outs)
     L += vpipe.end_module()
-    return "\n".join(L) + "\n", leg_latency + 1
+    return "\n".join(L) + "\n", latency
 
 
 def emit_all(b: Biped, banner: str):

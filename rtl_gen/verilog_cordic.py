@@ -1,9 +1,9 @@
 """Verilog-2005 for a CORDIC core: a pipelined (II=1) and a folded (one iteration stage) variant.
 
 Both implement the arithmetic contract of cordic.py bit for bit. Handshake: valid/ready with full
-backpressure. The pipelined core advances all stages on one enable that depends only on registers
-(the last stage's valid and the output skid buffer's ready), so m_ready never reaches the stage
-registers combinationally.
+backpressure. The pipelined core's stages run free (no enable); results land in an output FIFO
+whose credits drive s_ready (vpipe.credit_fifo), so neither a stall nor m_ready reaches the stage
+registers. The bare core (for kernels) keeps an enable port for composition.
 """
 from __future__ import annotations
 
@@ -515,73 +515,32 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
         L.append(f"    // {nstages} pipeline stages, all advancing on en; valid travels with the data")
     else:
         L = _header(c, "pipe", banner)
-        L.append(f"    // {nstages} pipeline stages + output register; one result per clock")
-    L.append(f"    reg [{nstages - 1}:0] v;")
+        L.append(f"    // {nstages} free-running pipeline stages, then the output FIFO; one result per clock")
     for name, w, sgn in P.regs:
         L.append(f"    reg {'signed ' if sgn else ''}[{w - 1}:0] {name};" if w > 1 else f"    reg {name};")
     if bare:
         L.append("    wire s_valid = i_valid;")
+        L += vpipe.valid_chain(nstages, "s_valid")
     else:
-        L.extend(skid_buffer_decls(_out_bits(c), f"v[{nstages - 1}]"))
+        fifo, latency = vpipe.credit_fifo(_out_bits(c), nstages, f"v[{nstages - 1}]", f"r{last}_out",
+                                          _out_concat(c))
+        L += fifo
+        L += vpipe.free_valid_chain(nstages, "acc")
     L.extend(B)
     L.append("    always @(posedge clk) begin")
-    L.append("        if (rst)")
-    L.append(f"            v <= {nstages}'d0;")
-    L.append("        else if (en)")
-    if nstages > 1:
-        L.append(f"            v <= {{v[{nstages - 2}:0], s_valid}};")
-    else:
-        L.append("            v <= s_valid;")
-    L.append("    end")
-    L.append("    always @(posedge clk) begin")
-    L.append("        if (en) begin")
+    if bare:
+        L.append("        if (en) begin")
     L.extend(P.assigns)
-    L.append("        end")
+    if bare:
+        L.append("        end")
     L.append("    end")
     if bare:
         L.append(f"    assign o_valid = v[{nstages - 1}];")
         L.append(f"    assign {_out_concat(c)} = r{last}_out;")
         latency = nstages
-    else:
-        L.extend(skid_buffer_logic(f"r{last}_out", _out_concat(c)))
-        latency = nstages + 1
     L.append("endmodule")
     L.append("`default_nettype wire")
     return "\n".join(L) + "\n", latency
-
-
-def skid_buffer_decls(width: int, last_valid: str) -> list[str]:
-    """Output skid buffer of a stall pipeline: o_* drives the port, k_* catches one result while
-    the port stalls. The pipeline's enable depends only on registers (last_valid, k_valid)."""
-    return ["    // output skid buffer: o_* drives the port, k_* catches one result under a stall",
-            "    reg o_valid, k_valid;",
-            f"    reg [{width - 1}:0] o_data, k_data;",
-            "    wire buf_ready = !k_valid;",
-            f"    wire en = !{last_valid} || buf_ready;",
-            f"    wire push = {last_valid} && buf_ready;",
-            "    assign s_ready = en;"]
-
-
-def skid_buffer_logic(last_data: str, out_concat: str) -> list[str]:
-    return ["    always @(posedge clk) begin",
-            "        if (rst) begin",
-            "            o_valid <= 1'b0;",
-            "            k_valid <= 1'b0;",
-            "        end else if (!o_valid || m_ready) begin",
-            "            o_valid <= k_valid || push;",
-            "            k_valid <= 1'b0;",
-            "        end else if (push) begin",
-            "            k_valid <= 1'b1;",
-            "        end",
-            "    end",
-            "    always @(posedge clk) begin",
-            "        if (!o_valid || m_ready)",
-            f"            o_data <= k_valid ? k_data : {last_data};",
-            "        else if (push)",
-            f"            k_data <= {last_data};",
-            "    end",
-            "    assign m_valid = o_valid;",
-            f"    assign {out_concat} = o_data;"]
 
 
 def _bare_header(c: Cordic, banner: str) -> list[str]:

@@ -1,8 +1,8 @@
 """Pipelined DH forward-kinematics core (II = 1) for one robot, constants folded: the program of
 rtl_gen/dh.py laid out as a stall pipeline, bit-exact with hls/kernels/kh_dh_fk.c.
 
-Layout (every register advances on one enable; a valid bit per stage; a two-entry output skid
-buffer gives full backpressure):
+Layout (free-running: no register has an enable; a valid bit per stage; an output FIFO whose
+credits drive s_ready gives full backpressure, vpipe.credit_fifo):
   stage 0      the joint values and each joint's limit check (the out-of-range mask)
   translations one stage for a group of translations on distinct axes
   rotation     N iteration stages, then the gain: a tree of the CSD terms, one adder level per
@@ -22,7 +22,6 @@ from . import vpipe
 from .dh import (DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT,
                  OP_ROT_QUARTER)
 from .verilog_addsub import addsub_module, addsub_module_name
-from .verilog_cordic import skid_buffer_decls, skid_buffer_logic
 
 RAM_MIN_DELAY = 6  # delay lines at least this long become RAMs
 
@@ -363,10 +362,10 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
 
     outs, oor_out, stage = output_stage(P, c, state, oor0, stage)
     nst = stage + 1  # register banks 0..stage
-    L = module_text(P, c, top, ram_mod, banner, nst, outs, oor_out)
+    L, latency = module_text(P, c, top, ram_mod, banner, nst, outs, oor_out)
     files = {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": ram_module(ram_mod, banner),
              f"{P.tag_addsub}.v": addsub_module(P.tag_addsub, banner)}
-    return files, nst + 1
+    return files, latency
 
 
 def output_stage(P: Pipe, c: DhCore, state, oor0: str, stage: int):
@@ -390,9 +389,10 @@ def output_stage(P: Pipe, c: DhCore, state, oor0: str, stage: int):
     return outs, oor_out, stage + 1
 
 
-def module_text(P: Pipe, c: DhCore, top: str, ram_mod: str, banner: str, nst: int, outs, oor_out) -> list[str]:
+def module_text(P: Pipe, c: DhCore, top: str, ram_mod: str, banner: str, nst: int, outs,
+                oor_out) -> tuple[list[str], int]:
     """The pipelined core's module: ports, the valid chain of nst stages, every register, wire
-    and delay-line RAM of P, and the output skid buffer."""
+    and delay-line RAM of P, and the output FIFO. Returns (lines, latency in cycles)."""
     n = c.n_joints
     Wo = c.Wo
     ins, outp = ports(c)
@@ -401,10 +401,12 @@ def module_text(P: Pipe, c: DhCore, top: str, ram_mod: str, banner: str, nst: in
     plist += ["output wire m_valid", "input  wire m_ready"]
     plist += [f"output wire [{w - 1}:0] {nm}" if w > 1 else f"output wire {nm}" for nm, w in outp]
     L = vpipe.module(top, banner, plist)
-    L.append(f"    // robot '{c.robot.name}', {n} joints; {nst} register stages, then the skid buffer")
+    L.append(f"    // robot '{c.robot.name}', {n} joints; {nst} free-running register stages, then the output FIFO")
     data_w = 12 * Wo + 1 + n
-    L += skid_buffer_decls(data_w, f"v[{nst - 1}]")
-    L += vpipe.valid_chain(nst, "s_valid")
+    out_cat = "{" + "m_oor_mask, m_oor, " + ", ".join(reversed([nm for nm, _ in outp[:12]])) + "}"
+    fifo, latency = vpipe.credit_fifo(data_w, nst, f"v[{nst - 1}]", "last_data", out_cat)
+    L += fifo
+    L += vpipe.free_valid_chain(nst, "acc")
     for nm, w, _ in P.regs:
         decl = f"    reg signed [{w - 1}:0] {nm};" if w > 1 else f"    reg {nm};"
         if nm in P.partly_used:
@@ -417,27 +419,23 @@ def module_text(P: Pipe, c: DhCore, top: str, ram_mod: str, banner: str, nst: in
         # the RAM's input as an unsigned wire of its own: Yosys 0.23 asserts on a signed
         # signal (a one-element concatenation) bound to an unsigned port
         L.append(f"    wire [{w - 1}:0] {nm}_d = {src};")
-        L.append(f"    {ram_mod} #(.W({w}), .D({d})) {nm}_i (.clk(clk), .rst(rst), .en(en), .d({nm}_d), .q({nm}_q));")
+        L.append(f"    {ram_mod} #(.W({w}), .D({d})) {nm}_i (.clk(clk), .rst(rst), .d({nm}_d), .q({nm}_q));")
     L.append("    always @(posedge clk) begin")
-    L.append("        if (en) begin")
     for nm, _, src in P.regs:
-        L.append(f"            {nm} <= {src};")
-    L.append("        end")
+        L.append(f"        {nm} <= {src};")
     L.append("    end")
     last = "{" + f"{oor_out}, |{oor_out}, " + ", ".join(reversed(outs)) + "}"
     L.append(f"    wire [{data_w - 1}:0] last_data = {last};")
-    out_cat = "{" + "m_oor_mask, m_oor, " + ", ".join(reversed([nm for nm, _ in outp[:12]])) + "}"
-    L += skid_buffer_logic("last_data", out_cat)
     L += vpipe.end_module()
-    return L
+    return L, latency
 
 
 def ram_module(name: str, banner: str) -> str:
     L = vpipe.module(name, banner, [
-        "input  wire clk", "input  wire rst", "input  wire en",
+        "input  wire clk", "input  wire rst",
         "input  wire [W-1:0] d", "output reg  [W-1:0] q"], "parameter W = 8, parameter D = 8")
     L += [
-        "    // d delayed by D enabled cycles: D - 1 entries read before they are written, then q",
+        "    // d delayed by D cycles: D - 1 entries read before they are written, then q",
         "    localparam N = D - 1;",
         "    localparam AW = $clog2(N);",
         "    localparam [AW-1:0] LAST = N - 1;",
@@ -446,14 +444,12 @@ def ram_module(name: str, banner: str) -> str:
         "    always @(posedge clk) begin",
         "        if (rst)",
         "            a <= {AW{1'b0}};",
-        "        else if (en)",
+        "        else",
         "            a <= (a == LAST) ? {AW{1'b0}} : a + {{(AW-1){1'b0}}, 1'b1};",
         "    end",
         "    always @(posedge clk) begin",
-        "        if (en) begin",
-        "            mem[a] <= d;",
-        "            q <= mem[a];",
-        "        end",
+        "        mem[a] <= d;",
+        "        q <= mem[a];",
         "    end",
     ]
     L += vpipe.end_module()

@@ -353,5 +353,5 @@ def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
     stage += 1
     outs, oor_out, stage = output_stage(P, c, vals, oor0, stage)
     nst = stage + 1
-    L = module_text(P, c, top, ram_mod, banner, nst, outs, oor_out)
-    return {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": ram_module(ram_mod, banner)}, nst + 1
+    L, latency = module_text(P, c, top, ram_mod, banner, nst, outs, oor_out)
+    return {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": ram_module(ram_mod, banner)}, latency

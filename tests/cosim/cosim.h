@@ -32,13 +32,21 @@ struct Options {
     uint64_t seed = 1;
     double gap_prob = 0.0;    // probability that the source holds s_valid low in a cycle
     double stall_prob = 0.0;  // probability that the sink holds m_ready low in a cycle
-    uint64_t max_idle_cycles = 10000;  // no output for this long while results are due: a hang
+    // when > 0 the sink also holds m_ready low for stall_burst cycles out of every 2 * stall_burst
+    // (longer than a core's output buffer, this drives its credits to zero)
+    uint64_t stall_burst = 0;
+    // no output for this many cycles with m_ready high while results are due: a hang
+    uint64_t max_idle_cycles = 10000;
     std::string trace_file;   // VCD when not empty
 };
 
 struct Result {
     uint64_t sent = 0, received = 0, mismatches = 0, cycles = 0;
     uint64_t first_latency = 0;  // cycles from the first input handshake to its output handshake
+    uint64_t source_blocked = 0;  // cycles in which s_valid was high and s_ready low
+    // cycles after an unaccepted m_valid in which m_valid fell or the output changed (AXI-Stream
+    // requires both to hold until the handshake)
+    uint64_t hold_violations = 0;
     bool hung = false;
     std::string first_mismatch;
     double seconds = 0;
@@ -115,6 +123,8 @@ public:
         size_t next = 0;
         uint64_t idle = 0;
         bool src_valid = false;
+        bool held = false;  // m_valid was high and m_ready low in the previous cycle
+        typename A::Out held_out{};
         while (r.received < ins.size()) {
             // source: once valid is raised it stays up with stable data until accepted (AXIS rule)
             if (!src_valid && next < ins.size() && !gap(rng)) {
@@ -122,13 +132,20 @@ public:
                 src_valid = true;
             }
             top_->s_valid = src_valid;
-            top_->m_ready = !stall(rng);
+            const uint64_t k = cycles_ - c0;
+            const bool burst = opt.stall_burst && (k / opt.stall_burst) % 2 == 1;
+            top_->m_ready = !stall(rng) && !burst;
             top_->clk = 0;
             top_->eval();
             const bool in_fire = src_valid && top_->s_ready;
             const bool out_fire = top_->m_valid && top_->m_ready;
+            if (src_valid && !top_->s_ready) r.source_blocked++;
             typename A::Out got{};
-            if (out_fire) got = A::read(*top_);
+            if (top_->m_valid) got = A::read(*top_);
+            if (held && (!top_->m_valid || !(got == held_out))) r.hold_violations++;
+            held = top_->m_valid && !top_->m_ready;
+            if (held) held_out = got;
+            const bool sink_ready = top_->m_ready;
             tick();
             if (in_fire) {
                 expected.emplace_back(A::model(ins[next]), next);
@@ -155,7 +172,7 @@ public:
                     r.mismatches++;
                 }
                 r.received++;
-            } else if (!expected.empty() && ++idle > opt.max_idle_cycles) {
+            } else if (!expected.empty() && sink_ready && ++idle > opt.max_idle_cycles) {
                 r.hung = true;
                 break;
             }
@@ -193,6 +210,23 @@ Result expect_bit_exact(const std::vector<typename A::In>& ins, const Options& o
     EXPECT_FALSE(r.hung);
     EXPECT_EQ(r.received, ins.size());
     EXPECT_EQ(r.mismatches, 0u) << r.first_mismatch;
+    EXPECT_EQ(r.hold_violations, 0u) << "m_valid or the output changed before the handshake";
+    return r;
+}
+
+// Streams ins while the sink stalls in bursts of `burst` cycles, longer than the core's output
+// buffer, and asserts what expect_bit_exact asserts and that the core held the source off: no
+// result may be lost or dropped when the buffer is full.
+template <class A>
+Result expect_bit_exact_through_long_stalls(const std::vector<typename A::In>& ins, uint64_t burst,
+                                            const char* what)
+{
+    Options o;
+    o.seed = 3;
+    o.gap_prob = 0.1;
+    o.stall_burst = burst;
+    Result r = expect_bit_exact<A>(ins, o, what);
+    EXPECT_GT(r.source_blocked, burst) << "the stalls never filled the core: this run proves nothing";
     return r;
 }
 

@@ -152,6 +152,16 @@ TEST(KH_TEST_NAME, BitExactOnCornersWithAndWithoutStalls)
     }
 }
 
+TEST(KH_TEST_NAME, HoldsEveryResultThroughStallsLongerThanItsBuffer)
+{
+    // the sink stalls 4 * KH_CYCLES + 16 cycles at a time: longer than the pipelined core's
+    // output FIFO (fewer than 2 * (latency + 1) entries) and than a folded core's one result,
+    // so the core must hold the source off, and nothing may be lost or overwritten
+    const uint64_t n = KH_PIPE ? 4000 : 40;
+    kh::cosim::expect_bit_exact_through_long_stalls<Adapter>(random_inputs(n, 21), 4 * (uint64_t)KH_CYCLES + 16,
+                                                             "random two-leg inputs, sink stalls longer than the output buffer");
+}
+
 TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
 {
     H h;
