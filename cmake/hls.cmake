@@ -1,6 +1,7 @@
 # The HLS C model as a library, compiled with the HLS subset's strict warnings.
 add_library(kh_hls STATIC
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_cordic.c
+  ${CMAKE_SOURCE_DIR}/hls/primitives/kh_fp.c
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_isqrt.c
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_rot.c
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_rot_cfr.c
