@@ -16,7 +16,7 @@ SPEED ?= 8
 VARIANT ?= pipe
 
 DEPS_STAMP := $(BUILD)/.deps-ok
-GEN_INC = $(addprefix -I,$(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/))
+GEN_INC = $(addprefix -I,$(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/ $(BUILD)/gen/fp/))
 STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 
 .PHONY: all build run test test-unit test-cosim test-sanitize test-long rtl lint synth synth-all bench deps clean
@@ -42,6 +42,7 @@ rtl: $(DEPS_STAMP)
 	$(PY) -m rtl_gen cordic specs/cordic/*.json --out $(BUILD)/gen/cordic
 	$(PY) -m rtl_gen biped specs/biped/*.json --out $(BUILD)/gen/biped
 	$(PY) -m rtl_gen dh --arith specs/dh/*.json --robot specs/robots/*.yaml --out $(BUILD)/gen/dh
+	$(PY) -m rtl_gen fp --out $(BUILD)/gen/fp
 
 test: build test-sanitize
 	cd $(BUILD)/release && ctest --output-on-failure -j $(JOBS)

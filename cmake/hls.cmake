@@ -2,13 +2,15 @@
 add_library(kh_hls STATIC
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_cordic.c
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_fp.c
+  ${CMAKE_SOURCE_DIR}/hls/primitives/kh_fp_trig.c
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_isqrt.c
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_rot.c
   ${CMAKE_SOURCE_DIR}/hls/primitives/kh_rot_cfr.c
   ${CMAKE_SOURCE_DIR}/hls/kernels/kh_biped_ik.c
   ${CMAKE_SOURCE_DIR}/hls/kernels/kh_dh_fk.c
   ${CMAKE_SOURCE_DIR}/hls/kernels/kh_dh_fk_cfr.c)
-target_include_directories(kh_hls PUBLIC ${CMAKE_SOURCE_DIR}/hls/primitives ${CMAKE_SOURCE_DIR}/hls/kernels)
+target_include_directories(kh_hls PUBLIC ${CMAKE_SOURCE_DIR}/hls/primitives ${CMAKE_SOURCE_DIR}/hls/kernels
+                           ${KH_GEN_DIR}/fp)
 target_compile_options(kh_hls PRIVATE ${KH_STRICT_FLAGS})
 foreach(core ${KH_CORDIC_CORES})
   target_include_directories(kh_hls PUBLIC ${KH_GEN_DIR}/cordic/${core})

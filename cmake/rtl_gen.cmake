@@ -64,3 +64,12 @@ foreach(r ${KH_ROBOTS})
     list(APPEND KH_DH_KERNELS ${r}_${a})
   endforeach()
 endforeach()
+
+# Floating-point units: the sin/cos constants header in ${KH_GEN_DIR}/fp/.
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -m rtl_gen fp --out ${KH_GEN_DIR}/fp
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "rtl_gen fp failed (${rc})")
+endif()

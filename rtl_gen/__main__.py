@@ -3,6 +3,7 @@
     python3 -m rtl_gen cordic SPEC.json [SPEC.json ...] --out DIR
     python3 -m rtl_gen biped SPEC.json [SPEC.json ...] --out DIR
     python3 -m rtl_gen dh --arith SPEC.json [...] --robot FILE|NAME [...] --out DIR
+    python3 -m rtl_gen fp --out DIR     (DIR/kh_fp_trig_consts.h: the sin/cos units' constants)
 
 For each spec it writes DIR/<name>/:
     kh_cordic_<name>.h          constants for the C model (hls/primitives/kh_cordic.h)
@@ -18,7 +19,7 @@ import json
 import os
 import sys
 
-from . import (biped, cordic, dh, emit_c, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
+from . import (biped, cordic, dh, emit_c, fp_trig, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
                verilog_dh_fold, verilog_dh_serial)
 
 
@@ -174,6 +175,17 @@ def cmd_dh(args) -> int:
     return 0
 
 
+def cmd_fp(args) -> int:
+    try:
+        text = fp_trig.emit_header(_banner("(none: rtl_gen/fp_trig.py)", {}))
+    except ValueError as e:
+        print(f"rtl_gen fp: {e}", file=sys.stderr)
+        return 2
+    os.makedirs(args.out, exist_ok=True)
+    _write(os.path.join(args.out, "kh_fp_trig_consts.h"), text)
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python3 -m rtl_gen", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -192,6 +204,9 @@ def main(argv=None) -> int:
                    help="robot files or built-in names")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_dh)
+    p = sub.add_parser("fp", help="constants of the floating-point units")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_fp)
     args = ap.parse_args(argv)
     return args.func(args)
 

@@ -10,6 +10,8 @@
 
 #include <string.h>
 
+#include "kh_wide.h"
+
 typedef struct {
     unsigned sign;
     unsigned cls;  /* KH_FP_ZERO, KH_FP_FINITE, KH_FP_INF, KH_FP_NAN */
@@ -19,28 +21,9 @@ typedef struct {
 
 enum { KH_FP_ZERO = 0, KH_FP_FINITE = 1, KH_FP_INF = 2, KH_FP_NAN = 3 };
 
-static uint64_t low_mask(unsigned n) { return n >= 64 ? ~(uint64_t)0 : (((uint64_t)1 << n) - 1u); }
-
 static int32_t bias_of(kh_fp_fmt f) { return (int32_t)((1u << (f.e - 1)) - 1u); }
 
 static int32_t exp_all_ones(kh_fp_fmt f) { return (int32_t)((1u << f.e) - 1u); }
-
-/* Position of the most significant one of v != 0 (a six-step binary search, constant depth). */
-static unsigned msb64(uint64_t v)
-{
-    unsigned p = 0;
-    unsigned step = 32;
-msb_search:
-    for (unsigned i = 0; i < 6; i++) {
-#pragma HLS unroll
-        if (v >> step) {
-            v >>= step;
-            p += step;
-        }
-        step >>= 1;
-    }
-    return p;
-}
 
 unsigned kh_fp_fmt_ok(kh_fp_fmt f)
 {
@@ -48,7 +31,7 @@ unsigned kh_fp_fmt_ok(kh_fp_fmt f)
            f.ftz <= 1;
 }
 
-uint64_t kh_fp_mask(kh_fp_fmt f) { return low_mask((unsigned)f.e + f.m + 1u); }
+uint64_t kh_fp_mask(kh_fp_fmt f) { return kh_low_mask((unsigned)f.e + f.m + 1u); }
 
 uint64_t kh_fp_inf(kh_fp_fmt f) { return (uint64_t)exp_all_ones(f) << f.m; }
 
@@ -59,8 +42,8 @@ static uint64_t sign_bit(kh_fp_fmt f, unsigned s) { return (uint64_t)(s & 1u) <<
 static kh_fp_parts unpack(kh_fp_fmt f, uint64_t a)
 {
     kh_fp_parts p;
-    const uint64_t frac = a & low_mask(f.m);
-    const int32_t be = (int32_t)((a >> f.m) & low_mask(f.e));
+    const uint64_t frac = a & kh_low_mask(f.m);
+    const int32_t be = (int32_t)((a >> f.m) & kh_low_mask(f.e));
     p.sign = (unsigned)(a >> (f.e + f.m)) & 1u;
     p.e = be ? be : 1;
     p.sig = 0;
@@ -83,7 +66,7 @@ uint64_t kh_fp_round_pack(kh_fp_fmt f, unsigned sign, int32_t e, uint64_t sig)
     if (e >= 1 || f.ftz) {
         const unsigned sh = 62u - m;
         uint64_t kept = sig >> sh;
-        const uint64_t rem = sig & low_mask(sh), half = (uint64_t)1 << (sh - 1u);
+        const uint64_t rem = sig & kh_low_mask(sh), half = (uint64_t)1 << (sh - 1u);
         if (rem > half || (rem == half && (kept & 1u))) kept++;
         if (kept >> (m + 1u)) { /* rounded up to 2^(m+1): exact, one binade up */
             kept >>= 1;
@@ -91,7 +74,7 @@ uint64_t kh_fp_round_pack(kh_fp_fmt f, unsigned sign, int32_t e, uint64_t sig)
         }
         if (e < 1) return s; /* ftz: below the smallest normal after rounding */
         if (e >= exp_all_ones(f)) return s | kh_fp_inf(f);
-        return s | ((uint64_t)e << m) | (kept & low_mask(m));
+        return s | ((uint64_t)e << m) | (kept & kh_low_mask(m));
     }
     /* subnormal: the last place is that of exponent 1; 62 - m + (1 - e) >= 63 - m bits go */
     {
@@ -100,7 +83,7 @@ uint64_t kh_fp_round_pack(kh_fp_fmt f, unsigned sign, int32_t e, uint64_t sig)
         {
             const unsigned sh = (unsigned)shi;
             uint64_t kept = sig >> sh;
-            const uint64_t rem = sig & low_mask(sh), half = (uint64_t)1 << (sh - 1u);
+            const uint64_t rem = sig & kh_low_mask(sh), half = (uint64_t)1 << (sh - 1u);
             if (rem > half || (rem == half && (kept & 1u))) kept++;
             /* kept <= 2^m; 2^m lands in the exponent field as the smallest normal */
             return s | kept;
@@ -138,28 +121,18 @@ uint64_t kh_fp_add(kh_fp_fmt f, uint64_t a, uint64_t b)
         {
             const uint32_t d = (uint32_t)(ea - eb);
             const uint64_t Bt = d >= 64u ? 0 : (B >> d);
-            const uint64_t st = d >= 64u ? 1u : ((B & low_mask(d)) != 0);
+            const uint64_t st = d >= 64u ? 1u : ((B & kh_low_mask(d)) != 0);
             uint64_t S = (sa == sb) ? A + Bt : A - Bt - st;
             unsigned p;
             if (S == 0) return 0; /* exact cancellation: +0 when rounding to nearest */
             S |= st;              /* the exact value lies strictly above S when st */
-            p = msb64(S);
+            p = kh_msb64(S);
             return kh_fp_round_pack(f, sa, ea + (int32_t)p - 61, S << (62u - p));
         }
     }
 }
 
 uint64_t kh_fp_sub(kh_fp_fmt f, uint64_t a, uint64_t b) { return kh_fp_add(f, a, b ^ sign_bit(f, 1)); }
-
-/* 64 x 64 -> 128-bit product from 32-bit halves. */
-static void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
-{
-    const uint64_t a0 = a & 0xffffffffu, a1 = a >> 32, b0 = b & 0xffffffffu, b1 = b >> 32;
-    const uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
-    const uint64_t mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
-    *lo = (mid << 32) | (p00 & 0xffffffffu);
-    *hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
-}
 
 uint64_t kh_fp_mul(kh_fp_fmt f, uint64_t a, uint64_t b)
 {
@@ -174,12 +147,12 @@ uint64_t kh_fp_mul(kh_fp_fmt f, uint64_t a, uint64_t b)
     {
         uint64_t hi, lo, sig;
         unsigned p;
-        mul64(x.sig, y.sig, &hi, &lo); /* < 2^106 */
-        p = hi ? 64u + msb64(hi) : msb64(lo);
+        kh_mul64(x.sig, y.sig, &hi, &lo); /* < 2^106 */
+        p = hi ? 64u + kh_msb64(hi) : kh_msb64(lo);
         if (p > 62u) {
             const unsigned r = p - 62u; /* 1..43 */
             sig = (hi << (64u - r)) | (lo >> r);
-            sig |= (lo & low_mask(r)) != 0;
+            sig |= (lo & kh_low_mask(r)) != 0;
         } else {
             sig = lo << (62u - p);
         }
@@ -206,11 +179,11 @@ uint64_t kh_fp_from_double(kh_fp_fmt f, double x)
     const uint64_t u = bits_of(x);
     const unsigned s = (unsigned)(u >> 63);
     const int32_t be = (int32_t)((u >> 52) & 0x7ffu);
-    const uint64_t frac = u & low_mask(52);
+    const uint64_t frac = u & kh_low_mask(52);
     if (be == 0x7ff) return frac ? kh_fp_nan(f) : (sign_bit(f, s) | kh_fp_inf(f));
     if (be == 0 && frac == 0) return sign_bit(f, s);
     if (be == 0) { /* a double subnormal: frac * 2^-1074 */
-        const unsigned p = msb64(frac);
+        const unsigned p = kh_msb64(frac);
         return kh_fp_round_pack(f, s, (int32_t)p - 1074 + bias_of(f), frac << (62u - p));
     }
     return kh_fp_round_pack(f, s, be - 1023 + bias_of(f), (frac | ((uint64_t)1 << 52)) << 10);
@@ -225,10 +198,10 @@ double kh_fp_to_double(kh_fp_fmt f, uint64_t a)
     if (x.cls == KH_FP_ZERO) return double_of(s);
     {
         /* x = sig * 2^(e - bias - m); its leading one at p gives the double exponent */
-        const unsigned p = msb64(x.sig);
+        const unsigned p = kh_msb64(x.sig);
         const int32_t ue = x.e - bias_of(f) - (int32_t)f.m + (int32_t)p;
         if (ue >= -1022)
-            return double_of(s | ((uint64_t)(ue + 1023) << 52) | ((x.sig << (52u - p)) & low_mask(52)));
+            return double_of(s | ((uint64_t)(ue + 1023) << 52) | ((x.sig << (52u - p)) & kh_low_mask(52)));
         /* a double subnormal: sig * 2^(e - bias - m) = frac * 2^-1074, shift >= 0 here */
         return double_of(s | (x.sig << (uint32_t)(x.e - bias_of(f) - (int32_t)f.m + 1074)));
     }

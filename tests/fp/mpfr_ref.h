@@ -47,6 +47,20 @@ public:
         return encode();
     }
 
+    // A one-operand MPFR function (mpfr_sin, mpfr_cos, mpfr_atan) of a, rounded to the format in
+    // direction rnd (MPFR_RNDN, RNDD, RNDU); faithful rounding means RD or RU.
+    using Fn = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
+    uint64_t fn(Fn g, uint64_t a, mpfr_rnd_t rnd)
+    {
+        {
+            Range r(f_, !f_.ftz);
+            set(x_, a);
+            const int t = g(r_, x_, rnd);
+            underflow(t, rnd);
+        }
+        return encode();
+    }
+
     // The format's correctly rounded value of a double.
     uint64_t from_double(double d)
     {
@@ -97,11 +111,11 @@ private:
     void set(mpfr_t d, uint64_t a) { mpfr_set_d(d, value(a), MPFR_RNDN); }  // exact
 
     // Within the format's exponent range: overflow and gradual underflow.
-    void underflow(int t)
+    void underflow(int t, mpfr_rnd_t rnd = MPFR_RNDN)
     {
         if (f_.ftz || mpfr_nan_p(r_)) return;
-        t = mpfr_check_range(r_, t, MPFR_RNDN);
-        mpfr_subnormalize(r_, t, MPFR_RNDN);
+        t = mpfr_check_range(r_, t, rnd);
+        mpfr_subnormalize(r_, t, rnd);
     }
 
     // r_ as the format's bits (under MPFR's default exponent range: the scalings below leave
