@@ -1,4 +1,5 @@
-"""Constants of the floating-point sin/cos units (hls/primitives/kh_fp_trig.c), computed exactly.
+"""Constants of the floating-point sin/cos/atan units (hls/primitives/kh_fp_trig.c), computed
+exactly.
 
 Contract of the unit, for a format (E, M):
   reduction  |x| < pi/4: r = x exactly. pi/4 <= |x| < 2^DOMAIN_LOG2: k = round(|x| 2/pi) from a
@@ -10,6 +11,15 @@ Contract of the unit, for a format (E, M):
   terms      the least N per M whose first omitted term is below 2^-(M + TERM_GUARD) for
              |r| <= pi/4 + 2^-20 (a k one off at a rounding boundary leaves |r| just above pi/4).
   quadrant   k mod 4 picks (+-sin r, +-cos r); one rounding at the end (kh_fp_round_pack).
+atan, t = |x|:
+  t < tan(pi/8): atan t = t A(t^2), A(w) = sum_n (-1)^n w^n / (2n+1), t kept as significand and
+             exponent (relative precision for tiny t);
+  t <= tan(3 pi/8): atan t = pi/4 + atan u, u = (t - 1)/(t + 1) by a Q62 long division of Q60
+             operands (t is exact in Q60 here);
+  t > tan(3 pi/8): atan t = pi/2 - atan v, v = 1/t by a 64-bit long division of the significand;
+             the sums with pi/4 and pi/2 (Q62, rounded to nearest) in fixed point;
+  terms      the least N per M whose first omitted term is below 2^-(M + TERM_GUARD) for
+             |u| <= tan(pi/8) + 2^-20. atan(+-inf) = +-pi/2 rounded.
 The reduction's FR bits are checked here against the nearest any format value comes to a
 multiple of pi/2 below 2^DOMAIN_LOG2 (for each k, the two values of M + 1 bits around k pi/2).
 """
@@ -23,6 +33,8 @@ DOMAIN_LOG2 = 10   # |x| < 2^10
 TERM_GUARD = 8
 M_MIN, M_MAX = 4, 52
 MAX_TERMS = 16
+ATAN_MAX_TERMS = 24
+SERIES_LEN = max(MAX_TERMS, ATAN_MAX_TERMS)
 PREC = 600         # bits of pi carried by the generator
 
 
@@ -74,6 +86,29 @@ def terms_needed(m: int, odd: bool) -> int:
     raise ValueError(f"M = {m}: more than {MAX_TERMS} terms")
 
 
+def isqrt(n: int) -> int:
+    x = 1 << ((n.bit_length() + 1) // 2)
+    while True:
+        y = (x + n // x) // 2
+        if y >= x:
+            return x
+        x = y
+
+
+def sqrt2_q(bits: int) -> Fraction:
+    """sqrt(2) to within 2^-bits (floor)."""
+    return Fraction(isqrt(2 << (2 * bits)), 1 << bits)
+
+
+def atan_terms_needed(m: int) -> int:
+    u = sqrt2_q(80) - 1 + Fraction(1, 1 << 20)  # tan(pi/8) = sqrt 2 - 1, and the margin
+    w = u * u
+    for n in range(1, ATAN_MAX_TERMS + 1):
+        if w ** n / (2 * n + 1) < Fraction(1, 1 << (m + TERM_GUARD)):
+            return n
+    raise ValueError(f"M = {m}: atan needs more than {ATAN_MAX_TERMS} terms")
+
+
 def nearest_approach(m: int) -> Fraction:
     """min over k >= 1 with k pi/2 < 2^DOMAIN_LOG2 of |x - k pi/2| over values x of m + 1
     significant bits (the two around k pi/2)."""
@@ -108,13 +143,19 @@ def check_reduction() -> list[tuple[int, float]]:
 
 
 def constants() -> dict:
-    sin_c = [rne(Fraction(1, fact(2 * n + 1)), Q) for n in range(MAX_TERMS)]
-    cos_c = [rne(Fraction(1, fact(2 * n)), Q) for n in range(MAX_TERMS)]
+    # every table at one length (zeros beyond a series' MAX_TERMS), so one Horner loop serves all
+    sin_c = [rne(Fraction(1, fact(2 * n + 1)), Q) if n < MAX_TERMS else 0 for n in range(SERIES_LEN)]
+    cos_c = [rne(Fraction(1, fact(2 * n)), Q) if n < MAX_TERMS else 0 for n in range(SERIES_LEN)]
     c = rne(PI / 2, FR)
     words = [(c >> (64 * i)) & ((1 << 64) - 1) for i in range(4)]  # c < 2^(FR + 1)
     return {"sin": sin_c, "cos": cos_c, "pio2": words, "two_over_pi": rne(2 / PI, Q),
             "sin_terms": [terms_needed(m, True) for m in range(M_MIN, M_MAX + 1)],
-            "cos_terms": [terms_needed(m, False) for m in range(M_MIN, M_MAX + 1)]}
+            "cos_terms": [terms_needed(m, False) for m in range(M_MIN, M_MAX + 1)],
+            "atan": [rne(Fraction(1, 2 * n + 1), Q) if n < ATAN_MAX_TERMS else 0 for n in range(SERIES_LEN)],
+            "atan_terms": [atan_terms_needed(m) for m in range(M_MIN, M_MAX + 1)],
+            "pio4_q": rne(PI / 4, Q), "pio2_q": rne(PI / 2, Q),
+            # thresholds in Q60 (their rounding only moves the boundary between two exact forms)
+            "tan_pi8": rne(sqrt2_q(100) - 1, 60), "tan_3pi8": rne(sqrt2_q(100) + 1, 60)}
 
 
 def emit_header(banner: str) -> str:
@@ -137,18 +178,23 @@ def emit_header(banner: str) -> str:
     L.append(f"#define KH_FP_TRIG_Q {Q}            /* series fraction bits */")
     L.append(f"#define KH_FP_TRIG_FR {FR}          /* reduction fraction bits */")
     L.append(f"#define KH_FP_TRIG_DOMAIN_LOG2 {DOMAIN_LOG2} /* |x| < 2^this */")
-    L.append(f"#define KH_FP_TRIG_MAX_TERMS {MAX_TERMS}")
+    L.append(f"#define KH_FP_SERIES_LEN {SERIES_LEN}  /* entries of every coefficient table */")
     L.append(f"#define KH_FP_TRIG_M_MIN {M_MIN}")
     L.append("")
     L.append("/* 1/(2n+1)! and 1/(2n)!, n = 0.., in Q62, rounded to nearest */")
-    L.append(f"static const uint64_t KH_FP_SIN_COEF[KH_FP_TRIG_MAX_TERMS] = {arr(k['sin'])};")
-    L.append(f"static const uint64_t KH_FP_COS_COEF[KH_FP_TRIG_MAX_TERMS] = {arr(k['cos'])};")
+    L.append(f"static const uint64_t KH_FP_SIN_COEF[KH_FP_SERIES_LEN] = {arr(k['sin'])};")
+    L.append(f"static const uint64_t KH_FP_COS_COEF[KH_FP_SERIES_LEN] = {arr(k['cos'])};")
     L.append("/* pi/2 * 2^192 rounded, little-endian 64-bit words */")
     L.append(f"static const uint64_t KH_FP_PIO2[4] = {arr(k['pio2'])};")
     L.append(f"static const uint64_t KH_FP_TWO_OVER_PI = UINT64_C(0x{k['two_over_pi']:016x}); /* Q62 */")
     L.append(f"/* terms for M = {M_MIN}..{M_MAX} (first omitted term < 2^-(M + {TERM_GUARD})) */")
     L.append(f"static const uint8_t KH_FP_SIN_TERMS[{M_MAX - M_MIN + 1}] = {arr(k['sin_terms'])};")
     L.append(f"static const uint8_t KH_FP_COS_TERMS[{M_MAX - M_MIN + 1}] = {arr(k['cos_terms'])};")
+    L.append("/* atan: 1/(2n+1) in Q62, terms per M, pi/4 and pi/2 in Q62, tan(pi/8) and tan(3 pi/8) in Q60 */")
+    L.append(f"static const uint64_t KH_FP_ATAN_COEF[KH_FP_SERIES_LEN] = {arr(k['atan'])};")
+    L.append(f"static const uint8_t KH_FP_ATAN_TERMS[{M_MAX - M_MIN + 1}] = {arr(k['atan_terms'])};")
+    for nm in ("pio4_q", "pio2_q", "tan_pi8", "tan_3pi8"):
+        L.append(f"static const uint64_t KH_FP_{nm.upper()} = UINT64_C(0x{k[nm]:016x});")
     worst = min(margins, key=lambda t: t[1])
     L.append(f"/* reduction checked: for every M the error of r stays 2^-{Q} relative to the nearest")
     L.append(f"   approach to a multiple of pi/2 with at least {worst[1]} bits to spare (M = {worst[0]}) */")

@@ -21,11 +21,11 @@ static uint64_t mulq(uint64_t a, uint64_t b)
 }
 
 /* Horner over the first n coefficients: c0 - z (c1 - z (c2 - ...)), Q62. */
-static uint64_t series(const uint64_t coef[KH_FP_TRIG_MAX_TERMS], unsigned n, uint64_t z)
+static uint64_t series(const uint64_t coef[KH_FP_SERIES_LEN], unsigned n, uint64_t z)
 {
     uint64_t acc = 0;
 horner:
-    for (int i = KH_FP_TRIG_MAX_TERMS - 1; i >= 0; i--) {
+    for (int i = KH_FP_SERIES_LEN - 1; i >= 0; i--) {
 #pragma HLS unroll
         if ((unsigned)i < n) acc = coef[i] - mulq(z, acc);
     }
@@ -172,4 +172,105 @@ uint64_t kh_fp_cos(kh_fp_fmt f, uint64_t x)
     uint64_t s, c;
     kh_fp_sincos(f, x, &s, &c);
     return c;
+}
+
+/* A positive Q62 value, rounded to the format. */
+static uint64_t round_q62(kh_fp_fmt f, uint64_t v)
+{
+    const unsigned p = kh_msb64(v);
+    return kh_fp_round_pack(f, 0, (int32_t)p - 62 + (int32_t)((1u << (f.e - 1)) - 1u), v << (62u - p));
+}
+
+/* floor(n 2^62 / d) for n < d < 2^62: restoring long division, one quotient bit per step. */
+static uint64_t divq(uint64_t n, uint64_t d)
+{
+    uint64_t q = 0, rem = n;
+div_steps:
+    for (unsigned i = 0; i < 62; i++) {
+#pragma HLS unroll
+        rem <<= 1; /* < 2^63 */
+        q <<= 1;
+        if (rem >= d) {
+            rem -= d;
+            q |= 1u;
+        }
+    }
+    return q;
+}
+
+/* floor(2^126 / m) for 2^63 <= m < 2^64: the first quotient bit of 2^64 / m is 1 (2 only for
+   m = 2^63, answered directly), then 62 steps; the remainder's bit 64 rides in `top`. */
+static uint64_t recip(uint64_t m)
+{
+    uint64_t q = 1, rem = ((uint64_t)1 << 63) - (m - ((uint64_t)1 << 63)); /* 2^64 - m < m */
+    if (m == (uint64_t)1 << 63) return (uint64_t)1 << 63;
+recip_steps:
+    for (unsigned i = 0; i < 62; i++) {
+#pragma HLS unroll
+        const uint64_t top = rem >> 63;
+        rem <<= 1;
+        q <<= 1;
+        if (top || rem >= m) {
+            rem -= m;
+            q |= 1u;
+        }
+    }
+    return q;
+}
+
+uint64_t kh_fp_atan(kh_fp_fmt f, uint64_t x)
+{
+    const unsigned m = f.m;
+    const int32_t bias = (int32_t)((1u << (f.e - 1)) - 1u), emax = (int32_t)((1u << f.e) - 1u);
+    const uint64_t sb = (uint64_t)((x >> (f.e + m)) & 1u) << (f.e + m);
+    const int32_t be = (int32_t)((x >> m) & kh_low_mask(f.e));
+    const uint64_t frac = x & kh_low_mask(m);
+    const unsigned nt = KH_FP_ATAN_TERMS[m - KH_FP_TRIG_M_MIN];
+    uint64_t sig, m64, res;
+    int32_t ex, et;
+    unsigned p;
+    if (be == emax && frac) return kh_fp_nan(f);
+    if (be == emax) return sb | round_q62(f, KH_FP_PIO2_Q); /* +-inf: +-pi/2 */
+    if (be == 0 && (frac == 0 || f.ftz)) return sb;
+    sig = be ? frac | ((uint64_t)1 << m) : frac;
+    ex = (be ? be : 1) - bias - (int32_t)m;
+    p = kh_msb64(sig);
+    m64 = sig << (63u - p);
+    et = ex + (int32_t)p; /* t = |x| = m64 2^(et - 63), in [2^et, 2^(et+1)) */
+    {
+        /* t in Q60 when 2^-2 <= t < 4 (exact: its last place is at least 2^-54) */
+        const uint64_t t60 = (et >= -2 && et <= 1) ? m64 >> (3 - et) : 0;
+        if (et < -2 || (et <= 1 && t60 < KH_FP_TAN_PI8)) {
+            /* atan t = t A(t^2), relative precision: as sin r = r S(r^2) */
+            const int32_t sh = 1 - et;
+            const uint64_t tq = sh >= 64 ? 0 : m64 >> sh;
+            const uint64_t A = series(KH_FP_ATAN_COEF, nt, mulq(tq, tq));
+            uint64_t hi, lo;
+            unsigned q, r;
+            kh_mul64(m64, A, &hi, &lo);
+            q = 64u + kh_msb64(hi); /* A > 0.94: bit 124 or 125 */
+            r = q - 62u;
+            return sb | kh_fp_round_pack(f, 0, (int32_t)q + et - 125 + bias,
+                                         (hi << (64u - r)) | (lo >> r) | ((lo & kh_low_mask(r)) != 0));
+        }
+        if (et <= 1 && t60 <= KH_FP_TAN_3PI8) {
+            /* atan t = pi/4 + atan u, u = (t - 1)/(t + 1), |u| <= tan(pi/8) */
+            const unsigned below = t60 < ((uint64_t)1 << 60);
+            const uint64_t num = below ? ((uint64_t)1 << 60) - t60 : t60 - ((uint64_t)1 << 60);
+            const uint64_t uq = divq(num, t60 + ((uint64_t)1 << 60)); /* |u| in Q62 */
+            const uint64_t uA = mulq(uq, series(KH_FP_ATAN_COEF, nt, mulq(uq, uq)));
+            res = below ? KH_FP_PIO4_Q - uA : KH_FP_PIO4_Q + uA;
+        } else {
+            /* atan t = pi/2 - atan v, v = 1/t = q 2^(-63 - et) with q = floor(2^126 / m64) */
+            const uint64_t q = recip(m64); /* (2^62, 2^63] */
+            const unsigned pq = kh_msb64(q);
+            const uint64_t vm = q << (63u - pq); /* v = vm 2^(ev - 63) */
+            const int32_t ev = (int32_t)pq - 126 + 63 - et;
+            const int32_t sh = 1 - ev;
+            const uint64_t vq = sh >= 64 ? 0 : vm >> sh; /* v in Q62 */
+            const uint64_t A = series(KH_FP_ATAN_COEF, nt, mulq(vq, vq));
+            res = KH_FP_PIO2_Q - mulq(vq, A);
+        }
+    }
+    return sb | round_q62(f, res);
 }

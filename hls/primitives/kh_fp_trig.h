@@ -1,11 +1,12 @@
 /*
- * kh_fp_trig.h - sin and cos of any kh_fp format (kh_fp.h), faithfully rounded (within one
+ * kh_fp_trig.h - sin, cos and atan of any kh_fp format (kh_fp.h), faithfully rounded (within one
  * unit in the last place of the exact value, and in practice almost always correctly rounded),
  * C99 HLS subset. The contract, and every constant, come from rtl_gen/fp_trig.py, which writes
  * kh_fp_trig_consts.h (`python3 -m rtl_gen fp --out DIR`).
  *
- * Domain: |x| < 2^KH_FP_TRIG_DOMAIN_LOG2 (2^10). Outside it, for infinities and for NaN the
- * result is the canonical NaN. sin(+-0) = +-0, cos(+-0) = 1.
+ * sin, cos: domain |x| < 2^KH_FP_TRIG_DOMAIN_LOG2 (2^10). Outside it, for infinities and for
+ * NaN the result is the canonical NaN. sin(+-0) = +-0, cos(+-0) = 1.
+ * atan: every x; atan(+-0) = +-0, atan(+-inf) = +-pi/2 rounded, atan(NaN) = the canonical NaN.
  */
 #ifndef KH_FP_TRIG_H
 #define KH_FP_TRIG_H
@@ -22,6 +23,7 @@ extern "C" {
 void kh_fp_sincos(kh_fp_fmt f, uint64_t x, uint64_t *s, uint64_t *c);
 uint64_t kh_fp_sin(kh_fp_fmt f, uint64_t x);
 uint64_t kh_fp_cos(kh_fp_fmt f, uint64_t x);
+uint64_t kh_fp_atan(kh_fp_fmt f, uint64_t x);
 
 #ifdef __cplusplus
 }

@@ -1,9 +1,12 @@
-// kh_fp sin and cos against MPFR set to the format: every result must be faithful, i.e. the
-// exact value rounded down or rounded up to the format (within one unit in the last place);
-// the share that is also the correctly rounded value is printed. Inputs: 1e6 random values
-// over |x| < 2^10 (random exponent, random bits), a sweep of 2^16 evenly spaced values, the
-// values nearest to every multiple of pi/2 below 2^10 with eight neighbours each (where the
-// reduction cancels most), tiny and subnormal values, and the special classes.
+// kh_fp sin, cos and atan against MPFR set to the format: every result must be faithful, i.e.
+// the exact value rounded down or rounded up to the format (within one unit in the last
+// place); the share that is also the correctly rounded value is printed.
+// sin/cos inputs: 1e6 random values over |x| < 2^10 (random exponent, random bits), a sweep of
+// 2^16 evenly spaced values, the values nearest to every multiple of pi/2 below 2^10 with
+// eight neighbours each (where the reduction cancels most), tiny and subnormal values, and the
+// special classes. atan inputs: 1e6 random bit patterns, half over the whole format, half
+// with |x| in [2^-10, 2^11), and 2^12
+// neighbours of each boundary of its reductions (tan(pi/8), 1, tan(3 pi/8)).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,6 +87,72 @@ void check_faithful(kh_fp_fmt f, size_t n, uint64_t seed)
                     (unsigned long long)bad);
         EXPECT_EQ(bad, 0u) << "(" << int(f.e) << "," << int(f.m) << ") " << (which ? "cos" : "sin") << ": " << first;
     }
+}
+
+std::vector<uint64_t> atan_inputs(kh_fp_fmt f, size_t n, uint64_t seed)
+{
+    const uint64_t mk = (uint64_t(2) << (f.e + f.m)) - 1, sb = uint64_t(1) << (f.e + f.m);
+    std::vector<uint64_t> v;
+    std::mt19937_64 rng(seed);
+    const int bias = (1 << (f.e - 1)) - 1, emax = (1 << f.e) - 1;
+    for (size_t i = 0; i < n; i++) {
+        uint64_t a = rng() & mk;
+        if (i % 2) {  // half of them with |x| in [2^-10, 2^11), where all three forms are used
+            const int lo = std::max(0, bias - 10), hi = std::min(emax - 1, bias + 10);
+            const uint64_t be = lo + rng() % (hi - lo + 1);
+            a = (a & ~(uint64_t(emax) << f.m)) | (be << f.m);
+        }
+        v.push_back(a);
+    }
+    for (double b : {std::sqrt(2.0) - 1, 1.0, std::sqrt(2.0) + 1}) {
+        const uint64_t c = kh_fp_from_double(f, b);
+        for (int d = -2048; d < 2048; d++)
+            if ((int64_t)c + d >= 0) v.push_back((c + d) & mk), v.push_back(((c + d) & mk) ^ sb);
+    }
+    return v;
+}
+
+void check_atan_faithful(kh_fp_fmt f, size_t n, uint64_t seed)
+{
+    Mpfr ref(f);
+    uint64_t bad = 0, exact = 0;
+    std::string first;
+    const auto v = atan_inputs(f, n, seed);
+    for (uint64_t a : v) {
+        const uint64_t got = kh_fp_atan(f, a);
+        const uint64_t rd = ref.fn(mpfr_atan, a, MPFR_RNDD), ru = ref.fn(mpfr_atan, a, MPFR_RNDU),
+                       rn = ref.fn(mpfr_atan, a, MPFR_RNDN);
+        if (got == rn) exact++;
+        if (got != rd && got != ru && bad++ == 0)
+            first = hex(a) + ": got " + hex(got) + ", RD " + hex(rd) + ", RU " + hex(ru);
+    }
+    std::printf("[fp] (%u,%u) atan: %zu inputs, %.4f%% correctly rounded, %llu not faithful\n", f.e, f.m,
+                v.size(), 100.0 * exact / v.size(), (unsigned long long)bad);
+    EXPECT_EQ(bad, 0u) << "(" << int(f.e) << "," << int(f.m) << ") atan: " << first;
+}
+
+TEST(FpTrig, AtanFaithfulOverTheWholeRangeOfTheFourSeedFormats)
+{
+    check_atan_faithful(fmt(8, 23), 1000000, 5);
+    check_atan_faithful(fmt(11, 52), 1000000, 6);
+    check_atan_faithful(fmt(6, 17), 1000000, 7);
+    check_atan_faithful(fmt(11, 31), 1000000, 8);
+}
+
+TEST(FpTrig, AtanFaithfulForCornerFormats)
+{
+    for (auto [e, m] : {std::pair{2u, 4u}, {3u, 10u}, {5u, 10u}, {4u, 52u}, {11u, 4u}})
+        check_atan_faithful(fmt(e, m), 50000, 10 * e + m + 1);
+}
+
+TEST(FpTrig, AtanOfZerosInfinitiesAndNaN)
+{
+    const kh_fp_fmt f = fmt(8, 23);
+    EXPECT_EQ(kh_fp_atan(f, 0x80000000u), 0x80000000u);
+    EXPECT_EQ(kh_fp_atan(f, 0x7f800000u), 0x3fc90fdbu) << "pi/2 rounded to binary32";
+    EXPECT_EQ(kh_fp_atan(f, 0xff800000u), 0xbfc90fdbu);
+    EXPECT_EQ(kh_fp_atan(f, 0x7f800001u), kh_fp_nan(f));
+    EXPECT_EQ(kh_fp_atan(f, 0x3f800000u), 0x3f490fdbu) << "atan 1 = pi/4";
 }
 
 TEST(FpTrig, SinCosFaithfulForBinary32)
