@@ -4,7 +4,7 @@ hls/kernels/kh_biped_ik.c.
 kh_biped_<n>_leg (bare, one leg):
   st1 squares and l1 l2; the front-view vector (|y|, -z sgn y) and (-z, x)
   st2 q, c5, c6, A6          st3 reach test, u = A6 - c6, v = A6 + c6, 4 l1^2
-  st4 D = u v, M5 = 4 l1^2 q, bit lengths     st5 exponents e5, e6, e1, ex
+  st4 M5 = 4 l1^2 q, bit lengths              st5 exponents e5, e6, e1, ex; D = u v
   st6 radicands D 4^e, scaled c5, c6 and integer vectors
   then two square-root pipelines (D 4^e5, D 4^e6) while the two integer vectors go through their
   CORDIC vectoring and wait; then the two square-root vectors through theirs; one final stage
@@ -128,8 +128,11 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
         # magnitudes one stage ahead of their bit lengths: negation, compare and priority
         # encoder in one stage were the core's critical path (107.8 MHz on ECP5)
         P.reg(f"p3_m{n}", w.VW, f"p2_{n}[{w.VW - 1}] ? -p2_{n} : p2_{n}")
-    # st4: D = u v, M5 = 4 l1^2 q (|(s, c5)|^2), bit lengths
-    P.reg("p4_D", w.DW, f"{_zx('p3_u', w.UW, w.DW)} * {_zx('p3_v', w.UW, w.DW)}")
+    # st4: M5 = 4 l1^2 q (|(s, c5)|^2), bit lengths; u and v once more, for D in st5
+    # (D is first used in st6; its factors' copies can sit by the multiplier, whose unregistered
+    # path from the adders of st3 across the die limited the core to 125 MHz on ECP5)
+    P.reg("p4_u", w.UW, "p3_u")
+    P.reg("p4_v", w.UW, "p3_v")
     P.reg("p4_M5", w.M5W, f"{_zx('p3_L14', w.LL + 2, w.M5W)} * {_zx('p3_q', w.Q, w.M5W)}")
     KW6, KWV, KW5 = _clog2(w.AW6 + 1), _clog2(w.VW + 1), _clog2(w.M5W + 1)
     # bits of max(|a|, |b|) = max(bits of |a|, bits of |b|): two encoders side by side, then a
@@ -161,7 +164,8 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
         P.wire(f"wire [{max(ow, bw)}:0] o{k}_w = o{k}_e;")
         P.wire("/* verilator lint_on UNUSEDSIGNAL */")
         P.reg(f"p5_o{k}", ow, f"o{k}_w[{ow - 1}:0]")
-    for n, wd, sg in (("D", w.DW, False), ("c5", w.CW, True), ("c6", w.CW, True), ("fsing", 1, False),
+    P.reg("p5_D", w.DW, f"{_zx('p4_u', w.UW, w.DW)} * {_zx('p4_v', w.UW, w.DW)}")
+    for n, wd, sg in (("c5", w.CW, True), ("c6", w.CW, True), ("fsing", 1, False),
                       ("unreach", 1, False), ("degen", 1, False)):
         P.reg(f"p5_{n}", wd, f"p4_{n}", signed=sg)
     for n in ("va", "vb", "xa", "xb"):
