@@ -17,3 +17,7 @@ target_include_directories(kh_dh_host PUBLIC ${CMAKE_SOURCE_DIR}/host/dh ${CMAKE
 target_link_libraries(kh_dh_host PUBLIC kh_hls)
 target_compile_options(kh_dh_host PRIVATE ${KH_STRICT_FLAGS})
 
+
+# MPFR (and GMP under it): the floating-point reference, host/ref/kh_ref_fp.hpp.
+find_library(KH_MPFR_LIB mpfr REQUIRED)
+find_library(KH_GMP_LIB gmp REQUIRED)

@@ -4,6 +4,7 @@ add_executable(kinhls
   ${KH_CLI_DIR}/kinhls.cpp
   ${KH_CLI_DIR}/cmd_ik.cpp
   ${KH_CLI_DIR}/cmd_fk.cpp
+  ${KH_CLI_DIR}/cmd_fp.cpp
   ${KH_CLI_DIR}/fk_kernel.cpp
   ${KH_CLI_DIR}/fk_rtl.cpp
   ${KH_CLI_DIR}/ik_config.cpp
@@ -13,7 +14,7 @@ add_executable(kinhls
   ${KH_CLI_DIR}/csv.cpp
   ${KH_CLI_DIR}/options.cpp)
 target_include_directories(kinhls PRIVATE ${KH_CLI_DIR} ${CMAKE_SOURCE_DIR}/host/ref)
-target_link_libraries(kinhls PRIVATE kh_hls kh_dh_host kh_robot Eigen3::Eigen)
+target_link_libraries(kinhls PRIVATE kh_hls kh_dh_host kh_robot Eigen3::Eigen ${KH_MPFR_LIB} ${KH_GMP_LIB})
 # the generator's fingerprint keys the kernel cache, so that a changed rtl_gen never serves a
 # configuration it wrote before (configure re-runs when rtl_gen changes: cmake/rtl_gen.cmake)
 set(gen_text "")
@@ -57,3 +58,5 @@ add_test(NAME cli_ik COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_ik.sh $
 set_tests_properties(cli_ik PROPERTIES LABELS "unit")
 add_test(NAME cli_fk COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fk.sh $<TARGET_FILE:kinhls> ${KH_CLI_TEST_RTL})
 set_tests_properties(cli_fk PROPERTIES LABELS "unit")
+add_test(NAME cli_fp COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fp.sh $<TARGET_FILE:kinhls>)
+set_tests_properties(cli_fp PROPERTIES LABELS "unit")

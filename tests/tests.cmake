@@ -15,14 +15,12 @@ target_link_libraries(test_biped_ik PRIVATE kh_hls GTest::gtest_main Eigen3::Eig
 gtest_discover_tests(test_biped_ik PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 # Floating point: bit for bit against the CPU (binary32/64) and MPFR set to the format.
-find_library(KH_MPFR_LIB mpfr REQUIRED)
-find_library(KH_GMP_LIB gmp REQUIRED)
 add_executable(test_fp_ops ${CMAKE_SOURCE_DIR}/tests/fp/test_fp_ops.cpp)
-target_include_directories(test_fp_ops PRIVATE ${CMAKE_SOURCE_DIR}/tests/fp)
+target_include_directories(test_fp_ops PRIVATE ${CMAKE_SOURCE_DIR}/host/ref)
 target_link_libraries(test_fp_ops PRIVATE kh_hls GTest::gtest_main ${KH_MPFR_LIB} ${KH_GMP_LIB})
 gtest_discover_tests(test_fp_ops PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 add_executable(test_fp_trig ${CMAKE_SOURCE_DIR}/tests/fp/test_fp_trig.cpp)
-target_include_directories(test_fp_trig PRIVATE ${CMAKE_SOURCE_DIR}/tests/fp)
+target_include_directories(test_fp_trig PRIVATE ${CMAKE_SOURCE_DIR}/host/ref)
 target_link_libraries(test_fp_trig PRIVATE kh_hls GTest::gtest_main ${KH_MPFR_LIB} ${KH_GMP_LIB})
 gtest_discover_tests(test_fp_trig PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 

@@ -9,5 +9,6 @@ namespace kh::cli {
 
 int cmd_ik(const std::vector<std::string>& args);
 int cmd_fk(const std::vector<std::string>& args);
+int cmd_fp(const std::vector<std::string>& args);
 
 }  // namespace kh::cli

@@ -19,7 +19,7 @@ void print_help()
         "commands:\n"
         "  ik    biped leg inverse kinematics: ten leg angles from the foot positions\n"
         "  fk    Denavit-Hartenberg forward kinematics of a robot file: the pose\n"
-        "  fp    floating-point unit operations (not yet available in this build)\n"
+        "  fp    one floating-point operation per row, on bit patterns of any format\n"
         "\n"
         "options every command takes (after the command name):\n"
         "  --backend model|rtl|ref   the C model (default), the RTL, or the reference\n"
@@ -37,7 +37,7 @@ int main(int argc, char** argv)
     using namespace kh::cli;
     const std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
     if (args.empty()) {
-        std::fprintf(stderr, "kinhls: no command given (ik, fk); see kinhls --help\n");
+        std::fprintf(stderr, "kinhls: no command given (ik, fk, fp); see kinhls --help\n");
         return kExitUsage;
     }
     const std::string& cmd = args[0];
@@ -50,10 +50,8 @@ int main(int argc, char** argv)
         return cmd_ik(rest);
     if (cmd == "fk")
         return cmd_fk(rest);
-    if (cmd == "fp") {
-        std::fprintf(stderr, "kinhls: %s: not yet available in this build\n", cmd.c_str());
-        return kExitUsage;
-    }
+    if (cmd == "fp")
+        return cmd_fp(rest);
     if (cmd.compare(0, 1, "-") == 0)
         std::fprintf(stderr, "kinhls: unknown option '%s' before the command; see kinhls --help\n",
                      cmd.c_str());

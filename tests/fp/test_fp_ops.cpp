@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "kh_fp.h"
-#include "mpfr_ref.h"
+#include "kh_ref_fp.hpp"
 
 namespace {
 

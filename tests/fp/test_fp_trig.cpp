@@ -18,7 +18,7 @@
 
 #include "kh_fp.h"
 #include "kh_fp_trig.h"
-#include "mpfr_ref.h"
+#include "kh_ref_fp.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// mpfr_ref.h - MPFR set to a kh_fp format (E, M): the reference every floating-point operator
+// kh_ref_fp.hpp - MPFR set to a kh_fp format (E, M): the reference every floating-point operator
 // of kinhls is held to, bit for bit.
 //
 // MPFR's exponent convention is x = m * 2^e with 1/2 <= |m| < 1. A format with bias

@@ -1,0 +1,199 @@
+// cmd_fp.cpp - `kinhls fp`: one floating-point operation per row on bit patterns (SPEC 3.2).
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "batch.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+#include "csv.hpp"
+#include "kh_fp.h"
+#include "kh_fp_trig.h"
+#include "kh_ref_fp.hpp"
+#include "options.hpp"
+
+namespace kh::cli {
+
+namespace {
+
+const char* const kCommand = "fp";
+const char* const kHeader = "result";
+
+void print_help()
+{
+    std::printf(
+        "usage: kinhls fp --op add|sub|mul|sin|cos|atan --fmt E,M [--ftz]\n"
+        "                 [--backend model|ref] [--in FILE]\n"
+        "\n"
+        "One floating-point operation per row, on bit patterns (docs/fp.md). Reads rows of one\n"
+        "(sin, cos, atan) or two (add, sub, mul) hexadecimal operands, e.g. 0x3f800000, from\n"
+        "stdin (or --in FILE); writes the result's bit pattern, in hexadecimal, under the header\n"
+        "'%s'.\n"
+        "\n"
+        "The format has E exponent bits (2..11), M fraction bits (4..52) and a sign: E + M + 1\n"
+        "bits, IEEE 754 style (subnormals, signed zeros, infinities, NaN; round to nearest,\n"
+        "ties to even). Every NaN result is the canonical quiet NaN. fmt 8,23 is binary32,\n"
+        "11,52 binary64. sin and cos take |x| < 2^10 (NaN outside); atan takes every value.\n"
+        "\n"
+        "options:\n"
+        "  --op OP        add, sub, mul (correctly rounded); sin, cos, atan (faithful: within\n"
+        "                 one unit in the last place)\n"
+        "  --fmt E,M      the format\n"
+        "  --ftz          flush subnormal operands and results to zero\n"
+        "  --backend B    model (default): the HLS C model; ref: MPFR set to the format,\n"
+        "                 correctly rounded for every operation; rtl is not yet available\n"
+        "  --in FILE      read FILE instead of stdin\n"
+        "  --help         this text\n"
+        "\n"
+        "exit status: 0 ok; 2 bad options, or a malformed line (an operand that is not\n"
+        "hexadecimal or does not fit the format: reported on stderr with its line number, no\n"
+        "row for it).\n",
+        kHeader);
+}
+
+enum class Op { kAdd, kSub, kMul, kSin, kCos, kAtan };
+
+struct FpRun {
+    Op op = Op::kAdd;
+    unsigned operands = 2;
+    kh_fp_fmt fmt{8, 23, 0};
+    Backend backend = Backend::kModel;
+    std::unique_ptr<fpref::Mpfr> ref;
+};
+
+bool parse_uint(const std::string& s, unsigned& v)
+{
+    if (s.empty() || s.size() > 3) return false;
+    v = 0;
+    for (char ch : s) {
+        if (!std::isdigit(static_cast<unsigned char>(ch))) return false;
+        v = 10 * v + static_cast<unsigned>(ch - '0');
+    }
+    return true;
+}
+
+bool configure(const Options& opts, FpRun& run, std::string& error)
+{
+    if (!parse_backend(opts, run.backend, error)) return false;
+    if (run.backend == Backend::kRtl) {
+        error = "--backend rtl: the floating-point RTL units are not yet available in this build";
+        return false;
+    }
+    if (!opts.has("op")) {
+        error = "--op add|sub|mul|sin|cos|atan is required";
+        return false;
+    }
+    const std::string op = opts.value("op");
+    static const struct {
+        const char* name;
+        Op op;
+        unsigned n;
+    } ops[] = {{"add", Op::kAdd, 2}, {"sub", Op::kSub, 2}, {"mul", Op::kMul, 2},
+               {"sin", Op::kSin, 1}, {"cos", Op::kCos, 1}, {"atan", Op::kAtan, 1}};
+    bool found = false;
+    for (const auto& o : ops)
+        if (op == o.name) run.op = o.op, run.operands = o.n, found = true;
+    if (!found) {
+        error = "--op " + quote_token(op) + ": expected add, sub, mul, sin, cos or atan";
+        return false;
+    }
+    if (!opts.has("fmt")) {
+        error = "--fmt E,M is required (8,23 is binary32)";
+        return false;
+    }
+    const std::string fmt = opts.value("fmt");
+    const auto comma = fmt.find(',');
+    unsigned e = 0, m = 0;
+    if (comma == std::string::npos || !parse_uint(fmt.substr(0, comma), e) || !parse_uint(fmt.substr(comma + 1), m)) {
+        error = "--fmt " + quote_token(fmt) + ": expected E,M, two integers such as 8,23";
+        return false;
+    }
+    run.fmt = kh_fp_fmt{static_cast<uint8_t>(e), static_cast<uint8_t>(m), static_cast<uint8_t>(opts.has("ftz"))};
+    if (e > 255 || m > 255 || !kh_fp_fmt_ok(run.fmt)) {
+        error = "--fmt " + fmt + ": E must be within 2..11 and M within 4..52";
+        return false;
+    }
+    if (run.backend == Backend::kRef) run.ref = std::make_unique<fpref::Mpfr>(run.fmt);
+    return true;
+}
+
+// A hexadecimal bit pattern (0x prefix optional) that fits the format.
+bool parse_bits(const std::string& s, const kh_fp_fmt& f, uint64_t& v, std::string& why)
+{
+    std::size_t i = (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) ? 2 : 0;
+    if (i == s.size() || s.size() - i > 16) {
+        why = "is not a hexadecimal bit pattern of at most 64 bits";
+        return false;
+    }
+    v = 0;
+    for (; i < s.size(); i++) {
+        const char ch = static_cast<char>(std::tolower(static_cast<unsigned char>(s[i])));
+        if (!std::isxdigit(static_cast<unsigned char>(ch))) {
+            why = "is not a hexadecimal bit pattern";
+            return false;
+        }
+        v = (v << 4) | static_cast<uint64_t>(ch <= '9' ? ch - '0' : ch - 'a' + 10);
+    }
+    if (v & ~kh_fp_mask(f)) {
+        why = "does not fit the " + std::to_string(f.e + f.m + 1) + "-bit format";
+        return false;
+    }
+    return true;
+}
+
+RowResult fp_row(FpRun& run, const std::vector<std::string>& fields)
+{
+    if (fields.size() != run.operands)
+        return RowResult::malformed("expected " + std::to_string(run.operands) + " operand" +
+                                    (run.operands > 1 ? "s" : "") + ", got " + std::to_string(fields.size()));
+    uint64_t a[2] = {0, 0};
+    for (std::size_t i = 0; i < fields.size(); i++) {
+        std::string why;
+        if (!parse_bits(fields[i], run.fmt, a[i], why))
+            return RowResult::malformed("operand " + std::to_string(i + 1) + " " + quote_token(fields[i]) + " " + why);
+    }
+    const kh_fp_fmt& f = run.fmt;
+    uint64_t r = 0;
+    if (run.backend == Backend::kRef) {
+        fpref::Mpfr& m = *run.ref;
+        switch (run.op) {
+        case Op::kAdd: r = m.op(fpref::Mpfr::ADD, a[0], a[1]); break;
+        case Op::kSub: r = m.op(fpref::Mpfr::SUB, a[0], a[1]); break;
+        case Op::kMul: r = m.op(fpref::Mpfr::MUL, a[0], a[1]); break;
+        case Op::kSin: r = m.fn(mpfr_sin, a[0], MPFR_RNDN); break;
+        case Op::kCos: r = m.fn(mpfr_cos, a[0], MPFR_RNDN); break;
+        case Op::kAtan: r = m.fn(mpfr_atan, a[0], MPFR_RNDN); break;
+        }
+        // the units' domain, so that both backends say the same for the same row
+        if ((run.op == Op::kSin || run.op == Op::kCos) && !(std::fabs(m.value(a[0])) < 1024.0)) r = kh_fp_nan(f);
+    } else {
+        switch (run.op) {
+        case Op::kAdd: r = kh_fp_add(f, a[0], a[1]); break;
+        case Op::kSub: r = kh_fp_sub(f, a[0], a[1]); break;
+        case Op::kMul: r = kh_fp_mul(f, a[0], a[1]); break;
+        case Op::kSin: r = kh_fp_sin(f, a[0]); break;
+        case Op::kCos: r = kh_fp_cos(f, a[0]); break;
+        case Op::kAtan: r = kh_fp_atan(f, a[0]); break;
+        }
+    }
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "0x%0*llx", static_cast<int>((f.e + f.m + 4) / 4), static_cast<unsigned long long>(r));
+    return RowResult::ok(buf);
+}
+
+}  // namespace
+
+int cmd_fp(const std::vector<std::string>& args)
+{
+    FpRun run;
+    return run_command(
+        kCommand, args, {{"op", true}, {"fmt", true}, {"ftz", false}}, print_help,
+        [&run](const Options& opts, std::string& error) { return configure(opts, run, error); }, kHeader,
+        [&run](const std::vector<std::string>& fields) { return fp_row(run, fields); });
+}
+
+}  // namespace kh::cli
