@@ -159,6 +159,12 @@ if(KH_WITH_RTL)
 endif()
 include(${CMAKE_SOURCE_DIR}/tests/robots/robots.cmake)
 
+# seed 002's closed form in floating point against the exact pose (MPFR) and the DH chain
+add_executable(test_fp_fk5 ${CMAKE_SOURCE_DIR}/tests/kernels/test_fp_fk5.cpp)
+target_include_directories(test_fp_fk5 PRIVATE ${CMAKE_SOURCE_DIR}/host/ref)
+target_link_libraries(test_fp_fk5 PRIVATE kh_hls kh_robot Eigen3::Eigen GTest::gtest_main ${KH_MPFR_LIB} ${KH_GMP_LIB})
+gtest_discover_tests(test_fp_fk5 PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 # DH forward kinematics: C model vs the Eigen reference, built-in robots (compiled headers) and
 # random robots (generated here at configure time, loaded at run time).
 set(KH_DH_RANDOM_DIR ${KH_GEN_DIR}/dh_random)

@@ -160,6 +160,19 @@ uint64_t kh_fp_mul(kh_fp_fmt f, uint64_t a, uint64_t b)
     }
 }
 
+uint64_t kh_fp_convert(kh_fp_fmt from, kh_fp_fmt to, uint64_t a)
+{
+    const kh_fp_parts x = unpack(from, a);
+    unsigned p;
+    if (x.cls == KH_FP_NAN) return kh_fp_nan(to);
+    if (x.cls == KH_FP_INF) return sign_bit(to, x.sign) | kh_fp_inf(to);
+    if (x.cls == KH_FP_ZERO) return sign_bit(to, x.sign);
+    /* x = sig 2^(e - bias - m) = (sig << (62 - p)) 2^(p + e - bias - m - 62) */
+    p = kh_msb64(x.sig);
+    return kh_fp_round_pack(to, x.sign, (int32_t)p + x.e - bias_of(from) - (int32_t)from.m + bias_of(to),
+                            x.sig << (62u - p));
+}
+
 static uint64_t bits_of(double x)
 {
     uint64_t u;

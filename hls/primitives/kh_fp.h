@@ -47,6 +47,9 @@ uint64_t kh_fp_add(kh_fp_fmt f, uint64_t a, uint64_t b);
 uint64_t kh_fp_sub(kh_fp_fmt f, uint64_t a, uint64_t b);
 uint64_t kh_fp_mul(kh_fp_fmt f, uint64_t a, uint64_t b);
 
+/* A value of format `from` in format `to`, correctly rounded (exact when `to` is as wide). */
+uint64_t kh_fp_convert(kh_fp_fmt from, kh_fp_fmt to, uint64_t a);
+
 /* double -> format, correctly rounded (NaN -> the canonical NaN); format -> double, exact. */
 uint64_t kh_fp_from_double(kh_fp_fmt f, double x);
 double kh_fp_to_double(kh_fp_fmt f, uint64_t a);

@@ -254,4 +254,24 @@ TEST(FpOps, ConversionsFromAndToDoubleAreCorrectlyRoundedAndExact)
     }
 }
 
+// Format to format: the exact value (from the fields) rounded by MPFR set to the target.
+TEST(FpOps, ConversionBetweenFormatsIsCorrectlyRounded)
+{
+    std::mt19937_64 rng(12);
+    const std::pair<unsigned, unsigned> fmts[] = {{8, 23}, {11, 52}, {6, 17}, {11, 31}, {5, 10}, {2, 4}, {8, 30}};
+    for (auto [e1, m1] : fmts)
+        for (auto [e2, m2] : fmts) {
+            const kh_fp_fmt a = fmt(e1, m1), b = fmt(e2, m2);
+            Mpfr from(a), to(b);
+            uint64_t bad = 0;
+            std::vector<uint64_t> v = specials(a);
+            for (int i = 0; i < 20000; i++) v.push_back(rng() & mask(a));
+            for (uint64_t x : v) {
+                const uint64_t want = to.from_double(from.value(x)), got = kh_fp_convert(a, b, x);
+                if (!(is_nan(b, want) ? got == kh_fp_nan(b) : got == want)) bad++;
+            }
+            EXPECT_EQ(bad, 0u) << "(" << e1 << "," << m1 << ") -> (" << e2 << "," << m2 << ")";
+        }
+}
+
 }  // namespace
