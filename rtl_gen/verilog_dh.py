@@ -187,17 +187,26 @@ def joint_inputs(P: Pipe, c: DhCore) -> tuple[str, JointInputs]:
     return oor0, JointInputs(P, {j: (q0[j], 0) for j in range(n)}, {j: (dvals[j], 1) for j in dvals}, Wi, IW)
 
 
+def angle_stages(n_red: int) -> int:
+    """Registers of angle_input: offset, n_red reductions, the compares, the pre-rotation."""
+    return n_red + 3
+
+
 def angle_input(P: Pipe, c: DhCore, joint: int, q: str) -> tuple[str, str]:
-    """A joint's angle path: offset, n_red steps of 2 pi, the pi pre-rotation, one register
-    each. Returns the registers (pre-rotation flag, Z_0)."""
+    """A joint's angle path: offset, n_red steps of 2 pi, one register each, then the pi
+    pre-rotation in two: the compares with +-pi/2 are registered before they select (their
+    carry chains and then the select's fan-out across the die were the critical path of the
+    PUMA d12 pipeline, 140.8 MHz on ECP5). ANGLE_STAGES(n_red) registers in all. Returns the
+    registers (pre-rotation flag, Z_0)."""
     ZW, Wi, jt = c.ZW, c.Wi, c.joints[joint]
     ze = P.wire("ze", ZW, f"{{{{{ZW - Wi}{{{q}[{Wi - 1}]}}}}, {q}}}")
     z = P.reg("za", ZW, f"({ze} <<< {c.AG}) + {_lit(ZW, jt['offset'])}")
     for _ in range(jt["n_red"]):
         z = P.reg("zr", ZW, f"({z} > {_lit(ZW, c.pi_z)}) ? {z} - {_lit(ZW, c.two_pi_z)} : "
                             f"(({z} < {_lit(ZW, -c.pi_z)}) ? {z} + {_lit(ZW, c.two_pi_z)} : {z})")
-    hi = P.wire("ph", 1, f"{z} > {_lit(ZW, c.pi_half_z)}")
-    lo = P.wire("pl", 1, f"{z} < {_lit(ZW, -c.pi_half_z)}")
+    hi = P.reg("ph", 1, f"{z} > {_lit(ZW, c.pi_half_z)}")
+    lo = P.reg("pl", 1, f"{z} < {_lit(ZW, -c.pi_half_z)}")
+    z = P.reg("zc", ZW, z)
     pre = P.reg("pre", 1, f"{hi} | {lo}")
     zk = P.reg("z", ZW, f"{hi} ? {z} - {_lit(ZW, c.pi_z)} : ({lo} ? {z} + {_lit(ZW, c.pi_z)} : {z})")
     return pre, zk
@@ -271,7 +280,7 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
         turning = [i for i in range(4) if (op.live >> i) & 1]   # dh._liveness
         if op.kind == OP_ROT_JOINT:
             jt = c.joints[op.joint]
-            lead = jt["n_red"] + 2        # offset, reductions, pre-rotation
+            lead = angle_stages(jt["n_red"])  # offset, reductions, compares, pre-rotation
             if stage < lead:              # the angle path needs these stages before the vectors
                 advance(set(), lead - stage)
                 stage = lead

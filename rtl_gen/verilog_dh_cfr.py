@@ -22,7 +22,8 @@ from __future__ import annotations
 
 from . import cfr
 from .dh import DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT, OP_ROT_QUARTER
-from .verilog_dh import Pipe, Val, _lit, angle_input, joint_inputs, module_text, output_stage, ram_module
+from .verilog_dh import (Pipe, Val, _lit, angle_input, angle_stages, joint_inputs, module_text, output_stage,
+                         ram_module)
 
 
 def _u(w: int, v: int) -> str:
@@ -218,7 +219,7 @@ def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
         turning = [i for i in range(4) if (live >> i) & 1]
         if op.kind == OP_ROT_JOINT:
             jt = c.joints[op.joint]
-            lead = jt["n_red"] + 3        # offset, reductions, pre-rotation, the first sigma
+            lead = angle_stages(jt["n_red"]) + 1  # angle_input, then the first sigma
             if stage < lead:
                 advance(set(), lead - stage)
                 stage = lead
