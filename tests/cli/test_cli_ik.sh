@@ -55,7 +55,7 @@ run "$SEED
 fi
 
 run "" fp
-[ $rc -eq 2 ] && grep -q "not yet available in this build" "$T/err" && pass "fp: exit 2, not yet available" || fail "fp (rc $rc)"
+[ $rc -eq 2 ] && grep -q -- "--op add|sub|mul|sin|cos|atan is required" "$T/err" && pass "fp without --op: exit 2 with a message" || fail "fp (rc $rc)"
 
 # --- the seed example (SPEC 1.1) -------------------------------------------------------------
 run "$SEED
