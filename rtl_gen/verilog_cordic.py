@@ -525,7 +525,7 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
         fifo, latency = vpipe.credit_fifo(_out_bits(c), nstages, f"v[{nstages - 1}]", f"r{last}_out",
                                           _out_concat(c))
         L += fifo
-        L += vpipe.free_valid_chain(nstages, "acc")
+        L += vpipe.valid_chain(nstages, "acc", en=None)
     L.extend(B)
     L.append("    always @(posedge clk) begin")
     if bare:

@@ -415,7 +415,7 @@ def module_text(P: Pipe, c: DhCore, top: str, ram_mod: str, banner: str, nst: in
     out_cat = "{" + "m_oor_mask, m_oor, " + ", ".join(reversed([nm for nm, _ in outp[:12]])) + "}"
     fifo, latency = vpipe.credit_fifo(data_w, nst, f"v[{nst - 1}]", "last_data", out_cat)
     L += fifo
-    L += vpipe.free_valid_chain(nst, "acc")
+    L += vpipe.valid_chain(nst, "acc", en=None)
     for nm, w, _ in P.regs:
         decl = f"    reg signed [{w - 1}:0] {nm};" if w > 1 else f"    reg {nm};"
         if nm in P.partly_used:

@@ -1,7 +1,7 @@
 """Pipelines as text: named stage registers that all advance on one enable, a valid bit per
 stage, and bare module ports (clk, rst, en, i_valid -> o_valid) for composition; and the output
 side of a top-level core, whose stages run free behind an output FIFO with credits
-(credit_fifo, free_valid_chain)."""
+(credit_fifo, and valid_chain with en=None)."""
 from __future__ import annotations
 
 
@@ -38,10 +38,10 @@ class StallPipe:
                 "        end", "    end"]
 
 
-def valid_chain(n: int, src: str = "i_valid", name: str = "v") -> list[str]:
-    """n valid registers that shift on en and clear on rst."""
+def valid_chain(n: int, src: str = "i_valid", name: str = "v", en: str | None = "en") -> list[str]:
+    """n valid registers that shift on en (every clock when en is None) and clear on rst."""
     L = [f"    reg [{n - 1}:0] {name};", "    always @(posedge clk) begin", "        if (rst)",
-         f"            {name} <= {n}'d0;", "        else if (en)"]
+         f"            {name} <= {n}'d0;", f"        else if ({en})" if en else "        else"]
     L.append(f"            {name} <= {{{name}[{n - 2}:0], {src}}};" if n > 1 else f"            {name} <= {src};")
     L.append("    end")
     return L
@@ -125,12 +125,3 @@ def credit_fifo(width: int, stages: int, last_valid: str, last_data: str, out_co
          "    assign m_valid = o_valid;",
          f"    assign {out_concat} = o_data;"]
     return L, latency
-
-
-def free_valid_chain(n: int, src: str = "acc", name: str = "v") -> list[str]:
-    """n valid registers of a free-running pipeline: shift every clock, clear on rst."""
-    L = [f"    reg [{n - 1}:0] {name};", "    always @(posedge clk) begin", "        if (rst)",
-         f"            {name} <= {n}'d0;", "        else"]
-    L.append(f"            {name} <= {{{name}[{n - 2}:0], {src}}};" if n > 1 else f"            {name} <= {src};")
-    L.append("    end")
-    return L
