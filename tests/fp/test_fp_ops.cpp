@@ -83,30 +83,19 @@ struct Gen {
     }
 };
 
-float f32(uint32_t u)
+// The bits of a value as another type of the same size (std::bit_cast is C++20).
+template <class To, class From>
+To bits(From v)
 {
-    float x;
-    std::memcpy(&x, &u, 4);
-    return x;
+    static_assert(sizeof(To) == sizeof(From), "same size");
+    To t;
+    std::memcpy(&t, &v, sizeof t);
+    return t;
 }
-uint32_t u32(float x)
-{
-    uint32_t u;
-    std::memcpy(&u, &x, 4);
-    return u;
-}
-double f64(uint64_t u)
-{
-    double x;
-    std::memcpy(&x, &u, 8);
-    return x;
-}
-uint64_t u64(double x)
-{
-    uint64_t u;
-    std::memcpy(&u, &x, 8);
-    return u;
-}
+float f32(uint32_t u) { return bits<float>(u); }
+uint32_t u32(float x) { return bits<uint32_t>(x); }
+double f64(uint64_t u) { return bits<double>(u); }
+uint64_t u64(double x) { return bits<uint64_t>(x); }
 
 // One operator against a reference on a list of operand pairs; counts and reports mismatches.
 template <class Ref>
