@@ -22,14 +22,17 @@ def _clog2(n: int) -> int:
     return max(1, (n - 1).bit_length())
 
 
-def _bitlen_function(fname: str, W: int) -> list[str]:
-    KW = _clog2(W + 1)
+def _bitlen_function(fname: str, W: int, of_bits=None) -> list[str]:
+    """A priority encoder: the bit length b of a W-bit word, or of_bits(b) when given (a value
+    computed from b here, at generation time, instead of by adders after the encoder)."""
+    f = of_bits or (lambda b: b)
+    KW = _clog2(max(f(b) for b in range(W + 1)) + 1)
     L = [f"    function [{KW - 1}:0] {fname};", f"        input [{W - 1}:0] val;", "        begin",
          "            casez (val)"]
     for b in range(W, 0, -1):
         pat = "0" * (W - b) + "1" + "?" * (b - 1)
-        L.append(f"            {W}'b{pat}: {fname} = {KW}'d{b};")
-    L += [f"            default: {fname} = {KW}'d0;", "            endcase", "        end", "    endfunction"]
+        L.append(f"            {W}'b{pat}: {fname} = {KW}'d{f(b)};")
+    L += [f"            default: {fname} = {KW}'d{f(0)};", "            endcase", "        end", "    endfunction"]
     return L
 
 
@@ -73,7 +76,10 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
              f"output wire [{w.AO - 1}:0] th_side2", "output wire [3:0] flags"]
     body = P.body
     body += _bitlen_function("bitlen_a6", w.AW6)
-    body += _bitlen_function("bitlen_m5", w.M5W)
+    # st5's offset o5 = ceil(M5W / 2) - ceil(bits of M5 / 2) straight from the encoder (encoder,
+    # +1, shift and subtract in one stage were three carry chains in a row)
+    h5max = (w.M5W + 1) // 2
+    body += _bitlen_function("o5_of_m5", w.M5W, lambda b: h5max - (b + 1) // 2)
     body += _bitlen_function("bitlen_v", w.VW)
     # st1: exact squares and products; front-view and (-z, x) vectors
     P.wire(f"wire signed [{WI - 1}:0] xs = x;")
@@ -97,11 +103,18 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
     P.reg("p1_vb", w.VW, "ye[" + str(w.VW - 1) + "] ? ze : -ze", signed=True)   # -z sgn y
     P.reg("p1_xa", w.VW, "-ze", signed=True)
     P.reg("p1_xb", w.VW, "xe", signed=True)
-    # st2: q, c5, c6, A6
-    P.wire(f"wire [{w.CW - 1}:0] q_e = {_zx('p1_x2', w.SQ, w.CW)} + {_zx('p1_z2', w.SQ, w.CW)};")
-    P.reg("p2_q", w.Q, f"q_e[{w.Q - 1}:0]")
-    P.reg("p2_c5", w.CW, f"q_e + {_zx('p1_L1', w.LL, w.CW)} - {_zx('p1_L2', w.LL, w.CW)}", signed=True)
-    P.reg("p2_c6", w.CW, f"q_e - {_zx('p1_L1', w.LL, w.CW)} - {_zx('p1_L2', w.LL, w.CW)}", signed=True)
+    # st2: q and the sums of squares that c5, c6, u and v need, so that st3 forms each of them
+    # with one adder (q + L1 - L2 after q = x^2 + z^2 is three carry chains in a row):
+    # c5 = q + (L1 - L2), c6 = q - (L1 + L2), u = A6 - c6 = (L1 + L2 + A6) - q,
+    # v = A6 + c6 = q - (L1 + L2 - A6), with A6 = 2 l1 l2
+    XW = w.CW + 1
+    P.wire(f"wire [{XW - 1}:0] ls_e = {_zx('p1_L1', w.LL, XW)} + {_zx('p1_L2', w.LL, XW)};")
+    P.wire(f"wire [{XW - 1}:0] a6_e = {{{_zx('p1_P12', w.LL, XW - 1)}, 1'b0}};")
+    P.reg("p2_q", w.Q, f"{_zx('p1_x2', w.SQ, w.Q)} + {_zx('p1_z2', w.SQ, w.Q)}")  # < 2^(2 WI - 1)
+    P.reg("p2_ld", XW, f"{_zx('p1_L1', w.LL, XW)} - {_zx('p1_L2', w.LL, XW)}", signed=True)
+    P.reg("p2_ls", XW, "ls_e", signed=True)
+    P.reg("p2_sp", XW, "ls_e + a6_e", signed=True)
+    P.reg("p2_sm", XW, "ls_e - a6_e", signed=True)
     P.reg("p2_A6", w.AW6, "{p1_P12, 1'b0}")
     P.reg("p2_L1", w.LL, "p1_L1")
     for n in ("fsing", "lz"):
@@ -109,20 +122,29 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
     for n in ("va", "vb", "xa", "xb"):
         P.reg(f"p2_{n}", w.VW, f"p1_{n}", signed=True)
     # st3: reach test and the factors of D; 4 l1^2
-    P.wire(f"wire signed [{w.CW - 1}:0] a6s = {_zx('p2_A6', w.AW6, w.CW)};")
-    P.wire(f"wire unreach = (p2_q == {w.Q}'d0) || (p2_c6 > a6s) || (-p2_c6 > a6s);")
-    P.wire("/* verilator lint_off UNUSEDSIGNAL */  // u, v < 2^UW whenever they are used")
-    P.wire(f"wire [{w.CW - 1}:0] u_e = a6s - p2_c6;")
-    P.wire(f"wire [{w.CW - 1}:0] v_e = a6s + p2_c6;")
+    # st3: c5, c6, and the reach test. c6 > A6 <=> u < 0 and -c6 > A6 <=> v < 0, one bit wider
+    # than c6 so that neither wraps: the reach test is the signs of the adders that make D's
+    # factors. The signs are registered here and combined in st4 (negation, two compares, OR and
+    # AND in one stage were the core's critical path, 126 MHz on ECP5)
+    P.wire(f"wire signed [{XW - 1}:0] qx = {_zx('p2_q', w.Q, XW)};")
+    P.wire("/* verilator lint_off UNUSEDSIGNAL */  // c5, c6 fit CW bits; u, v < 2^UW whenever they are used")
+    P.wire(f"wire signed [{XW - 1}:0] c5_e = qx + p2_ld;")
+    P.wire(f"wire signed [{XW - 1}:0] c6_e = qx - p2_ls;")
+    P.wire(f"wire signed [{XW - 1}:0] u_e = p2_sp - qx;")
+    P.wire(f"wire signed [{XW - 1}:0] v_e = qx - p2_sm;")
     P.wire("/* verilator lint_on UNUSEDSIGNAL */")
+    P.reg("p3_c5", w.CW, f"c5_e[{w.CW - 1}:0]", signed=True)
+    P.reg("p3_c6", w.CW, f"c6_e[{w.CW - 1}:0]", signed=True)
     P.reg("p3_u", w.UW, f"u_e[{w.UW - 1}:0]")
     P.reg("p3_v", w.UW, f"v_e[{w.UW - 1}:0]")
     P.reg("p3_L14", w.LL + 2, "{p2_L1, 2'b00}")
-    P.reg("p3_unreach", 1, "unreach")
-    P.reg("p3_degen", 1, "!unreach && p2_lz")
-    for n in ("q", "A6", "c5", "c6", "fsing"):
-        wd = {"q": w.Q, "A6": w.AW6, "c5": w.CW, "c6": w.CW, "fsing": 1}[n]
-        P.reg(f"p3_{n}", wd, f"p2_{n}", signed=n in ("c5", "c6"))
+    P.reg("p3_qz", 1, f"p2_q == {w.Q}'d0")
+    P.reg("p3_uneg", 1, f"u_e[{XW - 1}]")
+    P.reg("p3_vneg", 1, f"v_e[{XW - 1}]")
+    P.reg("p3_lz", 1, "p2_lz")
+    for n in ("q", "A6", "fsing"):
+        wd = {"q": w.Q, "A6": w.AW6, "fsing": 1}[n]
+        P.reg(f"p3_{n}", wd, f"p2_{n}")
     for n in ("va", "vb", "xa", "xb"):
         P.reg(f"p3_{n}", w.VW, f"p2_{n}", signed=True)
         # magnitudes one stage ahead of their bit lengths: negation, compare and priority
@@ -142,8 +164,10 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
     P.reg("p4_b6", KW6, "bitlen_a6(p3_A6)")
     P.reg("p4_b1", KWV, "kva > kvb ? kva : kvb")
     P.reg("p4_bx", KWV, "kxa > kxb ? kxa : kxb")
-    for n, wd, sg in (("c5", w.CW, True), ("c6", w.CW, True), ("fsing", 1, False),
-                      ("unreach", 1, False), ("degen", 1, False)):
+    P.wire("wire unreach = p3_qz || p3_uneg || p3_vneg;")
+    P.reg("p4_unreach", 1, "unreach")
+    P.reg("p4_degen", 1, "!unreach && p3_lz")
+    for n, wd, sg in (("c5", w.CW, True), ("c6", w.CW, True), ("fsing", 1, False)):
         P.reg(f"p4_{n}", wd, f"p3_{n}", signed=sg)
     for n in ("va", "vb", "xa", "xb"):
         P.reg(f"p4_{n}", w.VW, f"p3_{n}", signed=True)
@@ -151,13 +175,11 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
     # from their smallest possible value, so that st6 shifts by a constant (wiring) and then by
     # a small variable amount: fewer barrel-shifter levels than a signed shift by e
     EW = w.EW
-    h5max = (w.M5W + 1) // 2
     emin = {"5": Wn - h5max, "6": Wn - w.AW6, "1": Wn - w.VW, "x": Wn - w.VW}
     omax = {"5": h5max, "6": w.AW6, "1": w.VW, "x": w.VW}
     OW = {k: _clog2(v + 1) for k, v in omax.items()}
-    P.wire(f"wire [{KW5 - 1}:0] b5 = bitlen_m5(p4_M5);")
-    P.wire(f"wire [{KW5 - 1}:0] b5h = (b5 + {KW5}'d1) >> 1;  // ceil(bits / 2)")
-    for k, bits, bw in (("5", "b5h", KW5), ("6", "p4_b6", KW6), ("1", "p4_b1", KWV), ("x", "p4_bx", KWV)):
+    P.reg("p5_o5", OW["5"], "o5_of_m5(p4_M5)")
+    for k, bits, bw in (("6", "p4_b6", KW6), ("1", "p4_b1", KWV), ("x", "p4_bx", KWV)):
         ow = OW[k]
         P.wire(f"wire [{max(ow, bw)}:0] o{k}_e = {max(ow, bw) + 1}'d{omax[k]} - {_zx(bits, bw, max(ow, bw) + 1)};")
         P.wire("/* verilator lint_off UNUSEDSIGNAL */")
@@ -250,7 +272,11 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
     P.reg("o_f1", w.AO, f"f_sing ? {z} : {w.AO}'sd{PI} - fa1", signed=True)
     P.reg("o_s0", w.AO, f"side_ok ? th5 : {z}", signed=True)
     P.reg("o_s1", w.AO, f"side_ok ? fa6 : {z}", signed=True)
-    P.reg("o_s2", w.AO, f"side_ok ? {w.AO}'sd{PI} - th5 - fa6 : {z}", signed=True)
+    # pi - th5 - th6 as (pi - a5) + (ax - a6): two carry chains in a row instead of three; the
+    # same bits, all of it modulo 2^AO
+    P.wire(f"wire signed [{w.AO - 1}:0] t5 = {w.AO}'sd{PI} - fa5;")
+    P.wire(f"wire signed [{w.AO - 1}:0] t6 = fax - fa6;")
+    P.reg("o_s2", w.AO, f"side_ok ? t5 + t6 : {z}", signed=True)
     P.reg("o_flags", 4, "{f_deg, f_unr, f_sing, 1'b0}")
     L = vpipe.module(f"kh_biped_{b.name}_leg", banner, ports)
     L += vpipe.valid_chain(n_front)
