@@ -42,7 +42,7 @@ rtl: $(DEPS_STAMP)
 	$(PY) -m rtl_gen cordic specs/cordic/*.json --out $(BUILD)/gen/cordic
 	$(PY) -m rtl_gen biped specs/biped/*.json --out $(BUILD)/gen/biped
 	$(PY) -m rtl_gen dh --arith specs/dh/*.json --robot specs/robots/*.yaml --out $(BUILD)/gen/dh
-	$(PY) -m rtl_gen fp --out $(BUILD)/gen/fp
+	$(PY) -m rtl_gen fp specs/fp/*.json --out $(BUILD)/gen/fp
 
 test: build test-sanitize
 	cd $(BUILD)/release && ctest --output-on-failure -j $(JOBS)
@@ -77,6 +77,9 @@ lint: rtl
 	  if [ -f $$d/kh_dh_$${k}_cfr.v ]; then \
 	    verilator --lint-only -Wall -y $$d --top-module kh_dh_$${k}_cfr $$d/kh_dh_$${k}_cfr.v; n=$$((n+1)); fi; \
 	  done; echo "lint: $$n DH kernels (pipelined with its delay-line RAM and add/subtract modules, folded, bit-serial, CFR-CORDIC) clean"
+	@set -e; n=0; for d in $(BUILD)/gen/fp/*/; do k=$$(basename $$d); for op in add sub mul; do \
+	  verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_$$op $$d/kh_fp_$${k}_$$op.v; n=$$((n+1)); done; \
+	  done; echo "lint: $$n floating-point operators (with their cores) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \

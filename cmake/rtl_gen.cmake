@@ -65,9 +65,17 @@ foreach(r ${KH_ROBOTS})
   endforeach()
 endforeach()
 
-# Floating-point units: the sin/cos constants header in ${KH_GEN_DIR}/fp/.
+# Floating-point units: the trig constants header in ${KH_GEN_DIR}/fp/, and per format spec the
+# operators' RTL and header in ${KH_GEN_DIR}/fp/<name>/.
+file(GLOB KH_FP_SPECS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/specs/fp/*.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KH_FP_SPECS})
+set(KH_FP_FORMATS "")
+foreach(spec ${KH_FP_SPECS})
+  get_filename_component(f ${spec} NAME_WE)
+  list(APPEND KH_FP_FORMATS ${f})
+endforeach()
 execute_process(
-  COMMAND ${Python3_EXECUTABLE} -m rtl_gen fp --out ${KH_GEN_DIR}/fp
+  COMMAND ${Python3_EXECUTABLE} -m rtl_gen fp ${KH_FP_SPECS} --out ${KH_GEN_DIR}/fp
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

@@ -3,7 +3,9 @@
     python3 -m rtl_gen cordic SPEC.json [SPEC.json ...] --out DIR
     python3 -m rtl_gen biped SPEC.json [SPEC.json ...] --out DIR
     python3 -m rtl_gen dh --arith SPEC.json [...] --robot FILE|NAME [...] --out DIR
-    python3 -m rtl_gen fp --out DIR     (DIR/kh_fp_trig_consts.h: the sin/cos units' constants)
+    python3 -m rtl_gen fp [SPEC.json ...] --out DIR
+                        DIR/kh_fp_trig_consts.h (the trig units' constants) and, per format
+                        spec, DIR/<name>/: kh_fp_<name>.h, kh_fp_<name>_<op>[_core].v, .json
 
 For each spec it writes DIR/<name>/:
     kh_cordic_<name>.h          constants for the C model (hls/primitives/kh_cordic.h)
@@ -20,7 +22,7 @@ import os
 import sys
 
 from . import (biped, cordic, dh, emit_c, fp_trig, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
-               verilog_dh_fold, verilog_dh_serial)
+               verilog_dh_fold, verilog_dh_serial, verilog_fp)
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -183,6 +185,32 @@ def cmd_fp(args) -> int:
         return 2
     os.makedirs(args.out, exist_ok=True)
     _write(os.path.join(args.out, "kh_fp_trig_consts.h"), text)
+    for sp in args.specs:
+        try:
+            f = verilog_fp.from_file(sp)
+        except (verilog_fp.SpecError, OSError) as e:
+            print(f"rtl_gen: {e}", file=sys.stderr)
+            return 2
+        if not _name_matches_file(sp, f.name):
+            return 2
+        banner = _banner(os.path.relpath(sp), {"name": f.name, "e": f.e, "m": f.m, "ftz": f.ftz})
+        d = os.path.join(args.out, f.name)
+        os.makedirs(d, exist_ok=True)
+        lat, modules, sources = {}, {}, {}
+        for op in verilog_fp.OPS:
+            core, cl = verilog_fp.emit_core(f, op, banner)
+            top, tl = verilog_fp.emit_top(f, op, banner, cl)
+            _write(os.path.join(d, f"kh_fp_{f.name}_{op}_core.v"), core)
+            _write(os.path.join(d, f"kh_fp_{f.name}_{op}.v"), top)
+            lat[op] = (cl, tl)
+            modules[op] = f"kh_fp_{f.name}_{op}"
+            sources[op] = [f"kh_fp_{f.name}_{op}.v", f"kh_fp_{f.name}_{op}_core.v"]
+        _write(os.path.join(d, f"kh_fp_{f.name}.h"), verilog_fp.header(f, banner, lat))
+        meta = {"name": f.name, "kind": "fp", "e": f.e, "m": f.m, "ftz": f.ftz, "modules": modules,
+                "sources": sources, "generated_by": banner,
+                **{f"{op}_latency": t for op, (c, t) in lat.items()},
+                **{f"{op}_core_latency": c for op, (c, t) in lat.items()}}
+        _write(os.path.join(d, f"kh_fp_{f.name}.json"), json.dumps(meta, indent=2) + "\n")
     return 0
 
 
@@ -204,7 +232,8 @@ def main(argv=None) -> int:
                    help="robot files or built-in names")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_dh)
-    p = sub.add_parser("fp", help="constants of the floating-point units")
+    p = sub.add_parser("fp", help="floating-point units: constants, and RTL per format spec")
+    p.add_argument("specs", nargs="*")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_fp)
     args = ap.parse_args(argv)

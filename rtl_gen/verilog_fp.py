@@ -1,0 +1,388 @@
+"""Verilog-2005 for floating-point operators of one format (E exponent bits, M fraction bits):
+add, subtract and multiply, pipelined with II = 1, the contract of hls/primitives/kh_fp.h bit for
+bit (round to nearest even, subnormals or flush-to-zero, one canonical NaN).
+
+Each operator is a bare core (kh_fp_<fmt>_<op>_core: clk, rst, en, i_valid, a, b -> o_valid, y;
+every stage advances on en), for composition into kernels, and a top (kh_fp_<fmt>_<op>: the core
+running free behind vpipe.credit_fifo, valid/ready with full backpressure).
+
+Datapaths (P = M + 1 significand bits):
+  add: unpack, order by magnitude | align the smaller operand (guard, round and sticky bits) |
+       add or subtract (P + 4 bits) | count leading zeros | normalize | round and pack.
+       Three bits below the last place suffice: a cancellation of more than one bit happens only
+       when the exponents differ by at most one, and then nothing was shifted out.
+  mul: unpack | partial products of 17-bit pieces (one MULT18 each, registered) | their sum |
+       count leading zeros and the exponent | normalize | shift a subnormal result right with
+       sticky | round and pack.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from . import vpipe
+
+PIECE = 17  # unsigned operand bits per partial product: 17 x 17 fits one signed 18 x 18 MULT18
+
+
+@dataclass(frozen=True)
+class FpFormat:
+    name: str
+    e: int
+    m: int
+    ftz: bool
+
+    @property
+    def n(self) -> int:
+        return 1 + self.e + self.m
+
+    @property
+    def bias(self) -> int:
+        return (1 << (self.e - 1)) - 1
+
+
+class SpecError(ValueError):
+    pass
+
+
+def from_file(path: str) -> FpFormat:
+    """A format spec: {"name": ..., "e": 2..11, "m": 4..52, "ftz": bool} (the bounds of
+    kh_fp_fmt_ok, so that every value is exactly a double)."""
+    import json
+    with open(path) as fh:
+        try:
+            d = json.load(fh)
+        except json.JSONDecodeError as ex:
+            raise SpecError(f"{path}: not JSON: {ex}") from ex
+    extra = set(d) - {"name", "e", "m", "ftz"}
+    if extra:
+        raise SpecError(f"{path}: unknown keys {sorted(extra)}")
+    name, e, m, ftz = d.get("name"), d.get("e"), d.get("m"), d.get("ftz", False)
+    if not isinstance(name, str) or not name.isidentifier():
+        raise SpecError(f"{path}: 'name' must be an identifier")
+    if not isinstance(e, int) or isinstance(e, bool) or not 2 <= e <= 11:
+        raise SpecError(f"{path}: 'e' must be an integer in 2..11, not {e!r}")
+    if not isinstance(m, int) or isinstance(m, bool) or not 4 <= m <= 52:
+        raise SpecError(f"{path}: 'm' must be an integer in 4..52, not {m!r}")
+    if not isinstance(ftz, bool):
+        raise SpecError(f"{path}: 'ftz' must be true or false, not {ftz!r}")
+    return FpFormat(name, e, m, ftz)
+
+
+def header(f: FpFormat, banner: str, latencies: dict) -> str:
+    """kh_fp_<name>.h: the format for the C model (kh_fp_fmt) and the units' latencies."""
+    sym = f"KH_FP_{f.name.upper()}"
+    L = [f"/* {line} */" for line in banner.splitlines()]
+    L += [f"#ifndef {sym}_H", f"#define {sym}_H", "",
+          f"#define {sym}_E {f.e}", f"#define {sym}_M {f.m}", f"#define {sym}_FTZ {int(f.ftz)}",
+          f"#define {sym}_FMT {{{f.e}, {f.m}, {int(f.ftz)}}}",
+          "/* cycles from the input handshake to m_valid (tops) and enabled cycles of the cores */"]
+    for op, (core, top) in sorted(latencies.items()):
+        L += [f"#define {sym}_{op.upper()}_LATENCY {top}", f"#define {sym}_{op.upper()}_CORE_LATENCY {core}"]
+    L += ["", f"#endif /* {sym}_H */", ""]
+    return "\n".join(L)
+
+
+def _clog2(n: int) -> int:
+    return max(1, (n - 1).bit_length())
+
+
+def _clz_function(fname: str, W: int) -> list[str]:
+    """Leading zeros of a W-bit word (W when it is zero), as a priority encoder."""
+    KW = _clog2(W + 1)
+    L = [f"    function [{KW - 1}:0] {fname};", f"        input [{W - 1}:0] val;", "        begin",
+         "            casez (val)"]
+    for lz in range(W):
+        L.append(f"            {W}'b{'0' * lz}1{'?' * (W - lz - 1)}: {fname} = {KW}'d{lz};")
+    L += [f"            default: {fname} = {KW}'d{W};", "            endcase", "        end", "    endfunction"]
+    return L
+
+
+class _Unit:
+    """Stage registers of one core; wires and registers in stage order."""
+
+    def __init__(self):
+        self.P = vpipe.StallPipe()
+        self.funcs: list[str] = []
+        self.stages = 0
+
+    def next_stage(self):
+        self.stages += 1
+
+
+def _unpack(f: FpFormat, U: _Unit, x: str, neg: str = "") -> None:
+    """Fields and classes of operand x (a wire of f.n bits): {x}_s, {x}_e (the exponent with 1
+    for subnormals), {x}_g (significand, 0 for zeros and flushed subnormals), {x}_zero, _inf,
+    _nan. neg: an expression XORed into the sign (subtraction)."""
+    E, M, N = f.e, f.m, f.n
+    W = U.P.wire
+    W(f"wire [{E - 1}:0] {x}_be = {x}[{N - 2}:{M}];")
+    W(f"wire [{M - 1}:0] {x}_f = {x}[{M - 1}:0];")
+    W(f"wire {x}_s = {x}[{N - 1}]{' ^ ' + neg if neg else ''};")
+    W(f"wire {x}_ez = {x}_be == {E}'d0;")
+    W(f"wire {x}_e1 = &{x}_be;")
+    W(f"wire {x}_nan = {x}_e1 && |{x}_f;")
+    W(f"wire {x}_inf = {x}_e1 && !(|{x}_f);")
+    if f.ftz:
+        W(f"wire {x}_zero = {x}_ez;  // flush-to-zero: a subnormal counts as a zero")
+        W(f"wire [{M}:0] {x}_g = {x}_ez ? {M + 1}'d0 : {{1'b1, {x}_f}};")
+    else:
+        W(f"wire {x}_zero = {x}_ez && !(|{x}_f);")
+        W(f"wire [{M}:0] {x}_g = {{!{x}_ez, {x}_f}};")
+    W(f"wire [{E - 1}:0] {x}_e = {x}_ez ? {E}'d1 : {x}_be;")
+
+
+def _round_pack(f: FpFormat, U: _Unit, s: str, e: str, EW: int, kept: str, rnd: str, stk: str, out: str) -> None:
+    """Wires that round sign s, signed exponent e (EW bits, biased; the exponent of kept's top
+    bit) and significand kept (P bits; top bit 0 only for a subnormal with e = 1, or for zero)
+    with round bit rnd and sticky stk to nearest even, and pack it into {out} (f.n bits).
+    Overflow gives infinity; with ftz a result below the smallest normal after rounding (to
+    P bits, exponent unbounded) gives a zero of its sign."""
+    E, M = f.e, f.m
+    P = M + 1
+    W = U.P.wire
+    W(f"wire {out}_inc = {rnd} && ({stk} || {kept}[0]);")
+    W(f"wire [{P}:0] {out}_k = {{1'b0, {kept}}} + {{{P}'d0, {out}_inc}};")
+    W(f"wire signed [{EW - 1}:0] {out}_e = {out}_k[{P}] ? {e} + {EW}'sd1 : {e};")
+    W(f"wire [{M - 1}:0] {out}_fr = {out}_k[{P}] ? {M}'d0 : {out}_k[{M - 1}:0];")
+    W(f"wire [{E - 1}:0] {out}_fe = ({out}_k[{P}] || {out}_k[{M}]) ? {out}_e[{E - 1}:0] : {E}'d0;")
+    W(f"wire {out}_ovf = {out}_e >= {EW}'sd{(1 << E) - 1};")
+    if f.ftz:
+        W(f"wire {out}_tiny = {out}_e < {EW}'sd1 || !({out}_k[{P}] || {out}_k[{M}]);")
+        W(f"wire [{f.n - 1}:0] {out} = {out}_tiny ? {{{s}, {E + M}'d0}} : "
+          f"{out}_ovf ? {{{s}, {{{E}{{1'b1}}}}, {M}'d0}} : {{{s}, {out}_fe, {out}_fr}};")
+    else:
+        W(f"wire [{f.n - 1}:0] {out} = {out}_ovf ? {{{s}, {{{E}{{1'b1}}}}, {M}'d0}} : {{{s}, {out}_fe, {out}_fr}};")
+
+
+def _specials(f: FpFormat, U: _Unit, out: str, mul: bool) -> None:
+    """{out}_sp (the result is not a finite nonzero computation) and {out}_sv (its value)."""
+    E, M = f.e, f.m
+    W = U.P.wire
+    nan = f"{{1'b0, {{{E}{{1'b1}}}}, 1'b1, {M - 1}'d0}}"
+    if mul:
+        W(f"wire {out}_s = a_s ^ b_s;")
+        W(f"wire {out}_isnan = a_nan || b_nan || (a_inf && b_zero) || (b_inf && a_zero);")
+        W(f"wire {out}_sp = a_nan || b_nan || a_inf || b_inf || a_zero || b_zero;")
+        W(f"wire [{f.n - 1}:0] {out}_sv = {out}_isnan ? {nan} : (a_inf || b_inf) ? "
+          f"{{{out}_s, {{{E}{{1'b1}}}}, {M}'d0}} : {{{out}_s, {E + M}'d0}};")
+    else:
+        W(f"wire {out}_isnan = a_nan || b_nan || (a_inf && b_inf && (a_s != b_s));")
+        W(f"wire {out}_sp = a_nan || b_nan || a_inf || b_inf || (a_zero && b_zero);")
+        W(f"wire [{f.n - 1}:0] {out}_sv = {out}_isnan ? {nan} : a_inf ? {{a_s, {{{E}{{1'b1}}}}, {M}'d0}} : "
+          f"b_inf ? {{b_s, {{{E}{{1'b1}}}}, {M}'d0}} : {{a_s && b_s, {E + M}'d0}};")
+
+
+def _add_core(f: FpFormat, U: _Unit, sub: bool) -> str:
+    """The adder's stages; returns the name of the last stage's result register."""
+    E, M, N = f.e, f.m, f.n
+    P = M + 1
+    WA = P + 3                      # significand, guard, round, sticky
+    DW = _clog2(WA + 1)             # alignment shift, clamped to WA
+    EW = E + 3                      # signed exponent in normalization
+    LW = _clog2(WA + 2)
+    W, R = U.P.wire, U.P.reg
+    # st1: unpack, specials, order by magnitude (|x| >= |y|)
+    W(f"wire [{N - 1}:0] a = i_a;")
+    W(f"wire [{N - 1}:0] b = i_b;")
+    _unpack(f, U, "a")
+    _unpack(f, U, "b", "1'b1" if sub else "")
+    _specials(f, U, "x0", mul=False)
+    # magnitudes as unsigned words; a flushed subnormal compares as zero
+    ka = f"{{a_ez ? {M}'d0 : a_f}}" if f.ftz else "a_f"
+    kb = f"{{b_ez ? {M}'d0 : b_f}}" if f.ftz else "b_f"
+    W(f"wire swap = {{b_be, {kb}}} > {{a_be, {ka}}};")
+    R("r1_sx", 1, "swap ? b_s : a_s")
+    R("r1_ex", E, "swap ? b_e : a_e")
+    R("r1_gx", P, "swap ? b_g : a_g")
+    R("r1_ey", E, "swap ? a_e : b_e")
+    R("r1_gy", P, "swap ? a_g : b_g")
+    R("r1_sub", 1, "a_s ^ b_s")
+    R("r1_sp", 1, "x0_sp")
+    R("r1_sv", N, "x0_sv")
+    U.next_stage()
+    # st2: align y to x: shift right by ex - ey (clamped: beyond WA only the sticky bit remains)
+    W(f"wire [{E - 1}:0] d_e = r1_ex - r1_ey;")
+    W(f"wire [{DW - 1}:0] d_c = d_e > {E}'d{WA} ? {DW}'d{WA} : d_e[{DW - 1}:0];" if (1 << E) - 1 > WA else
+      f"wire [{DW - 1}:0] d_c = {{{DW - E}'d0, d_e}};" if DW > E else f"wire [{DW - 1}:0] d_c = d_e;")
+    W(f"wire [{2 * WA - 1}:0] y_t = {{r1_gy, {WA - P}'d0, {WA}'d0}} >> d_c;")
+    R("r2_x", WA, f"{{r1_gx, {WA - P}'d0}}")
+    R("r2_y", WA, f"{{y_t[{2 * WA - 1}:{WA + 1}], y_t[{WA}] || (|y_t[{WA - 1}:0])}}")
+    for n, w in (("sx", 1), ("ex", E), ("sub", 1), ("sp", 1), ("sv", N)):
+        R(f"r2_{n}", w, f"r1_{n}")
+    U.next_stage()
+    # st3: add or subtract; |x| >= |y|, so the difference is not negative
+    R("r3_sum", WA + 1, f"r2_sub ? {{1'b0, r2_x}} - {{1'b0, r2_y}} : {{1'b0, r2_x}} + {{1'b0, r2_y}}")
+    for n, w in (("sx", 1), ("ex", E), ("sp", 1), ("sv", N)):
+        R(f"r3_{n}", w, f"r2_{n}")
+    U.next_stage()
+    # st4: leading zeros below a carry; the shift that normalizes (at most ex - 1 with
+    # subnormals, to keep the exponent at 1)
+    U.funcs += _clz_function(f"clz{WA}", WA)
+    W(f"wire [{LW - 1}:0] lz = clz{WA}(r3_sum[{WA - 1}:0]);")
+    W(f"wire signed [{EW - 1}:0] ex_s = {{{EW - E}'d0, r3_ex}};")
+    W(f"wire signed [{EW - 1}:0] lz_s = {{{EW - LW}'d0, lz}};")
+    if f.ftz:
+        R("r4_sh", LW, "lz")
+        R("r4_e", EW, "r3_sum[" + str(WA) + "] ? ex_s + " + f"{EW}'sd1 : ex_s - lz_s", signed=True)
+    else:
+        W(f"wire lim = lz_s > ex_s - {EW}'sd1;")
+        W("/* verilator lint_off UNUSEDSIGNAL */  // ex - 1 < lz <= WA when it is used")
+        W(f"wire [{EW - 1}:0] em1 = ex_s - {EW}'sd1;")
+        W("/* verilator lint_on UNUSEDSIGNAL */")
+        R("r4_sh", LW, f"lim ? em1[{LW - 1}:0] : lz")
+        R("r4_e", EW, f"r3_sum[{WA}] ? ex_s + {EW}'sd1 : lim ? {EW}'sd1 : ex_s - lz_s", signed=True)
+    for n, w in (("sum", WA + 1), ("sx", 1), ("sp", 1), ("sv", N)):
+        R(f"r4_{n}", w, f"r3_{n}")
+    U.next_stage()
+    # st5: normalize: the significand at the top of WA bits, then round bit and sticky
+    W(f"wire [{WA - 1}:0] nl = r4_sum[{WA - 1}:0] << r4_sh;")
+    R("r5_n", WA, f"r4_sum[{WA}] ? {{r4_sum[{WA}:2], r4_sum[1] || r4_sum[0]}} : nl")
+    R("r5_zero", 1, f"r4_sum == {WA + 1}'d0")
+    for n, w, sg in (("e", EW, True), ("sx", 1, False), ("sp", 1, False), ("sv", N, False)):
+        R(f"r5_{n}", w, f"r4_{n}", signed=sg)
+    U.next_stage()
+    # st6: round, pack, and the specials; an exact cancellation is +0
+    W(f"wire [{P - 1}:0] kept = r5_n[{WA - 1}:{WA - P}];")
+    W(f"wire rbit = r5_n[{WA - P - 1}];")
+    W(f"wire sbit = |r5_n[{WA - P - 2}:0];")
+    _round_pack(f, U, "r5_sx", "r5_e", EW, "kept", "rbit", "sbit", "rp")
+    R("r6_y", N, f"r5_sp ? r5_sv : r5_zero ? {N}'d0 : rp")
+    U.next_stage()
+    return "r6_y"
+
+
+def _mul_core(f: FpFormat, U: _Unit) -> str:
+    E, M, N = f.e, f.m, f.n
+    P = M + 1
+    PW = 2 * P
+    EW = E + 3
+    LW = _clog2(PW + 1)
+    W, R = U.P.wire, U.P.reg
+    # st1: unpack, specials
+    W(f"wire [{N - 1}:0] a = i_a;")
+    W(f"wire [{N - 1}:0] b = i_b;")
+    _unpack(f, U, "a")
+    _unpack(f, U, "b")
+    _specials(f, U, "x0", mul=True)
+    R("r1_s", 1, "x0_s")
+    R("r1_ga", P, "a_g")
+    R("r1_gb", P, "b_g")
+    # biased exponent of the product's bit PW - 1: ea + eb - bias + 1 (exact in EW signed bits)
+    R("r1_e", EW, f"{{{EW - E}'d0, a_e}} + {{{EW - E}'d0, b_e}} - {EW}'sd{f.bias - 1}", signed=True)
+    R("r1_sp", 1, "x0_sp")
+    R("r1_sv", N, "x0_sv")
+    U.next_stage()
+    # st2: partial products of PIECE-bit pieces, one MULT18 each, registered on both sides
+    k = (P + PIECE - 1) // PIECE
+    pieces = []
+    for i in range(k):
+        lo, hi = i * PIECE, min(P, (i + 1) * PIECE)
+        pieces.append((lo, hi))
+    for i, (alo, ahi) in enumerate(pieces):
+        for j, (blo, bhi) in enumerate(pieces):
+            R(f"r2_p{i}_{j}", (ahi - alo) + (bhi - blo), f"r1_ga[{ahi - 1}:{alo}] * r1_gb[{bhi - 1}:{blo}]")
+    for n, w, sg in (("s", 1, False), ("e", EW, True), ("sp", 1, False), ("sv", N, False)):
+        R(f"r2_{n}", w, f"r1_{n}", signed=sg)
+    U.next_stage()
+    # st3: the sum of the partial products (exact, PW bits)
+    terms = []
+    for i, (alo, ahi) in enumerate(pieces):
+        for j, (blo, bhi) in enumerate(pieces):
+            wd = (ahi - alo) + (bhi - blo)
+            sh = alo + blo
+            ext = PW - wd - sh
+            t = f"r2_p{i}_{j}"
+            if sh:
+                t = f"{{{t}, {sh}'d0}}"
+            if ext:
+                t = f"{{{ext}'d0, {t}}}" if sh == 0 else f"{{{ext}'d0, r2_p{i}_{j}, {sh}'d0}}"
+            terms.append(t)
+    R("r3_p", PW, " + ".join(terms))
+    for n, w, sg in (("s", 1, False), ("e", EW, True), ("sp", 1, False), ("sv", N, False)):
+        R(f"r3_{n}", w, f"r2_{n}", signed=sg)
+    U.next_stage()
+    # st4: leading zeros (0 or 1 unless an operand was subnormal) and the exponent after them
+    if f.ftz:
+        W(f"wire [{LW - 1}:0] lz = {{{LW - 1}'d0, !r3_p[{PW - 1}]}};  // normal operands only")
+        R("r4_n", PW, f"r3_p[{PW - 1}] ? r3_p : {{r3_p[{PW - 2}:0], 1'b0}}")
+    else:
+        U.funcs += _clz_function(f"clz{PW}", PW)
+        W(f"wire [{LW - 1}:0] lz = clz{PW}(r3_p);")
+        R("r4_p", PW, "r3_p")
+        R("r4_lz", LW, "lz")
+    W(f"wire signed [{EW - 1}:0] e_n = r3_e - {{{EW - LW}'d0, lz}};")
+    R("r4_e", EW, "e_n", signed=True)
+    for n, w in (("s", 1), ("sp", 1), ("sv", N)):
+        R(f"r4_{n}", w, f"r3_{n}")
+    U.next_stage()
+    if not f.ftz:
+        # st5: normalize; a result below the smallest normal shifts right by 1 - e (sticky), to
+        # the exponent 1 of the subnormals
+        RW = _clog2(PW + 2)
+        R("r5_n", PW, "r4_p << r4_lz")
+        W(f"wire signed [{EW - 1}:0] rs_e = {EW}'sd1 - r4_e;")
+        W(f"wire rs_any = r4_e < {EW}'sd1;")
+        W(f"wire rs_big = rs_e > {EW}'sd{PW + 1};")
+        R("r5_rs", RW, f"!rs_any ? {RW}'d0 : rs_big ? {RW}'d{PW + 1} : rs_e[{RW - 1}:0]")
+        R("r5_e", EW, f"rs_any ? {EW}'sd1 : r4_e", signed=True)
+        for n, w in (("s", 1), ("sp", 1), ("sv", N)):
+            R(f"r5_{n}", w, f"r4_{n}")
+        U.next_stage()
+        # st6: the right shift with sticky (PW + 1 bits: one more place for a shift by PW + 1)
+        W(f"wire [{2 * PW + 1}:0] n_t = {{r5_n, 1'b0, {PW + 1}'d0}} >> r5_rs;")
+        R("r6_n", PW, f"{{n_t[{2 * PW + 1}:{PW + 3}], n_t[{PW + 2}] || (|n_t[{PW + 1}:0])}}")
+        for n, w, sg in (("e", EW, True), ("s", 1, False), ("sp", 1, False), ("sv", N, False)):
+            R(f"r6_{n}", w, f"r5_{n}", signed=sg)
+        U.next_stage()
+        src, st = "r6", 7
+    else:
+        src, st = "r4", 5
+    # round and pack
+    W(f"wire [{P - 1}:0] kept = {src}_n[{PW - 1}:{PW - P}];")
+    W(f"wire rbit = {src}_n[{PW - P - 1}];")
+    W(f"wire sbit = |{src}_n[{PW - P - 2}:0];")
+    _round_pack(f, U, f"{src}_s", f"{src}_e", EW, "kept", "rbit", "sbit", "rp")
+    R(f"r{st}_y", N, f"{src}_sp ? {src}_sv : rp")
+    U.next_stage()
+    return f"r{st}_y"
+
+
+OPS = ("add", "sub", "mul")
+
+
+def emit_core(f: FpFormat, op: str, banner: str) -> tuple[str, int]:
+    """The bare core kh_fp_<fmt>_<op>_core; returns (text, latency: enabled cycles from the one
+    that takes i_a, i_b to o_valid with y)."""
+    U = _Unit()
+    last = _mul_core(f, U) if op == "mul" else _add_core(f, U, sub=op == "sub")
+    n = U.stages
+    ports = ["input  wire clk", "input  wire rst", "input  wire en", "input  wire i_valid",
+             f"input  wire [{f.n - 1}:0] i_a", f"input  wire [{f.n - 1}:0] i_b", "output wire o_valid",
+             f"output wire [{f.n - 1}:0] o_y"]
+    L = vpipe.module(f"kh_fp_{f.name}_{op}_core", banner, ports)
+    L.append(f"    // {n} pipeline stages, all advancing on en; valid travels with the data")
+    L += U.funcs
+    L += U.P.decls()
+    L += vpipe.valid_chain(n, "i_valid")
+    L += U.P.body
+    L += U.P.always()
+    L += [f"    assign o_valid = v[{n - 1}];", f"    assign o_y = {last};"]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", n
+
+
+def emit_top(f: FpFormat, op: str, banner: str, core_latency: int) -> tuple[str, int]:
+    """kh_fp_<fmt>_<op>: the core running free behind the output FIFO; returns (text, latency
+    from the input handshake to m_valid)."""
+    N = f.n
+    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready",
+             f"input  wire [{N - 1}:0] s_a", f"input  wire [{N - 1}:0] s_b",
+             "output wire m_valid", "input  wire m_ready", f"output wire [{N - 1}:0] m_y"]
+    L = vpipe.module(f"kh_fp_{f.name}_{op}", banner, ports)
+    fifo, latency = vpipe.credit_fifo(N, core_latency, "c_valid", "c_y", "m_y")
+    L += fifo
+    L += ["    wire c_valid;", f"    wire [{N - 1}:0] c_y;",
+          f"    kh_fp_{f.name}_{op}_core core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), .i_a(s_a), "
+          ".i_b(s_b), .o_valid(c_valid), .o_y(c_y));"]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", latency
