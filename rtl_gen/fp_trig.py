@@ -1,34 +1,41 @@
 """Constants of the floating-point sin/cos/atan units (hls/primitives/kh_fp_trig.c), computed
 exactly.
 
-Contract of the unit, for a format (E, M):
-  reduction  |x| < pi/4: r = x exactly. pi/4 <= |x| < 2^DOMAIN_LOG2: k = round(|x| 2/pi) from a
-             Q62 2/pi, r = |x| - k C in fixed point with FR = 192 fraction bits, C = pi/2
-             rounded to FR bits; |x| >= 2^DOMAIN_LOG2 is outside the unit (NaN).
-  series     z = r^2 (Q62, truncated); S(z) = sum_n (-1)^n z^n / (2n+1)!, C(z) = sum_n
-             (-1)^n z^n / (2n)!, Horner from the last term, every product truncated to Q62;
-             coefficients 1/n! rounded to Q62. sin r = r S(z), cos r = C(z).
+Contract of the unit, for a format (E, M), with q = M + QG working fraction bits (q <= 62):
+  reduction  |x| < 1/2: r = x exactly. 1/2 <= |x| < 2^DOMAIN_LOG2: k = round(|x| 2/pi) from 2/pi
+             rounded to K2 bits, r = |x| - k C in fixed point with fr(M) fraction bits,
+             C = floor(pi/2 2^fr) 2^-fr; |r| kept as q + 1 significant bits (truncated) and an
+             exponent. |x| >= 2^DOMAIN_LOG2 is outside the unit (NaN).
+  series     z = r^2 at q bits (truncated); S(z) = sum_n (-1)^n z^n / (2n+1)!, C(z) = sum_n
+             (-1)^n z^n / (2n)!, Horner from the last term, every product truncated to q bits;
+             coefficients 1/n! rounded to Q62, then half up to q bits (coef_at). sin r = r S(z),
+             cos r = C(z).
   terms      the least N per M whose first omitted term is below 2^-(M + TERM_GUARD) for
              |r| <= pi/4 + 2^-20 (a k one off at a rounding boundary leaves |r| just above pi/4).
   quadrant   k mod 4 picks (+-sin r, +-cos r); one rounding at the end (kh_fp_round_pack).
 atan, t = |x|:
   t < tan(pi/8): atan t = t A(t^2), A(w) = sum_n (-1)^n w^n / (2n+1), t kept as significand and
              exponent (relative precision for tiny t);
-  t <= tan(3 pi/8): atan t = pi/4 + atan u, u = (t - 1)/(t + 1) by a Q62 long division of Q60
-             operands (t is exact in Q60 here);
-  t > tan(3 pi/8): atan t = pi/2 - atan v, v = 1/t by a 64-bit long division of the significand;
-             the sums with pi/4 and pi/2 (Q62, rounded to nearest) in fixed point;
+  t <= tan(3 pi/8): atan t = pi/4 + atan u, u = (t - 1)/(t + 1) to q bits by a long division of
+             the exact fixed-point t - 1 (or 1 - t) and t + 1;
+  t > tan(3 pi/8): atan t = pi/2 - atan v, v = 1/t to q bits (floor, by long division of the
+             significand); the sums with pi/4 and pi/2 (Q62 rounded to nearest, then half up to
+             q bits) in fixed point;
   terms      the least N per M whose first omitted term is below 2^-(M + TERM_GUARD) for
-             |u| <= tan(pi/8) + 2^-20. atan(+-inf) = +-pi/2 rounded.
-The reduction's FR bits are checked here against the nearest any format value comes to a
-multiple of pi/2 below 2^DOMAIN_LOG2 (for each k, the two values of M + 1 bits around k pi/2).
+             |u| <= tan(pi/8) + 2^-20. atan(+-inf) = +-pi/2 rounded. The range thresholds
+             tan(pi/8), tan(3 pi/8) are Q60 constants compared exactly with t.
+fr(M) is the least number of bits whose error k (pi/2 - C) stays below 2^-(q + 1) relative to
+the nearest any value of the format comes to a multiple of pi/2 below 2^DOMAIN_LOG2 (for each
+k, the two values of M + 1 bits around k pi/2).
 """
 from __future__ import annotations
 
 from fractions import Fraction
 
-Q = 62             # fixed-point fraction bits of the series
-FR = 192           # fraction bits of the reduction (three 64-bit words)
+Q = 62             # fraction bits of the Q62 tables (the widest working precision)
+QG = 10            # working precision of a format: q(M) = M + QG fraction bits (<= Q)
+FR = 192           # fraction bits of the stored pi/2 (three 64-bit words, floor)
+K2 = 34            # fraction bits of 2/pi for the quadrant k (two 17-bit multiplier pieces)
 DOMAIN_LOG2 = 10   # |x| < 2^10
 TERM_GUARD = 8
 M_MIN, M_MAX = 4, 52
@@ -57,6 +64,9 @@ def pi_fixed(bits: int) -> int:
 
 
 PI = Fraction(pi_fixed(PREC), 1 << PREC)  # within 2^-(PREC - 8) of pi
+# floor(pi/2 2^FR): pi_fixed(FR - 1) is floor(pi 2^(FR - 1)) (Machin with 64 guard bits; the
+# true value is irrational, so no carry can hide in the guard bits at these sizes)
+PI_FLOOR_PIO2 = pi_fixed(FR - 1)
 
 
 def rne(x: Fraction, bits: int) -> int:
@@ -126,29 +136,39 @@ def nearest_approach(m: int) -> Fraction:
     return best
 
 
-def check_reduction() -> list[tuple[int, float]]:
-    """For every M, the bits by which the reduction's error stays below 2^-(Q) relative to the
-    smallest |r| it can produce; raises when FR is too small. Returns (M, log2 margin)."""
+def q_of(m: int) -> int:
+    """Fraction bits of the fixed-point work of the units for M fraction bits."""
+    return m + QG
+
+
+def coef_at(c62: int, q: int) -> int:
+    """A Q62 constant at q fraction bits, rounded half up (the units' coefficients: the same
+    integer in the C model, computed at run time, and in the generated RTL)."""
+    return c62 if q == Q else (c62 + (1 << (Q - q - 1))) >> (Q - q)
+
+
+def fr_of(m: int) -> int:
+    """Least fraction bits of the reduction r = |x| - k floor(pi/2 2^FR) 2^-FR for M fraction bits
+    such that the error k (pi/2 - C), below kmax 2^-FR, stays under 2^-(q + 1) relative to the
+    nearest approach of a value to a multiple of pi/2 (so r keeps q + 1 good bits)."""
     kmax = int((1 << DOMAIN_LOG2) / (PI / 2)) + 1
-    out = []
-    for m in range(M_MIN, M_MAX + 1):
-        rmin = nearest_approach(m)
-        err = Fraction(kmax, 1 << (FR + 1))     # k |C - pi/2|, C rounded to FR bits
-        ratio = rmin / err                      # must exceed 2^Q
-        margin = ratio.numerator.bit_length() - ratio.denominator.bit_length() - Q
-        if margin < 1:
-            raise ValueError(f"M = {m}: FR = {FR} bits of pi/2 leave {margin} bits")
-        out.append((m, margin))
-    return out
+    rmin = nearest_approach(m)
+    fr = m + 1  # |x| >= 1/2 has its last place at 2^-(M + 1) or above: X = |x| 2^FR is exact
+    while Fraction(kmax, 1 << fr) * (1 << (q_of(m) + 1)) >= rmin:
+        fr += 1
+    if fr > FR:
+        raise ValueError(f"M = {m}: the reduction needs {fr} > {FR} bits of pi/2")
+    return fr
 
 
 def constants() -> dict:
     # every table at one length (zeros beyond a series' MAX_TERMS), so one Horner loop serves all
     sin_c = [rne(Fraction(1, fact(2 * n + 1)), Q) if n < MAX_TERMS else 0 for n in range(SERIES_LEN)]
     cos_c = [rne(Fraction(1, fact(2 * n)), Q) if n < MAX_TERMS else 0 for n in range(SERIES_LEN)]
-    c = rne(PI / 2, FR)
+    c = PI_FLOOR_PIO2
     words = [(c >> (64 * i)) & ((1 << 64) - 1) for i in range(4)]  # c < 2^(FR + 1)
-    return {"sin": sin_c, "cos": cos_c, "pio2": words, "two_over_pi": rne(2 / PI, Q),
+    return {"sin": sin_c, "cos": cos_c, "pio2": words, "two_over_pi": rne(2 / PI, K2),
+            "fr": [fr_of(m) for m in range(M_MIN, M_MAX + 1)],
             "sin_terms": [terms_needed(m, True) for m in range(M_MIN, M_MAX + 1)],
             "cos_terms": [terms_needed(m, False) for m in range(M_MIN, M_MAX + 1)],
             "atan": [rne(Fraction(1, 2 * n + 1), Q) if n < ATAN_MAX_TERMS else 0 for n in range(SERIES_LEN)],
@@ -159,7 +179,7 @@ def constants() -> dict:
 
 
 def emit_header(banner: str) -> str:
-    margins = check_reduction()
+    assert PI_FLOOR_PIO2 == (PI * (1 << (FR - 1))).numerator // (PI * (1 << (FR - 1))).denominator
     k = constants()
 
     def arr(vals):
@@ -175,8 +195,10 @@ def emit_header(banner: str) -> str:
 
     L = ["/*"] + [f" * {s}".rstrip() for s in banner.splitlines()] + [" */"]
     L += ["#ifndef KH_FP_TRIG_CONSTS_H", "#define KH_FP_TRIG_CONSTS_H", "#include <stdint.h>", ""]
-    L.append(f"#define KH_FP_TRIG_Q {Q}            /* series fraction bits */")
-    L.append(f"#define KH_FP_TRIG_FR {FR}          /* reduction fraction bits */")
+    L.append(f"#define KH_FP_TRIG_Q {Q}            /* fraction bits of the tables */")
+    L.append(f"#define KH_FP_TRIG_QG {QG}           /* working fraction bits: M + this */")
+    L.append(f"#define KH_FP_TRIG_FR {FR}          /* fraction bits of the stored pi/2 */")
+    L.append(f"#define KH_FP_TRIG_K2 {K2}           /* fraction bits of 2/pi */")
     L.append(f"#define KH_FP_TRIG_DOMAIN_LOG2 {DOMAIN_LOG2} /* |x| < 2^this */")
     L.append(f"#define KH_FP_SERIES_LEN {SERIES_LEN}  /* entries of every coefficient table */")
     L.append(f"#define KH_FP_TRIG_M_MIN {M_MIN}")
@@ -184,9 +206,12 @@ def emit_header(banner: str) -> str:
     L.append("/* 1/(2n+1)! and 1/(2n)!, n = 0.., in Q62, rounded to nearest */")
     L.append(f"static const uint64_t KH_FP_SIN_COEF[KH_FP_SERIES_LEN] = {arr(k['sin'])};")
     L.append(f"static const uint64_t KH_FP_COS_COEF[KH_FP_SERIES_LEN] = {arr(k['cos'])};")
-    L.append("/* pi/2 * 2^192 rounded, little-endian 64-bit words */")
+    L.append("/* floor(pi/2 * 2^192), little-endian 64-bit words; a format uses its top FR bits */")
     L.append(f"static const uint64_t KH_FP_PIO2[4] = {arr(k['pio2'])};")
-    L.append(f"static const uint64_t KH_FP_TWO_OVER_PI = UINT64_C(0x{k['two_over_pi']:016x}); /* Q62 */")
+    L.append(f"static const uint64_t KH_FP_TWO_OVER_PI = UINT64_C(0x{k['two_over_pi']:016x}); /* 2/pi at K2 bits, rounded */")
+    L.append(f"/* fraction bits of the reduction for M = {M_MIN}..{M_MAX}: the least that keep r within")
+    L.append("   2^-(M + QG + 1) relative of the nearest approach of a format value to k pi/2 */")
+    L.append(f"static const uint8_t KH_FP_TRIG_FR_OF[{M_MAX - M_MIN + 1}] = {arr(k['fr'])};")
     L.append(f"/* terms for M = {M_MIN}..{M_MAX} (first omitted term < 2^-(M + {TERM_GUARD})) */")
     L.append(f"static const uint8_t KH_FP_SIN_TERMS[{M_MAX - M_MIN + 1}] = {arr(k['sin_terms'])};")
     L.append(f"static const uint8_t KH_FP_COS_TERMS[{M_MAX - M_MIN + 1}] = {arr(k['cos_terms'])};")
@@ -195,9 +220,6 @@ def emit_header(banner: str) -> str:
     L.append(f"static const uint8_t KH_FP_ATAN_TERMS[{M_MAX - M_MIN + 1}] = {arr(k['atan_terms'])};")
     for nm in ("pio4_q", "pio2_q", "tan_pi8", "tan_3pi8"):
         L.append(f"static const uint64_t KH_FP_{nm.upper()} = UINT64_C(0x{k[nm]:016x});")
-    worst = min(margins, key=lambda t: t[1])
-    L.append(f"/* reduction checked: for every M the error of r stays 2^-{Q} relative to the nearest")
-    L.append(f"   approach to a multiple of pi/2 with at least {worst[1]} bits to spare (M = {worst[0]}) */")
     L.append("")
     L.append("#endif /* KH_FP_TRIG_CONSTS_H */")
     return "\n".join(L) + "\n"

@@ -1,52 +1,84 @@
 /*
  * kh_fp_trig.c - sin and cos of a kh_fp format: the contract is rtl_gen/fp_trig.py's.
  *
- * The reduced argument r is kept as a 64-bit significand and an exponent, so that sin r = r S(r^2)
- * keeps its relative precision however small r is; S and C run in Q62 fixed point, where
- * their values lie in [0.70, 1]. The result is rounded once, by kh_fp_round_pack.
+ * The work is in fixed point with q = M + QG fraction bits, so that a format's hardware unit
+ * multiplies q-bit words (two 17-bit pieces each for binary32) and the model is its bit-true
+ * twin. The reduced argument r is kept as q + 1 significant bits and an exponent, so that
+ * sin r = r S(r^2) keeps its relative precision however small r is; S and C, whose values lie in
+ * [0.70, 1], are fixed point. The result is rounded once, by kh_fp_round_pack.
  */
 #include "kh_fp_trig.h"
 
 #include "kh_fp_trig_consts.h"
 #include "kh_wide.h"
 
-#define KH_W 4 /* words of the reduction: 192 fraction bits and one word of integer part */
+#define KH_W 4 /* words of the reduction: up to 192 fraction bits and one word of integer part */
 
-/* (a * b) >> 62 for Q62 operands below 2^63. */
-static uint64_t mulq(uint64_t a, uint64_t b)
+/* The working precision of a format: q = M + QG fraction bits (<= 62). */
+static unsigned q_of(kh_fp_fmt f) { return (unsigned)f.m + KH_FP_TRIG_QG; }
+
+/* A Q62 table constant at q fraction bits, rounded half up (rtl_gen/fp_trig.py coef_at). */
+static uint64_t at_q(uint64_t c62, unsigned q)
+{
+    return q >= 62u ? c62 : (c62 + ((uint64_t)1 << (61u - q))) >> (62u - q);
+}
+
+/* (a * b) >> q for operands below 2^63. */
+static uint64_t mulq(uint64_t a, uint64_t b, unsigned q)
 {
     uint64_t hi, lo;
     kh_mul64(a, b, &hi, &lo);
-    return (hi << 2) | (lo >> 62);
+    return (hi << (64u - q)) | (lo >> q);
 }
 
-/* Horner over the first n coefficients: c0 - z (c1 - z (c2 - ...)), Q62. */
-static uint64_t series(const uint64_t coef[KH_FP_SERIES_LEN], unsigned n, uint64_t z)
+/* Horner over the first n coefficients at q bits: c0 - z (c1 - z (c2 - ...)), every product
+   truncated. */
+static uint64_t series(const uint64_t coef[KH_FP_SERIES_LEN], unsigned n, uint64_t z, unsigned q)
 {
     uint64_t acc = 0;
 horner:
     for (int i = KH_FP_SERIES_LEN - 1; i >= 0; i--) {
 #pragma HLS unroll
-        if ((unsigned)i < n) acc = coef[i] - mulq(z, acc);
+        if ((unsigned)i < n) acc = at_q(coef[i], q) - mulq(z, acc, q);
     }
     return acc;
 }
 
-/* |x| - k pi/2 for 2^-1 <= |x| < 2^DOMAIN_LOG2, |x| = sig 2^ex: the quadrant k mod 4, the sign
-   of r, and |r| = m64 2^(er - 63) with bit 63 of m64 set. */
-static void reduce(uint64_t sig, int32_t ex, unsigned *quad, unsigned *neg, uint64_t *m64, int32_t *er)
+/* Bits lo .. lo + 63 of the 256-bit R (lo may be negative: R shifted left). */
+static uint64_t bits_at(const uint64_t R[KH_W], int32_t lo)
 {
-    uint64_t X[KH_W] = {0, 0, 0, 0}, R[KH_W];
+    uint64_t v;
+    unsigned w, b;
+    if (lo < 0) return R[0] << (unsigned)(-lo);
+    w = (unsigned)lo / 64u;
+    b = (unsigned)lo % 64u;
+    v = w < KH_W ? R[w] >> b : 0;
+    if (b && w + 1u < KH_W) v |= R[w + 1u] << (64u - b);
+    return v;
+}
+
+/* |x| - k pi/2 for 2^-1 <= |x| < 2^DOMAIN_LOG2, |x| = sig 2^ex, at fr fraction bits: the quadrant
+   k mod 4, the sign of r, and |r| = rs 2^(er - q) with rs of q + 1 bits (bit q set, truncated). */
+static void reduce(uint64_t sig, int32_t ex, unsigned q, unsigned fr, unsigned *quad, unsigned *neg,
+                   uint64_t *rs, int32_t *er)
+{
+    uint64_t X[KH_W] = {0, 0, 0, 0}, C[KH_W], R[KH_W];
     uint64_t hi, lo, k, carry = 0, borrow = 0;
-    /* |x| 2^192 is an integer: its last place, 2^(ex), is at least 2^-53 */
-    const unsigned s = (unsigned)(ex + KH_FP_TRIG_FR), wi = s / 64u, bi = s % 64u;
-    unsigned top = 0, p, w;
+    /* |x| 2^fr is an integer: its last place, 2^ex, is at least 2^-(M + 1) and fr >= M + 1 */
+    const unsigned s = (unsigned)(ex + (int32_t)fr), wi = s / 64u, bi = s % 64u;
+    int32_t top = 0;
     X[wi] = sig << bi;
     if (bi && wi + 1u < KH_W) X[wi + 1u] = sig >> (64u - bi);
-    /* k = round(|x| 2/pi) = round(sig * (2/pi in Q62) / 2^(62 - ex)); a k one off at a
+    /* C = floor(pi/2 2^fr): the top fr bits of the stored floor(pi/2 2^192) */
+pio2_bits:
+    for (unsigned i = 0; i < KH_W; i++) {
+#pragma HLS unroll
+        C[i] = bits_at(KH_FP_PIO2, (int32_t)(KH_FP_TRIG_FR - fr + 64u * i));
+    }
+    /* k = round(|x| 2/pi) = round(sig * (2/pi at K2 bits) / 2^(K2 - ex)); a k one off at a
        rounding boundary leaves |r| a little above pi/4, which the series' terms allow for */
     {
-        const unsigned t = (unsigned)(62 - ex); /* 57..115 */
+        const unsigned t = (unsigned)(KH_FP_TRIG_K2 - ex); /* K2 - 9 + M .. K2 + 1 + M */
         kh_mul64(sig, KH_FP_TWO_OVER_PI, &hi, &lo);
         if (t - 1u < 64u) { /* + 2^(t-1), then >> t */
             const uint64_t l2 = lo + ((uint64_t)1 << (t - 1u));
@@ -58,12 +90,12 @@ static void reduce(uint64_t sig, int32_t ex, unsigned *quad, unsigned *neg, uint
         k = t >= 64u ? hi >> (t - 64u) : (hi << (64u - t)) | (lo >> t);
     }
     *quad = (unsigned)(k & 3u);
-    /* R = X - k (pi/2), word by word */
+    /* R = X - k C, word by word */
 sub_kc:
     for (unsigned i = 0; i < KH_W; i++) {
 #pragma HLS unroll
         uint64_t d, b2;
-        kh_mul64(k, KH_FP_PIO2[i], &hi, &lo);
+        kh_mul64(k, C[i], &hi, &lo);
         lo += carry;
         carry = hi + (lo < carry);
         d = X[i] - lo;
@@ -81,17 +113,32 @@ sub_kc:
             c = c && R[i] == 0;
         }
     }
-    /* leading one of |r| < 1 within the three fraction words (r = 0 cannot occur: pi/2 is
-       irrational and rtl_gen checked how near a value gets) */
+    /* leading one of |r| < 1, below bit fr (r = 0 cannot occur: pi/2 is irrational and
+       rtl_gen's fr_of keeps the error below the nearest approach) */
 find_top:
     for (unsigned i = 0; i < KH_W - 1; i++) {
 #pragma HLS unroll
-        if (R[i]) top = i;
+        if (R[i]) top = (int32_t)(64u * i + kh_msb64(R[i]));
     }
-    w = top;
-    p = kh_msb64(R[w]);
-    *m64 = (R[w] << (63u - p)) | (w && p < 63u ? R[w - 1u] >> (p + 1u) : 0);
-    *er = (int32_t)(64u * w + p) - KH_FP_TRIG_FR;
+    *rs = bits_at(R, top - (int32_t)q) & kh_low_mask(q + 1u);
+    *er = top - (int32_t)fr;
+}
+
+/* a * b != 0 as kh_fp_round_pack wants it: the leading one moved to bit 62, the bits shifted out
+   ORed into bit 0; *lead is the position of the product's leading one. */
+static uint64_t product62(uint64_t a, uint64_t b, int32_t *lead)
+{
+    uint64_t hi, lo;
+    unsigned p;
+    kh_mul64(a, b, &hi, &lo);
+    p = hi ? 64u + kh_msb64(hi) : kh_msb64(lo);
+    *lead = (int32_t)p;
+    if (p <= 62u) return lo << (62u - p);
+    {
+        const unsigned r = p - 62u; /* 1..65 */
+        if (r >= 64u) return (hi >> (r - 64u)) | (lo != 0 || (hi & kh_low_mask(r - 64u)) != 0);
+        return (hi << (64u - r)) | (lo >> r) | ((lo & kh_low_mask(r)) != 0);
+    }
 }
 
 void kh_fp_sincos(kh_fp_fmt f, uint64_t x, uint64_t *s, uint64_t *c)
@@ -102,7 +149,8 @@ void kh_fp_sincos(kh_fp_fmt f, uint64_t x, uint64_t *s, uint64_t *c)
     const int32_t be = (int32_t)((x >> m) & kh_low_mask(f.e));
     const uint64_t frac = x & kh_low_mask(m);
     const uint64_t one = (uint64_t)bias << m;
-    uint64_t sig, m64, zq, S, C, sin_r, cos_r;
+    const unsigned q = q_of(f), fr = KH_FP_TRIG_FR_OF[m - KH_FP_TRIG_M_MIN];
+    uint64_t sig, rs, zq, S, C, sin_r, cos_r;
     int32_t ex, er;
     unsigned quad = 0, rneg = 0, p;
     if (be == emax) { /* infinity or NaN */
@@ -121,33 +169,27 @@ void kh_fp_sincos(kh_fp_fmt f, uint64_t x, uint64_t *s, uint64_t *c)
         *s = *c = kh_fp_nan(f);
         return;
     }
-    if (ex + (int32_t)p < -1) { /* |x| < 1/2: r = |x| exactly */
-        m64 = sig << (63u - p);
+    if (ex + (int32_t)p < -1) { /* |x| < 1/2: r = |x| exactly (q >= M >= p) */
+        rs = sig << (q - p);
         er = ex + (int32_t)p;
     } else {
-        reduce(sig, ex, &quad, &rneg, &m64, &er);
+        reduce(sig, ex, q, fr, &quad, &rneg, &rs, &er);
     }
     {
-        const int32_t sh = 1 - er; /* r 2^62 = m64 >> (1 - er), er <= -1 */
-        const uint64_t rq = sh >= 64 ? 0 : m64 >> sh;
-        zq = mulq(rq, rq);
+        const int32_t sh = -er; /* r 2^q = rs >> -er, er <= -1 */
+        const uint64_t rq = sh >= 64 ? 0 : rs >> sh;
+        zq = mulq(rq, rq, q);
     }
-    S = series(KH_FP_SIN_COEF, KH_FP_SIN_TERMS[m - KH_FP_TRIG_M_MIN], zq);
-    C = series(KH_FP_COS_COEF, KH_FP_COS_TERMS[m - KH_FP_TRIG_M_MIN], zq);
+    S = series(KH_FP_SIN_COEF, KH_FP_SIN_TERMS[m - KH_FP_TRIG_M_MIN], zq, q);
+    C = series(KH_FP_COS_COEF, KH_FP_COS_TERMS[m - KH_FP_TRIG_M_MIN], zq, q);
     {
-        /* |sin r| = m64 S 2^(er - 125): leading one at bit 124 or 125 of the product */
-        uint64_t hi, lo;
-        unsigned q;
-        kh_mul64(m64, S, &hi, &lo);
-        q = 64u + kh_msb64(hi);
-        {
-            const unsigned r = q - 62u;
-            const uint64_t v = (hi << (64u - r)) | (lo >> r) | ((lo & kh_low_mask(r)) != 0);
-            sin_r = kh_fp_round_pack(f, 0, (int32_t)q + er - 125 + bias, v);
-        }
+        /* |sin r| = rs S 2^(er - 2q) */
+        int32_t lead;
+        const uint64_t v = product62(rs, S, &lead);
+        sin_r = kh_fp_round_pack(f, 0, lead + er - 2 * (int32_t)q + bias, v);
     }
     p = kh_msb64(C);
-    cos_r = kh_fp_round_pack(f, 0, (int32_t)p - 62 + bias, C << (62u - p));
+    cos_r = kh_fp_round_pack(f, 0, (int32_t)p - (int32_t)q + bias, C << (62u - p));
     {
         /* |x| = k pi/2 + r: sin |x| = (sin r, cos r, -sin r, -cos r)[k mod 4],
            cos |x| = (cos r, -sin r, -cos r, sin r)[k mod 4]; sin r has r's sign */
@@ -174,25 +216,28 @@ uint64_t kh_fp_cos(kh_fp_fmt f, uint64_t x)
     return c;
 }
 
-/* A positive Q62 value, rounded to the format. */
-static uint64_t round_q62(kh_fp_fmt f, uint64_t v)
+/* A positive value at q fraction bits, rounded to the format. */
+static uint64_t round_q(kh_fp_fmt f, uint64_t v, unsigned q)
 {
     const unsigned p = kh_msb64(v);
-    return kh_fp_round_pack(f, 0, (int32_t)p - 62 + (int32_t)((1u << (f.e - 1)) - 1u), v << (62u - p));
+    return kh_fp_round_pack(f, 0, (int32_t)p - (int32_t)q + (int32_t)((1u << (f.e - 1)) - 1u), v << (62u - p));
 }
 
-/* floor(n 2^62 / d) for n < d < 2^62: restoring long division, one quotient bit per step. */
-static uint64_t divq(uint64_t n, uint64_t d)
+/* floor(n 2^nq / d) for n < d < 2^62, nq <= 62: restoring long division, one quotient bit per
+   step. */
+static uint64_t divq(uint64_t n, uint64_t d, unsigned nq)
 {
     uint64_t q = 0, rem = n;
 div_steps:
     for (unsigned i = 0; i < 62; i++) {
 #pragma HLS unroll
-        rem <<= 1; /* < 2^63 */
-        q <<= 1;
-        if (rem >= d) {
-            rem -= d;
-            q |= 1u;
+        if (i < nq) {
+            rem <<= 1; /* < 2^63 */
+            q <<= 1;
+            if (rem >= d) {
+                rem -= d;
+                q |= 1u;
+            }
         }
     }
     return q;
@@ -225,12 +270,12 @@ uint64_t kh_fp_atan(kh_fp_fmt f, uint64_t x)
     const uint64_t sb = (uint64_t)((x >> (f.e + m)) & 1u) << (f.e + m);
     const int32_t be = (int32_t)((x >> m) & kh_low_mask(f.e));
     const uint64_t frac = x & kh_low_mask(m);
-    const unsigned nt = KH_FP_ATAN_TERMS[m - KH_FP_TRIG_M_MIN];
+    const unsigned nt = KH_FP_ATAN_TERMS[m - KH_FP_TRIG_M_MIN], q = q_of(f);
     uint64_t sig, m64, res;
     int32_t ex, et;
     unsigned p;
     if (be == emax && frac) return kh_fp_nan(f);
-    if (be == emax) return sb | round_q62(f, KH_FP_PIO2_Q); /* +-inf: +-pi/2 */
+    if (be == emax) return sb | round_q(f, at_q(KH_FP_PIO2_Q, q), q); /* +-inf: +-pi/2 */
     if (be == 0 && (frac == 0 || f.ftz)) return sb;
     sig = be ? frac | ((uint64_t)1 << m) : frac;
     ex = (be ? be : 1) - bias - (int32_t)m;
@@ -241,36 +286,30 @@ uint64_t kh_fp_atan(kh_fp_fmt f, uint64_t x)
         /* t in Q60 when 2^-2 <= t < 4 (exact: its last place is at least 2^-54) */
         const uint64_t t60 = (et >= -2 && et <= 1) ? m64 >> (3 - et) : 0;
         if (et < -2 || (et <= 1 && t60 < KH_FP_TAN_PI8)) {
-            /* atan t = t A(t^2), relative precision: as sin r = r S(r^2) */
-            const int32_t sh = 1 - et;
+            /* atan t = t A(t^2), relative precision: as sin r = r S(r^2); et <= -2 */
+            const int32_t sh = 63 - (int32_t)q - et; /* t 2^q = m64 >> sh */
             const uint64_t tq = sh >= 64 ? 0 : m64 >> sh;
-            const uint64_t A = series(KH_FP_ATAN_COEF, nt, mulq(tq, tq));
-            uint64_t hi, lo;
-            unsigned q, r;
-            kh_mul64(m64, A, &hi, &lo);
-            q = 64u + kh_msb64(hi); /* A > 0.94: bit 124 or 125 */
-            r = q - 62u;
-            return sb | kh_fp_round_pack(f, 0, (int32_t)q + et - 125 + bias,
-                                         (hi << (64u - r)) | (lo >> r) | ((lo & kh_low_mask(r)) != 0));
+            const uint64_t A = series(KH_FP_ATAN_COEF, nt, mulq(tq, tq, q), q);
+            int32_t lead;
+            const uint64_t v = product62(m64, A, &lead); /* t A = m64 A 2^(et - 63 - q) */
+            return sb | kh_fp_round_pack(f, 0, lead + et - 63 - (int32_t)q + bias, v);
         }
         if (et <= 1 && t60 <= KH_FP_TAN_3PI8) {
             /* atan t = pi/4 + atan u, u = (t - 1)/(t + 1), |u| <= tan(pi/8) */
             const unsigned below = t60 < ((uint64_t)1 << 60);
             const uint64_t num = below ? ((uint64_t)1 << 60) - t60 : t60 - ((uint64_t)1 << 60);
-            const uint64_t uq = divq(num, t60 + ((uint64_t)1 << 60)); /* |u| in Q62 */
-            const uint64_t uA = mulq(uq, series(KH_FP_ATAN_COEF, nt, mulq(uq, uq)));
-            res = below ? KH_FP_PIO4_Q - uA : KH_FP_PIO4_Q + uA;
+            const uint64_t uq = divq(num, t60 + ((uint64_t)1 << 60), q); /* |u| 2^q */
+            const uint64_t uA = mulq(uq, series(KH_FP_ATAN_COEF, nt, mulq(uq, uq, q), q), q);
+            const uint64_t pio4 = at_q(KH_FP_PIO4_Q, q);
+            res = below ? pio4 - uA : pio4 + uA;
         } else {
-            /* atan t = pi/2 - atan v, v = 1/t = q 2^(-63 - et) with q = floor(2^126 / m64) */
-            const uint64_t q = recip(m64); /* (2^62, 2^63] */
-            const unsigned pq = kh_msb64(q);
-            const uint64_t vm = q << (63u - pq); /* v = vm 2^(ev - 63) */
-            const int32_t ev = (int32_t)pq - 126 + 63 - et;
-            const int32_t sh = 1 - ev;
-            const uint64_t vq = sh >= 64 ? 0 : vm >> sh; /* v in Q62 */
-            const uint64_t A = series(KH_FP_ATAN_COEF, nt, mulq(vq, vq));
-            res = KH_FP_PIO2_Q - mulq(vq, A);
+            /* atan t = pi/2 - atan v, v = 1/t: v 2^q = floor(2^126 / m64) >> (63 - q + et), et >= 1 */
+            const uint64_t rq = recip(m64); /* (2^62, 2^63] */
+            const int32_t sh = 63 - (int32_t)q + et;
+            const uint64_t vq = sh >= 64 ? 0 : rq >> sh;
+            const uint64_t A = series(KH_FP_ATAN_COEF, nt, mulq(vq, vq, q), q);
+            res = at_q(KH_FP_PIO2_Q, q) - mulq(vq, A, q);
         }
     }
-    return sb | round_q62(f, res);
+    return sb | round_q(f, res, q);
 }
