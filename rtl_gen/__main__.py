@@ -22,7 +22,8 @@ import os
 import sys
 
 from . import (biped, cordic, dh, emit_c, fp_trig, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
-               verilog_dh_fold, verilog_dh_serial, verilog_fp)
+               verilog_dh_fold, verilog_dh_serial, verilog_fp,
+               verilog_fp_trig)
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -205,6 +206,14 @@ def cmd_fp(args) -> int:
             lat[op] = (cl, tl)
             modules[op] = f"kh_fp_{f.name}_{op}"
             sources[op] = [f"kh_fp_{f.name}_{op}.v", f"kh_fp_{f.name}_{op}_core.v"]
+        sc, scl = verilog_fp_trig.emit_sincos_core(f, banner)
+        _write(os.path.join(d, f"kh_fp_{f.name}_sincos_core.v"), sc)
+        for op in ("sin", "cos"):
+            top, tl = verilog_fp_trig.emit_sincos_top(f, op, banner, scl)
+            _write(os.path.join(d, f"kh_fp_{f.name}_{op}.v"), top)
+            lat[op] = (scl, tl)
+            modules[op] = f"kh_fp_{f.name}_{op}"
+            sources[op] = [f"kh_fp_{f.name}_{op}.v", f"kh_fp_{f.name}_sincos_core.v"]
         _write(os.path.join(d, f"kh_fp_{f.name}.h"), verilog_fp.header(f, banner, lat))
         meta = {"name": f.name, "kind": "fp", "e": f.e, "m": f.m, "ftz": f.ftz, "modules": modules,
                 "sources": sources, "generated_by": banner,

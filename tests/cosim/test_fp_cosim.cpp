@@ -1,12 +1,14 @@
-// test_fp_cosim.cpp - a generated floating-point operator (add, sub or mul of one format) == the
-// C model (hls/primitives/kh_fp.h), bit for bit. Built once per format spec and operator with
-// KH_VTOP / KH_VTOP_H, KH_FMT_H (the generated kh_fp_<name>.h), KH_FMT (its _FMT initializer),
-// KH_OP (0 add, 1 sub, 2 mul), KH_CYCLES (the top's latency) and KH_TEST_NAME.
+// test_fp_cosim.cpp - a generated floating-point operator (add, sub, mul, sin or cos of one
+// format) == the C model (hls/primitives/kh_fp.h, kh_fp_trig.h), bit for bit. Built once per
+// format spec and operator with KH_VTOP / KH_VTOP_H, KH_FMT_H (the generated kh_fp_<name>.h),
+// KH_FMT (its _FMT initializer), KH_OP (0 add, 1 sub, 2 mul, 3 sin, 4 cos), KH_CYCLES (the
+// top's latency) and KH_TEST_NAME.
 //
 // The model's operators are checked against the CPU's float and double and against MPFR in
-// tests/fp/test_fp_ops.cpp; here the RTL only has to agree with the model.
+// tests/fp/test_fp_ops.cpp and test_fp_trig.cpp; here the RTL only has to agree with the model.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <sstream>
@@ -16,6 +18,9 @@
 #include KH_VTOP_H
 #include "cosim_main.h"
 #include "kh_fp.h"
+#include "kh_fp_trig.h"
+
+#define KH_UNARY (KH_OP >= 3)
 
 namespace {
 
@@ -38,7 +43,9 @@ struct Adapter {
     static void drive(Top& t, const In& in)
     {
         t.s_a = (decltype(t.s_a))in.a;
+#if !KH_UNARY
         t.s_b = (decltype(t.s_b))in.b;
+#endif
     }
     static Out read(const Top& t) { return Out{(uint64_t)t.m_y & MASK}; }
     static Out model(const In& in)
@@ -47,8 +54,12 @@ struct Adapter {
         return Out{kh_fp_add(F, in.a, in.b)};
 #elif KH_OP == 1
         return Out{kh_fp_sub(F, in.a, in.b)};
-#else
+#elif KH_OP == 2
         return Out{kh_fp_mul(F, in.a, in.b)};
+#elif KH_OP == 3
+        return Out{kh_fp_sin(F, in.a)};
+#else
+        return Out{kh_fp_cos(F, in.a)};
 #endif
     }
     static std::string show(const In& in)
@@ -67,6 +78,7 @@ struct Adapter {
 
 using H = kh::cosim::Harness<Adapter>;
 
+#if !KH_UNARY
 // Operand pairs from five generators, a fifth each: any bit pattern (every class); exponents
 // within P + 4 of each other (alignment, sticky bits, cancellation, the carry of a rounding);
 // products near the subnormal range and near overflow (mul) or both operands small (add);
@@ -123,6 +135,45 @@ std::vector<Adapter::In> random_inputs(uint64_t n, uint64_t seed)
     return v;
 }
 
+#endif
+
+#if KH_UNARY
+// sin/cos arguments from four generators, a quarter each: any bit pattern (NaN, infinities,
+// |x| beyond the domain); |x| below 2^10 with a random exponent of the whole format; the values
+// next to multiples of pi/2 (where the reduction cancels most); |x| in [2^-8, 2^10).
+std::vector<Adapter::In> unary_inputs(uint64_t n, uint64_t seed)
+{
+    std::mt19937_64 g(seed);
+    const int64_t bias = (int64_t)EMAX / 2, top = std::min<int64_t>(bias + 9, (int64_t)EMAX - 1);
+    auto frac = [&] { return g() & ((1ull << F.m) - 1); };
+    std::vector<Adapter::In> v(n);
+    for (auto& in : v) {
+        const unsigned s = (unsigned)(g() & 1);
+        switch (g() % 4) {
+        case 0:
+            in.a = g() & MASK;
+            break;
+        case 1:
+            in.a = pack(s, g() % (uint64_t)(top + 1), frac());
+            break;
+        case 2: {
+            const double k = (double)(1 + g() % 650);
+            const uint64_t x = kh_fp_from_double(F, k * 1.5707963267948966);
+            const uint64_t d = g() % 9;
+            const uint64_t y = (x & (MASK >> 1)) + d >= 4 ? (x & (MASK >> 1)) + d - 4 : 0;
+            in.a = std::min<uint64_t>(y, pack(0, (uint64_t)top, (1ull << F.m) - 1)) | ((uint64_t)s << (F.e + F.m));
+            break;
+        }
+        default: {
+            const int64_t lo = std::max<int64_t>(1, bias - 8);
+            in.a = pack(s, (uint64_t)(lo + (int64_t)(g() % (uint64_t)(top - lo + 1))), frac());
+        }
+        }
+    }
+    return v;
+}
+#endif
+
 // One value of every class, both signs: zero, the smallest and largest subnormals, the smallest
 // normal, one, the largest normal, infinity, the canonical and other NaNs.
 std::vector<uint64_t> specials()
@@ -138,13 +189,22 @@ std::vector<uint64_t> specials()
     return v;
 }
 
+std::vector<Adapter::In> inputs(uint64_t n, uint64_t seed)
+{
+#if KH_UNARY
+    return unary_inputs(n, seed);
+#else
+    return random_inputs(n, seed);
+#endif
+}
+
 TEST(KH_TEST_NAME, BitExactOnRandomOperandsWithRandomGapsAndStalls)
 {
     kh::cosim::Options o;
     o.seed = kh::cosim::seed_option();
     o.gap_prob = 0.3;
     o.stall_prob = 0.3;
-    kh::cosim::expect_bit_exact<Adapter>(random_inputs(kh::cosim::vectors_option(), o.seed), o,
+    kh::cosim::expect_bit_exact<Adapter>(inputs(kh::cosim::vectors_option(), o.seed), o,
                                          "random operands, 30% gaps, 30% stalls");
 }
 
@@ -153,7 +213,7 @@ TEST(KH_TEST_NAME, BitExactOnEveryPairOfSpecialClassesWithAndWithoutStalls)
     const auto sp = specials();
     std::vector<Adapter::In> ins;
     for (uint64_t a : sp)
-        for (uint64_t b : sp) ins.push_back({a, b});
+        for (uint64_t b : sp) ins.push_back({a, b});  // unary operators: each value 24 times
     for (double p : {0.0, 0.5}) {
         kh::cosim::Options o;
         o.seed = 11;
@@ -167,7 +227,7 @@ TEST(KH_TEST_NAME, HoldsEveryResultThroughStallsLongerThanItsBuffer)
 {
     // the sink stalls 4 * KH_CYCLES + 16 cycles at a time, longer than the output FIFO (fewer
     // than 2 * (latency + 1) entries): the core must hold the source off and lose nothing
-    kh::cosim::expect_bit_exact_through_long_stalls<Adapter>(random_inputs(4000, 21), 4 * (uint64_t)KH_CYCLES + 16,
+    kh::cosim::expect_bit_exact_through_long_stalls<Adapter>(inputs(4000, 21), 4 * (uint64_t)KH_CYCLES + 16,
                                                              "random operands, sink stalls longer than the output buffer");
 }
 
@@ -177,7 +237,7 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     h.reset();
     kh::cosim::Options o;
     const uint64_t n = 2000;
-    auto r = h.run(random_inputs(n, 5), o);
+    auto r = h.run(inputs(n, 5), o);
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
     EXPECT_EQ(r.cycles, n + KH_CYCLES) << "II = 1: n results in n + latency cycles";

@@ -1,0 +1,325 @@
+"""Verilog-2005 for the floating-point sin/cos unit of one format: pipelined, II = 1, bit for bit
+the arithmetic of hls/primitives/kh_fp_trig.c, whose contract (and every constant) is
+rtl_gen/fp_trig.py's. The stages follow the model's steps:
+
+  unpack | 2/pi products | k | k C products | k C | X - k C, k C - X | |r| | leading zeros |
+  normalize (q + 1 bits of |r|) | r at q bits | r^2 products | z | Horner, two stages a step,
+  sin and cos side by side | r S products | r S, C normalized | below the normals | round |
+  quadrant and specials
+
+Products are split into 17-bit pieces, one MULT18 each, registered on both sides.
+"""
+from __future__ import annotations
+
+from . import fp_trig, vpipe
+from .verilog_fp import FpFormat, _clz_function, _round_pack
+from .vstage import Stages, mul_pieces, mul_sum
+
+SW = 14  # signed exponent-like values: |x| exponents, r's exponent, result exponents
+
+
+class _Shim:
+    """_round_pack writes through U.P.wire."""
+
+    def __init__(self, P: Stages):
+        self.P = P
+
+
+def _lit(w: int, v: int) -> str:
+    return f"{w}'d{v}"
+
+
+def _slit(w: int, v: int) -> str:
+    return f"{w}'sd{v}" if v >= 0 else f"-{w}'sd{-v}"
+
+
+def sincos_params(f: FpFormat) -> dict:
+    k = fp_trig.constants()
+    m = f.m
+    q, fr = fp_trig.q_of(m), fp_trig.fr_of(m)
+    ns, nc = k["sin_terms"][m - fp_trig.M_MIN], k["cos_terms"][m - fp_trig.M_MIN]
+    kmax = int((1 << fp_trig.DOMAIN_LOG2) * 2 / fp_trig.PI) + 1
+    return {"q": q, "fr": fr, "ns": ns, "nc": nc, "c2": k["two_over_pi"],
+            "cfr": fp_trig.PI_FLOOR_PIO2 >> (fp_trig.FR - fr),
+            "sin": [fp_trig.coef_at(c, q) for c in k["sin"][:ns]],
+            "cos": [fp_trig.coef_at(c, q) for c in k["cos"][:nc]],
+            "kw": kmax.bit_length()}
+
+
+def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
+    E, M, N = f.e, f.m, f.n
+    Pb = M + 1
+    bias = f.bias
+    k = sincos_params(f)
+    q, fr, KW = k["q"], k["fr"], k["kw"]
+    K2, DL = fp_trig.K2, fp_trig.DOMAIN_LOG2
+    if fr < q + 1:
+        raise ValueError("the reduction keeps fewer bits than q + 1")
+    XW = fr + DL + 1                   # X = |x| 2^fr < 2^(fr + DL)
+    CW = fr + 1                        # C = floor(pi/2 2^fr) < 2^(fr + 1)
+    KCW = CW + KW
+    DW = max(XW, KCW) + 1
+    LZW = vpipe._clog2(Pb + 1)
+    P = Stages({"x": ("i_x", N, False)})
+    W, S, v = P.wire, P.set, P.v
+    nan = f"{{1'b0, {{{E}{{1'b1}}}}, 1'b1, {M - 1}'d0}}"
+    one = f"{{1'b0, {_lit(E, bias)}, {M}'d0}}"
+
+    # 1: unpack, specials, the exponent of |x|, which path
+    P.begin()
+    x = v("x")
+    W(f"wire [{E - 1}:0] w1_be = {x}[{N - 2}:{M}];")
+    W(f"wire [{M - 1}:0] w1_fr = {x}[{M - 1}:0];")
+    W(f"wire [{Pb - 1}:0] w1_sig = {{|w1_be, w1_fr}};")
+    P.funcs += _clz_function(f"clz{Pb}", Pb)
+    W(f"wire [{LZW - 1}:0] w1_lz = clz{Pb}(w1_sig);")
+    W(f"wire signed [{SW - 1}:0] w1_ex = (w1_be == {E}'d0 ? {_slit(SW, 1)} : $signed({{{SW - E}'d0, w1_be}})) - "
+      f"{_slit(SW, bias + M)};")
+    W(f"wire signed [{SW - 1}:0] w1_lead = w1_ex + {_slit(SW, M)} - $signed({{{SW - LZW}'d0, w1_lz}});")
+    W(f"wire w1_nan = (&w1_be) || w1_lead >= {_slit(SW, DL)};  // NaN, infinity, or |x| >= 2^{DL}")
+    zero = "w1_be == 0" if f.ftz else f"w1_be == {E}'d0 && w1_fr == {M}'d0"
+    W(f"wire w1_zero = {zero};")
+    S("sx", 1, f"{x}[{N - 1}]")
+    S("sig", Pb, "w1_sig")
+    S("lz", LZW, "w1_lz")
+    S("lead", SW, "w1_lead", signed=True)
+    W("/* verilator lint_off UNUSEDSIGNAL */  // 0..10 on the reduction path")
+    W(f"wire [{SW - 1}:0] w1_o = w1_ex + {_slit(SW, M + 1)};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("o", 4, "w1_o[3:0]")                 # ex + M + 1 in 0..10 on the reduction path
+    S("small", 1, f"w1_lead < {_slit(SW, -1)}")
+    S("spec", 1, "w1_nan || w1_zero")
+    S("spec_s", N, f"w1_nan ? {nan} : {{{x}[{N - 1}], {N - 1}'d0}}")
+    S("spec_c", N, f"w1_nan ? {nan} : {one}")
+    P.drop("x")
+    P.end()
+
+    # 2: sig * 2/pi in pieces; X = |x| 2^fr; r = |x| normalized for the small path
+    P.begin()
+    c2w = K2
+    W(f"wire [{c2w - 1}:0] w2_c2 = {c2w}'d{k['c2']};")
+    parts = mul_pieces(P, "kp", v("sig"), Pb, "w2_c2", c2w)
+    base = fr - 1 - M                  # X = sig 2^(fr + ex) = (sig 2^(fr - 1 - M)) 2^o
+    W(f"wire [{XW - 1}:0] w2_xb = {{{XW - Pb}'d0, {v('sig')}}} << {base};")
+    S("X", XW, f"w2_xb << {v('o')}")
+    W(f"wire [{q}:0] w2_rs = {{{q + 1 - Pb}'d0, {v('sig')}}} << ({q - M} + {v('lz')});")
+    S("rs_small", q + 1, "w2_rs")
+    P.drop("sig", "lz")
+    P.end()
+
+    # 3: k = round(sig 2/pi 2^(ex - K2)) = (floor(kp / 2^(t - 1)) + 1) >> 1, t - 1 = K2 + M - o
+    P.begin()
+    KPW = Pb + c2w
+    W("/* verilator lint_off UNUSEDSIGNAL */  // the bits below k's rounding place")
+    W(f"wire [{KPW - 1}:0] w3_kp = {mul_sum(P, parts, KPW)};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    lo = K2 + M - 10
+    W(f"wire [{KPW - lo - 1}:0] w3_kc = w3_kp[{KPW - 1}:{lo}];")
+    W("/* verilator lint_off UNUSEDSIGNAL */  // k < 2^KW on the reduction path")
+    W(f"wire [{KPW - lo - 1}:0] w3_u = w3_kc >> (4'd10 - {v('o')});")
+    W(f"wire [{KPW - lo}:0] w3_k = ({{1'b0, w3_u}} + 1) >> 1;")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("k", KW, f"w3_k[{KW - 1}:0]")
+    P.drop("o")
+    P.end()
+
+    # 4: k C in pieces; the quadrant
+    P.begin()
+    W(f"wire [{CW - 1}:0] w4_c = {CW}'d{k['cfr']};")
+    parts = mul_pieces(P, "kc", v("k"), KW, "w4_c", CW)
+    S("quad", 2, f"{v('small')} ? 2'd0 : {v('k')}[1:0]")
+    P.drop("k")
+    P.end()
+
+    # 5: k C
+    P.begin()
+    S("kC", KCW, mul_sum(P, parts, KCW))
+    P.end()
+
+    # 6: X - k C and k C - X side by side
+    P.begin()
+    S("d1", DW, f"{{{DW - XW}'d0, {v('X')}}} - {{{DW - KCW}'d0, {v('kC')}}}")
+    S("d2", DW, f"{{{DW - KCW}'d0, {v('kC')}}} - {{{DW - XW}'d0, {v('X')}}}")
+    P.drop("X", "kC")
+    P.end()
+
+    # 7: |r| 2^fr (below 2^fr: |r| < 1) and r's sign
+    P.begin()
+    W(f"wire w7_neg = {v('d1')}[{DW - 1}];")
+    W("/* verilator lint_off UNUSEDSIGNAL */  // |r| < 1")
+    W(f"wire [{DW - 1}:0] w7_a = w7_neg ? {v('d2')} : {v('d1')};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("A", fr, f"w7_a[{fr - 1}:0]")
+    S("rneg", 1, f"!{v('small')} && w7_neg")
+    P.drop("d1", "d2")
+    P.end()
+
+    # 8: leading zeros of |r|
+    P.begin()
+    FRW = vpipe._clog2(fr + 1)
+    P.funcs += _clz_function(f"clz{fr}", fr)
+    S("lzA", FRW, f"clz{fr}({v('A')})")
+    P.end()
+
+    # 9: q + 1 bits of |r| (truncated), its exponent er (|r| in [2^er, 2^(er + 1))); the small path
+    P.begin()
+    W("/* verilator lint_off UNUSEDSIGNAL */  // truncated to q + 1 bits")
+    W(f"wire [{fr - 1}:0] w9_n = {v('A')} << {v('lzA')};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    W(f"wire signed [{SW - 1}:0] w9_er = {_slit(SW, -1)} - $signed({{{SW - FRW}'d0, {v('lzA')}}});")
+    S("rs", q + 1, f"{v('small')} ? {v('rs_small')} : w9_n[{fr - 1}:{fr - q - 1}]")
+    S("er", SW, f"{v('small')} ? {v('lead')} : w9_er", signed=True)
+    P.drop("A", "lzA", "rs_small", "lead", "small")
+    P.end()
+
+    # 10: r at q bits, rq = rs >> -er (er <= -1; 0 once the shift passes q)
+    P.begin()
+    RSW = vpipe._clog2(q + 2)
+    W(f"wire signed [{SW - 1}:0] w10_sh = -{v('er')};")
+    W(f"wire [{RSW - 1}:0] w10_c = w10_sh > {_slit(SW, q + 1)} ? {RSW}'d{q + 1} : w10_sh[{RSW - 1}:0];")
+    W("/* verilator lint_off UNUSEDSIGNAL */  // rs >> 1 or further: below 2^q")
+    W(f"wire [{q}:0] w10_rq = {v('rs')} >> w10_c;")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("rq", q, f"w10_rq[{q - 1}:0]")
+    P.end()
+
+    # 11, 12: z = rq^2 >> q
+    P.begin()
+    parts = mul_pieces(P, "zz", v("rq"), q, v("rq"), q)
+    P.drop("rq")
+    P.end()
+    P.begin()
+    W("/* verilator lint_off UNUSEDSIGNAL */")
+    W(f"wire [{2 * q - 1}:0] w{P.n}_zz = {mul_sum(P, parts, 2 * q)};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("z", q, f"w{P.n}_zz[{2 * q - 1}:{q}]")
+    # the Horner accumulators start at their last coefficient
+    S("aS", q + 1, _lit(q + 1, k["sin"][-1]))
+    S("aC", q + 1, _lit(q + 1, k["cos"][-1]))
+    P.end()
+
+    # Horner: acc = c_i - (z acc) >> q, two stages a step; the shorter series starts later
+    ns, nc = k["ns"], k["nc"]
+    H = max(ns, nc) - 1
+    for j in range(H):
+        active = [(nm, co) for nm, co, n in (("aS", k["sin"], ns), ("aC", k["cos"], nc)) if j >= H - (n - 1)]
+        P.begin()
+        pp = {nm: mul_pieces(P, f"h{nm}", v("z"), q, v(nm), q + 1) for nm, _ in active}
+        for nm, _ in active:
+            P.drop(nm)
+        if j == H - 1:
+            P.drop("z")
+        P.end()
+        P.begin()
+        for nm, co in active:
+            n = ns if nm == "aS" else nc
+            i = (n - 2) - (j - (H - (n - 1)))   # the coefficient this step adds
+            t = P.w(f"p{nm}")
+            W("/* verilator lint_off UNUSEDSIGNAL */")
+            W(f"wire [{2 * q}:0] {t} = {mul_sum(P, pp[nm], 2 * q + 1)};")
+            W("/* verilator lint_on UNUSEDSIGNAL */")
+            S(nm, q + 1, f"{_lit(q + 1, co[i])} - {t}[{2 * q}:{q}]")
+        P.end()
+    if H == 0:
+        P.drop("z")
+
+    # r S in pieces
+    P.begin()
+    parts = mul_pieces(P, "rS", v("rs"), q + 1, v("aS"), q + 1)
+    P.drop("rs", "aS")
+    P.end()
+
+    # r S (leading one at 2q or 2q - 1) and C (at q or q - 1), normalized; sin's exponent
+    PW = 2 * q + 2
+    P.begin()
+    W("/* verilator lint_off UNUSEDSIGNAL */  // r S < 2^(2q + 1)")
+    W(f"wire [{PW - 1}:0] {P.w('p')} = {mul_sum(P, parts, PW)};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    p = P.w("p")
+    S("ns", 2 * q + 1, f"{p}[{2 * q}] ? {p}[{2 * q}:0] : {{{p}[{2 * q - 1}:0], 1'b0}}")
+    S("es", SW, f"{v('er')} + {_slit(SW, bias)} - ({p}[{2 * q}] ? {_slit(SW, 0)} : {_slit(SW, 1)})", signed=True)
+    aC = v("aC")
+    S("nc", q + 1, f"{aC}[{q}] ? {aC} : {{{aC}[{q - 1}:0], 1'b0}}")
+    S("ec", SW, f"{_slit(SW, bias)} - ({aC}[{q}] ? {_slit(SW, 0)} : {_slit(SW, 1)})", signed=True)
+    P.drop("er", "aC")
+    P.end()
+
+    # below the smallest normal (tiny |x|, sin only): shift right by 1 - e with sticky
+    NW = 2 * q + 1
+    if not f.ftz:
+        P.begin()
+        RW = vpipe._clog2(NW + 2)
+        es = v("es")
+        W(f"wire signed [{SW - 1}:0] {P.w('rse')} = {_slit(SW, 1)} - {es};")
+        rse = P.w("rse")
+        W(f"wire [{RW - 1}:0] {P.w('rs')} = {es} >= {_slit(SW, 1)} ? {RW}'d0 : {rse} > {_slit(SW, NW + 1)} ? "
+          f"{RW}'d{NW + 1} : {rse}[{RW - 1}:0];")
+        W(f"wire [{2 * NW + 1}:0] {P.w('t')} = {{{v('ns')}, 1'b0, {NW + 1}'d0}} >> {P.w('rs')};")
+        t = P.w("t")
+        S("ns", NW, f"{{{t}[{2 * NW + 1}:{NW + 3}], {t}[{NW + 2}] || (|{t}[{NW + 1}:0])}}")
+        S("es", SW, f"{es} >= {_slit(SW, 1)} ? {es} : {_slit(SW, 1)}", signed=True)
+        P.end()
+
+    # round both, then the quadrant: sin |x| = (sin r, cos r, -sin r, -cos r)[k mod 4],
+    # cos |x| = (cos r, -sin r, -cos r, sin r)[k mod 4]; sin r has r's sign, sin x x's
+    P.begin()
+    U = _Shim(P)
+    nsv = v("ns")
+    W(f"wire [{M}:0] {P.w('ks')} = {nsv}[{NW - 1}:{NW - Pb}];")
+    W(f"wire {P.w('rbs')} = {nsv}[{NW - Pb - 1}];")
+    W(f"wire {P.w('sbs')} = |{nsv}[{NW - Pb - 2}:0];")
+    W("/* verilator lint_off UNUSEDSIGNAL */  // |sin r|: its sign is r's")
+    _round_pack(f, U, "1'b0", v("es"), SW, P.w("ks"), P.w("rbs"), P.w("sbs"), P.w("sr"))
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    ncv = v("nc")
+    W(f"wire [{M}:0] {P.w('kc')} = {ncv}[{q}:{q - M}];")
+    W(f"wire {P.w('rbc')} = {ncv}[{q - M - 1}];")
+    W(f"wire {P.w('sbc')} = |{ncv}[{q - M - 2}:0];")
+    _round_pack(f, U, "1'b0", v("ec"), SW, P.w("kc"), P.w("rbc"), P.w("sbc"), P.w("cr"))
+    quad = v("quad")
+    sr = f"{{{v('rneg')}, {P.w('sr')}[{N - 2}:0]}}"
+    cr = P.w("cr")
+    W(f"wire [{N - 1}:0] {P.w('vs')} = {quad}[0] ? {cr} : {sr};")
+    W(f"wire [{N - 1}:0] {P.w('vc')} = {quad}[0] ? {sr} : {cr};")
+    W(f"wire {P.w('fs')} = {quad}[1] ^ {v('sx')};")
+    W(f"wire {P.w('fc')} = {quad}[1] ^ {quad}[0];")
+    S("s", N, f"{v('spec')} ? {v('spec_s')} : {P.w('vs')} ^ {{{P.w('fs')}, {N - 1}'d0}}")
+    S("c", N, f"{v('spec')} ? {v('spec_c')} : {P.w('vc')} ^ {{{P.w('fc')}, {N - 1}'d0}}")
+    P.keep_only("s", "c")
+    P.end()
+
+    n = P.n
+    ports = ["input  wire clk", "input  wire rst", "input  wire en", "input  wire i_valid",
+             f"input  wire [{N - 1}:0] i_x", "output wire o_valid",
+             f"output wire [{N - 1}:0] o_s", f"output wire [{N - 1}:0] o_c"]
+    L = vpipe.module(f"kh_fp_{f.name}_sincos_core", banner, ports)
+    L.append(f"    // {n} pipeline stages, all advancing on en; q = {q} working bits, reduction at "
+             f"{fr} bits, {ns} sin and {nc} cos terms")
+    L += P.funcs
+    L += P.pipe.decls()
+    L += vpipe.valid_chain(n, "i_valid")
+    L += P.pipe.body
+    L += P.pipe.always()
+    L += [f"    assign o_valid = v[{n - 1}];", f"    assign o_s = {v('s')};", f"    assign o_c = {v('c')};"]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", n
+
+
+def emit_sincos_top(f: FpFormat, which: str, banner: str, core_latency: int) -> tuple[str, int]:
+    """kh_fp_<fmt>_sin or _cos: the sin/cos core running free behind the output FIFO."""
+    N = f.n
+    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready",
+             f"input  wire [{N - 1}:0] s_a", "output wire m_valid", "input  wire m_ready",
+             f"output wire [{N - 1}:0] m_y"]
+    L = vpipe.module(f"kh_fp_{f.name}_{which}", banner, ports)
+    fifo, latency = vpipe.credit_fifo(N, core_latency, "c_valid", "c_y", "m_y")
+    L += fifo
+    other = "c" if which == "sin" else "s"
+    L += ["    wire c_valid;", f"    wire [{N - 1}:0] c_y;",
+          "    /* verilator lint_off UNUSEDSIGNAL */  // the other result of the shared reduction",
+          f"    wire [{N - 1}:0] c_{other}_unused;",
+          "    /* verilator lint_on UNUSEDSIGNAL */",
+          f"    kh_fp_{f.name}_sincos_core core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), .i_x(s_a), "
+          f".o_valid(c_valid), .o_{which[0]}(c_y), .o_{other}(c_{other}_unused));"]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", latency

@@ -1,0 +1,104 @@
+"""A pipeline described stage by stage, whose values ride along until they are last used.
+
+    P = Stages({"x": ("i_x", 32, False)})   # inputs: name -> (expression, width, signed)
+    P.begin()                               # stage 1
+    P.wire("wire [7:0] e = ...;")           # combinational, reads P.v(...) of the stage before
+    P.set("e", 8, "...")                    # a register of this stage
+    P.end()                                 # everything live and not set is copied
+    ...
+P.v(name) is the register (or input) that holds a value at the boundary before the current
+stage; P.drop(name) ends a value's ride. Registers are named s<stage>_<name>, so a stage's
+wires should carry the stage in their names too (P.w(name) gives w<stage>_<name>)."""
+from __future__ import annotations
+
+from . import vpipe
+
+
+class Stages:
+    def __init__(self, inputs: dict):
+        self.pipe = vpipe.StallPipe()
+        self.cur = {n: e for n, (e, w, s) in inputs.items()}       # name -> expression now
+        self.info = {n: (w, s) for n, (e, w, s) in inputs.items()}
+        self.n = 0
+        self.open = False
+        self.new: dict = {}
+        self.funcs: list[str] = []
+
+    # --- reading ---------------------------------------------------------------------------
+    def v(self, name: str) -> str:
+        return self.cur[name]
+
+    def w(self, name: str) -> str:
+        return f"w{self.n}_{name}"
+
+    def width(self, name: str) -> int:
+        return self.info[name][0]
+
+    # --- one stage -------------------------------------------------------------------------
+    def begin(self):
+        assert not self.open
+        self.n += 1
+        self.open = True
+        self.new = {}
+
+    def wire(self, line: str):
+        self.pipe.wire(line)
+
+    def set(self, name: str, width: int, expr: str, signed: bool = False):
+        assert self.open and name not in self.new, name
+        r = f"s{self.n}_{name}"
+        self.pipe.reg(r, width, expr, signed)
+        self.new[name] = r
+        self.info[name] = (width, signed)
+
+    def drop(self, *names: str):
+        for n in names:
+            self.cur.pop(n)
+
+    def end(self):
+        assert self.open
+        for name, expr in list(self.cur.items()):
+            if name not in self.new:
+                w, s = self.info[name]
+                r = f"s{self.n}_{name}"
+                self.pipe.reg(r, w, expr, s)
+                self.new[name] = r
+        self.cur = dict(self.new)
+        self.open = False
+
+    def keep_only(self, *names: str):
+        """Values not listed stop here (before the next stage copies them)."""
+        for n in list(self.cur):
+            if n not in names:
+                self.cur.pop(n)
+
+
+def mul_pieces(P: Stages, name: str, a: str, aw: int, b: str, bw: int, piece: int = 17) -> list[tuple[str, int, int]]:
+    """Registers of this stage: the partial products of unsigned a (aw bits) and b (bw bits) in
+    piece-bit pieces (one MULT18 each). Returns (value name, width, shift) for mul_sum."""
+    out = []
+    pa = [(lo, min(aw, lo + piece)) for lo in range(0, aw, piece)]
+    pb = [(lo, min(bw, lo + piece)) for lo in range(0, bw, piece)]
+    for i, (alo, ahi) in enumerate(pa):
+        for j, (blo, bhi) in enumerate(pb):
+            w = (ahi - alo) + (bhi - blo)
+            nm = f"{name}_p{i}{j}"
+            asel = a if (alo, ahi) == (0, aw) else f"{a}[{ahi - 1}:{alo}]"
+            bsel = b if (blo, bhi) == (0, bw) else f"{b}[{bhi - 1}:{blo}]"
+            P.set(nm, w, f"{asel} * {bsel}")
+            out.append((nm, w, alo + blo))
+    return out
+
+
+def mul_sum(P: Stages, parts: list[tuple[str, int, int]], width: int) -> str:
+    """An expression (for this stage) of the sum of the partial products, width bits."""
+    terms = []
+    for nm, w, sh in parts:
+        t = P.v(nm)
+        ext = width - w - sh
+        if ext < 0:
+            raise ValueError("product wider than its sum")
+        inner = f"{t}, {sh}'d0" if sh else t
+        terms.append(f"{{{ext}'d0, {inner}}}" if ext else (f"{{{inner}}}" if sh else t))
+    P.drop(*(nm for nm, _, _ in parts))
+    return " + ".join(terms)
