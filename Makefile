@@ -77,7 +77,7 @@ lint: rtl
 	  if [ -f $$d/kh_dh_$${k}_cfr.v ]; then \
 	    verilator --lint-only -Wall -y $$d --top-module kh_dh_$${k}_cfr $$d/kh_dh_$${k}_cfr.v; n=$$((n+1)); fi; \
 	  done; echo "lint: $$n DH kernels (pipelined with its delay-line RAM and add/subtract modules, folded, bit-serial, CFR-CORDIC) clean"
-	@set -e; n=0; for d in $(BUILD)/gen/fp/*/; do k=$$(basename $$d); for op in add sub mul sin cos; do \
+	@set -e; n=0; for d in $(BUILD)/gen/fp/*/; do k=$$(basename $$d); for op in add sub mul sin cos atan; do \
 	  verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_$$op $$d/kh_fp_$${k}_$$op.v; n=$$((n+1)); done; \
 	  done; echo "lint: $$n floating-point operators (with their cores) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \

@@ -214,6 +214,13 @@ def cmd_fp(args) -> int:
             lat[op] = (scl, tl)
             modules[op] = f"kh_fp_{f.name}_{op}"
             sources[op] = [f"kh_fp_{f.name}_{op}.v", f"kh_fp_{f.name}_sincos_core.v"]
+        ac, acl = verilog_fp_trig.emit_atan_core(f, banner)
+        top, tl = verilog_fp_trig.emit_unary_top(f, "atan", banner, acl)
+        _write(os.path.join(d, f"kh_fp_{f.name}_atan_core.v"), ac)
+        _write(os.path.join(d, f"kh_fp_{f.name}_atan.v"), top)
+        lat["atan"] = (acl, tl)
+        modules["atan"] = f"kh_fp_{f.name}_atan"
+        sources["atan"] = [f"kh_fp_{f.name}_atan.v", f"kh_fp_{f.name}_atan_core.v"]
         _write(os.path.join(d, f"kh_fp_{f.name}.h"), verilog_fp.header(f, banner, lat))
         meta = {"name": f.name, "kind": "fp", "e": f.e, "m": f.m, "ftz": f.ftz, "modules": modules,
                 "sources": sources, "generated_by": banner,

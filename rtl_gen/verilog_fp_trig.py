@@ -323,3 +323,276 @@ def emit_sincos_top(f: FpFormat, which: str, banner: str, core_latency: int) -> 
           f".o_valid(c_valid), .o_{which[0]}(c_y), .o_{other}(c_{other}_unused));"]
     L += vpipe.end_module()
     return "\n".join(L) + "\n", latency
+
+
+def _round_rational(f: FpFormat, x) -> int:
+    """A positive normal value x (a Fraction) rounded to nearest even in the format: its bits."""
+    from fractions import Fraction
+    e = 0
+    while x >= 2 * (Fraction(2) ** e):
+        e += 1
+    while x < Fraction(2) ** e:
+        e -= 1
+    sig = fp_trig.rne(x / (Fraction(2) ** e), f.m)
+    if sig == 1 << (f.m + 1):
+        sig >>= 1
+        e += 1
+    assert 1 <= e + f.bias < (1 << f.e) - 1
+    return ((e + f.bias) << f.m) | (sig - (1 << f.m))
+
+
+def emit_atan_core(f: FpFormat, banner: str) -> tuple[str, int]:
+    from fractions import Fraction
+    E, M, N = f.e, f.m, f.n
+    Pb = M + 1
+    bias = f.bias
+    kk = fp_trig.constants()
+    q = fp_trig.q_of(M)
+    nt = kk["atan_terms"][M - fp_trig.M_MIN]
+    co = [fp_trig.coef_at(c, q) for c in kk["atan"][:nt]]
+    pio4, pio2 = fp_trig.coef_at(kk["pio4_q"], q), fp_trig.coef_at(kk["pio2_q"], q)
+    T = M + 2                            # t in [1/4, 4) is exact at T fraction bits
+    th1 = -((-kk["tan_pi8"]) >> (60 - T))      # t < tan(pi/8) (Q60)  <=> tT < th1
+    th3 = kk["tan_3pi8"] >> (60 - T)           # t <= tan(3pi/8) (Q60) <=> tT <= th3
+    inf_val = _round_rational(f, Fraction(pio2, 1 << q))
+    TW = T + 3                           # tT < 4 2^T
+    RU = T + 4                           # the (t - 1)/(t + 1) divider's remainder
+    RV = M + 2                           # the 1/t divider's remainder
+    LZW = vpipe._clog2(Pb + 1)
+    P = Stages({"x": ("i_x", N, False)})
+    W, S, v = P.wire, P.set, P.v
+    nan = f"{{1'b0, {{{E}{{1'b1}}}}, 1'b1, {M - 1}'d0}}"
+
+    # 1: unpack, specials, t's exponent et (t in [2^et, 2^(et + 1)))
+    P.begin()
+    x = v("x")
+    W(f"wire [{E - 1}:0] w1_be = {x}[{N - 2}:{M}];")
+    W(f"wire [{M - 1}:0] w1_fr = {x}[{M - 1}:0];")
+    W(f"wire [{Pb - 1}:0] w1_sig = {{|w1_be, w1_fr}};")
+    P.funcs += _clz_function(f"clz{Pb}", Pb)
+    W(f"wire [{LZW - 1}:0] w1_lz = clz{Pb}(w1_sig);")
+    W(f"wire signed [{SW - 1}:0] w1_ex = (w1_be == {E}'d0 ? {_slit(SW, 1)} : $signed({{{SW - E}'d0, w1_be}})) - "
+      f"{_slit(SW, bias + M)};")
+    zero = "w1_be == 0" if f.ftz else f"w1_be == {E}'d0 && w1_fr == {M}'d0"
+    S("sx", 1, f"{x}[{N - 1}]")
+    S("sig", Pb, "w1_sig")
+    S("lz", LZW, "w1_lz")
+    S("et", SW, f"w1_ex + {_slit(SW, M)} - $signed({{{SW - LZW}'d0, w1_lz}})", signed=True)
+    S("spec", 1, f"(&w1_be) || ({zero})")
+    S("spec_v", N, f"(&w1_be) && |w1_fr ? {nan} : (&w1_be) ? {{{x}[{N - 1}], {N - 1}'d{inf_val}}} : "
+      f"{{{x}[{N - 1}], {N - 1}'d0}}")
+    P.drop("x")
+    P.end()
+
+    # 2: the normalized significand; t exact at T bits when -2 <= et <= 1
+    P.begin()
+    et = v("et")
+    W(f"wire [{Pb - 1}:0] w2_n = {v('sig')} << {v('lz')};")
+    W(f"wire w2_in = {et} >= {_slit(SW, -2)} && {et} <= {_slit(SW, 1)};")
+    W("/* verilator lint_off UNUSEDSIGNAL */")
+    W(f"wire [{SW - 1}:0] w2_sh = {et} + {_slit(SW, 2)};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("n", Pb, "w2_n")
+    S("tT", TW, f"w2_in ? {{{TW - Pb}'d0, w2_n}} << w2_sh[1:0] : {TW}'d0")
+    S("inr", 1, "w2_in")
+    P.drop("sig", "lz")
+    P.end()
+
+    # 3: which form; the divisions' operands; t at q bits for the series (small t)
+    P.begin()
+    tT, et = v("tT"), v("et")
+    W(f"wire w3_small = {et} < {_slit(SW, -2)} || ({v('inr')} && {tT} < {TW}'d{th1});")
+    W(f"wire w3_mid = !w3_small && {v('inr')} && {tT} <= {TW}'d{th3};")
+    S("small", 1, "w3_small")
+    S("mid", 1, "w3_mid")
+    S("below", 1, f"{tT} < {TW}'d{1 << T}")
+    W("/* verilator lint_off UNUSEDSIGNAL */  // |t - 1| < t + 1")
+    W(f"wire [{RU - 1}:0] w3_ru = {tT} < {TW}'d{1 << T} ? {RU}'d{1 << T} - {{1'b0, {tT}}} : {{1'b0, {tT}}} - {RU}'d{1 << T};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("ru", RU - 1, f"w3_ru[{RU - 2}:0]")
+    S("den", RU, f"{{1'b0, {tT}}} + {RU}'d{1 << T}")
+    nn = v("n")
+    W("/* verilator lint_off UNUSEDSIGNAL */  // 2^(M + 1) - n < n")
+    W(f"wire [{RV - 1}:0] w3_rv = {nn} == {Pb}'d{1 << M} ? {RV}'d0 : {RV}'d{1 << (M + 1)} - {{1'b0, {nn}}};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("rv", RV - 1, f"w3_rv[{RV - 2}:0]")
+    S("q0", 2, f"{nn} == {Pb}'d{1 << M} ? 2'd2 : 2'd1")
+    # tq = t 2^q = n 2^(et - M + q), truncated (et <= -2 whenever it is used)
+    TQW = vpipe._clog2(q + Pb + 2)
+    W(f"wire signed [{SW - 1}:0] w3_ls = {et} + {_slit(SW, q - M)};")
+    W(f"wire signed [{SW - 1}:0] w3_rs = -w3_ls;")
+    W(f"wire [{TQW - 1}:0] w3_r = w3_rs > {_slit(SW, Pb)} ? {TQW}'d{Pb} : w3_rs[{TQW - 1}:0];")
+    W("/* verilator lint_off UNUSEDSIGNAL */")
+    W(f"wire [{q + Pb}:0] w3_t = w3_ls >= {_slit(SW, 0)} ? {{{q + 1}'d0, {nn}}} << w3_ls[{TQW - 1}:0] : "
+      f"{{{q + 1}'d0, {nn}}} >> w3_r;")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("tq", q, f"w3_t[{q - 1}:0]")
+    P.drop("tT", "inr")
+    P.end()
+
+    # q steps of both restoring divisions: |u| = |t - 1| / (t + 1) and 1/t; the remainders stay
+    # below their divisors (RU - 1 and RV - 1 bits), the quotients grow a bit a step
+    for i in range(q):
+        P.begin()
+        j = P.n
+        ru, rv = v("ru"), v("rv")
+        W(f"wire [{RU - 1}:0] w{j}_au = {{{ru}, 1'b0}};")
+        W(f"wire w{j}_bu = w{j}_au >= {v('den')};")
+        W("/* verilator lint_off UNUSEDSIGNAL */  // below the divisor")
+        W(f"wire [{RU - 1}:0] w{j}_ru = w{j}_bu ? w{j}_au - {v('den')} : w{j}_au;")
+        W(f"wire [{RV - 1}:0] w{j}_av = {{{rv}, 1'b0}};")
+        W(f"wire w{j}_bv = w{j}_av >= {{1'b0, {v('n')}}};")
+        W(f"wire [{RV - 1}:0] w{j}_rv = w{j}_bv ? w{j}_av - {{1'b0, {v('n')}}} : w{j}_av;")
+        W("/* verilator lint_on UNUSEDSIGNAL */")
+        if i < q - 1:
+            S("ru", RU - 1, f"w{j}_ru[{RU - 2}:0]")
+            S("rv", RV - 1, f"w{j}_rv[{RV - 2}:0]")
+        if i == 0:
+            S("uq", 1, f"w{j}_bu")
+            S("vd", 1, f"w{j}_bv")
+        else:
+            S("uq", i + 1, f"{{{v('uq')}, w{j}_bu}}")
+            S("vd", i + 1, f"{{{v('vd')}, w{j}_bv}}")
+        if i == q - 1:
+            P.drop("ru", "rv", "den")
+        P.end()
+
+    # v 2^q = floor(2^(q + 1 + M) / n) >> (et + 1); the series' argument
+    P.begin()
+    j = P.n
+    DWd = q + 2
+    W(f"wire [{DWd - 1}:0] w{j}_d = {{{v('q0')}, {v('vd')}}};")
+    SHW = vpipe._clog2(DWd + 1)
+    W(f"wire signed [{SW - 1}:0] w{j}_s = {v('et')} + {_slit(SW, 1)};")
+    W(f"wire [{SHW - 1}:0] w{j}_c = w{j}_s > {_slit(SW, DWd)} ? {SHW}'d{DWd} : w{j}_s[{SHW - 1}:0];")
+    W("/* verilator lint_off UNUSEDSIGNAL */  // v < 1/2")
+    W(f"wire [{DWd - 1}:0] w{j}_vq = w{j}_d >> w{j}_c;")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("a", q, f"{v('small')} ? {v('tq')} : {v('mid')} ? {v('uq')} : w{j}_vq[{q - 1}:0]")
+    P.drop("q0", "vd", "uq", "tq")
+    P.end()
+
+    # z = a^2 >> q
+    P.begin()
+    parts = mul_pieces(P, "zz", v("a"), q, v("a"), q)
+    P.end()
+    P.begin()
+    W("/* verilator lint_off UNUSEDSIGNAL */")
+    W(f"wire [{2 * q - 1}:0] {P.w('zz')} = {mul_sum(P, parts, 2 * q)};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("z", q, f"{P.w('zz')}[{2 * q - 1}:{q}]")
+    S("A", q + 1, _lit(q + 1, co[-1]))
+    P.end()
+    for i in range(nt - 2, -1, -1):
+        P.begin()
+        pp = mul_pieces(P, "hA", v("z"), q, v("A"), q + 1)
+        P.drop("A")
+        if i == 0:
+            P.drop("z")
+        P.end()
+        P.begin()
+        t = P.w("pA")
+        W("/* verilator lint_off UNUSEDSIGNAL */")
+        W(f"wire [{2 * q}:0] {t} = {mul_sum(P, pp, 2 * q + 1)};")
+        W("/* verilator lint_on UNUSEDSIGNAL */")
+        S("A", q + 1, f"{_lit(q + 1, co[i])} - {t}[{2 * q}:{q}]")
+        P.end()
+    if nt == 1:
+        P.drop("z")
+
+    # b A in pieces: b = t's significand (small t: t A(t^2) keeps t's relative precision), else a
+    P.begin()
+    S("bb", q, f"{v('small')} ? {{{q - Pb}'d0, {v('n')}}} : {v('a')}")
+    P.drop("n", "a")
+    P.end()
+    P.begin()
+    parts = mul_pieces(P, "bA", v("bb"), q, v("A"), q + 1)
+    P.drop("bb", "A")
+    P.end()
+
+    # small t: n A (leading one at M + q or M + q - 1) normalized, exponent; otherwise
+    # pi/4 -+ u A(u^2) or pi/2 - v A(v^2) at q bits
+    PW = 2 * q + 1
+    NS = M + q + 1
+    P.begin()
+    p = P.w("p")
+    W("/* verilator lint_off UNUSEDSIGNAL */")
+    W(f"wire [{PW - 1}:0] {p} = {mul_sum(P, parts, PW)};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("ns", NS, f"{p}[{NS - 1}] ? {p}[{NS - 1}:0] : {{{p}[{NS - 2}:0], 1'b0}}")
+    S("es", SW, f"{v('et')} + {_slit(SW, bias)} - ({p}[{NS - 1}] ? {_slit(SW, 0)} : {_slit(SW, 1)})", signed=True)
+    pq = f"{p}[{2 * q}:{q}]"
+    S("res", q + 1, f"!{v('mid')} ? {_lit(q + 1, pio2)} - {pq} : {v('below')} ? {_lit(q + 1, pio4)} - {pq} : "
+      f"{_lit(q + 1, pio4)} + {pq}")
+    P.drop("et", "mid", "below")
+    P.end()
+
+    # the shift below the normals (small t only; non-ftz); leading zeros of res (at most 2)
+    P.begin()
+    RLW = vpipe._clog2(q + 2)
+    P.funcs += _clz_function(f"clz{q + 1}", q + 1)
+    S("lzr", RLW, f"clz{q + 1}({v('res')})")
+    if not f.ftz:
+        RW = vpipe._clog2(NS + 2)
+        es = v("es")
+        W(f"wire signed [{SW - 1}:0] {P.w('rse')} = {_slit(SW, 1)} - {es};")
+        rse = P.w("rse")
+        W(f"wire [{RW - 1}:0] {P.w('rs')} = {es} >= {_slit(SW, 1)} ? {RW}'d0 : {rse} > {_slit(SW, NS + 1)} ? "
+          f"{RW}'d{NS + 1} : {rse}[{RW - 1}:0];")
+        W(f"wire [{2 * NS + 1}:0] {P.w('t')} = {{{v('ns')}, 1'b0, {NS + 1}'d0}} >> {P.w('rs')};")
+        t = P.w("t")
+        S("ns", NS, f"{{{t}[{2 * NS + 1}:{NS + 3}], {t}[{NS + 2}] || (|{t}[{NS + 1}:0])}}")
+        S("es", SW, f"{es} >= {_slit(SW, 1)} ? {es} : {_slit(SW, 1)}", signed=True)
+    P.end()
+
+    # round either form; sign and specials
+    P.begin()
+    U = _Shim(P)
+    nsv = v("ns")
+    W(f"wire [{M}:0] {P.w('ks')} = {nsv}[{NS - 1}:{NS - Pb}];")
+    W(f"wire {P.w('rbs')} = {nsv}[{NS - Pb - 1}];")
+    W(f"wire {P.w('sbs')} = |{nsv}[{NS - Pb - 2}:0];")
+    W("/* verilator lint_off UNUSEDSIGNAL */  // positive: the sign is x's")
+    _round_pack(f, U, "1'b0", v("es"), SW, P.w("ks"), P.w("rbs"), P.w("sbs"), P.w("ys"))
+    W(f"wire [{q}:0] {P.w('nr')} = {v('res')} << {v('lzr')};")
+    nr = P.w("nr")
+    W(f"wire [{M}:0] {P.w('kr')} = {nr}[{q}:{q - M}];")
+    W(f"wire {P.w('rbr')} = {nr}[{q - M - 1}];")
+    W(f"wire {P.w('sbr')} = |{nr}[{q - M - 2}:0];")
+    W(f"wire signed [{SW - 1}:0] {P.w('er')} = {_slit(SW, bias)} - $signed({{{SW - RLW}'d0, {v('lzr')}}});")
+    _round_pack(f, U, "1'b0", P.w("er"), SW, P.w("kr"), P.w("rbr"), P.w("sbr"), P.w("yr"))
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    W(f"wire [{N - 2}:0] {P.w('yv')} = {v('small')} ? {P.w('ys')}[{N - 2}:0] : {P.w('yr')}[{N - 2}:0];")
+    S("y", N, f"{v('spec')} ? {v('spec_v')} : {{{v('sx')}, {P.w('yv')}}}")
+    P.keep_only("y")
+    P.end()
+
+    n = P.n
+    ports = ["input  wire clk", "input  wire rst", "input  wire en", "input  wire i_valid",
+             f"input  wire [{N - 1}:0] i_x", "output wire o_valid", f"output wire [{N - 1}:0] o_y"]
+    L = vpipe.module(f"kh_fp_{f.name}_atan_core", banner, ports)
+    L.append(f"    // {n} pipeline stages, all advancing on en; q = {q} working bits, {nt} terms")
+    L += P.funcs
+    L += P.pipe.decls()
+    L += vpipe.valid_chain(n, "i_valid")
+    L += P.pipe.body
+    L += P.pipe.always()
+    L += [f"    assign o_valid = v[{n - 1}];", f"    assign o_y = {v('y')};"]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", n
+
+
+def emit_unary_top(f: FpFormat, op: str, banner: str, core_latency: int) -> tuple[str, int]:
+    """kh_fp_<fmt>_<op> for a one-output core kh_fp_<fmt>_<op>_core."""
+    N = f.n
+    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready",
+             f"input  wire [{N - 1}:0] s_a", "output wire m_valid", "input  wire m_ready",
+             f"output wire [{N - 1}:0] m_y"]
+    L = vpipe.module(f"kh_fp_{f.name}_{op}", banner, ports)
+    fifo, latency = vpipe.credit_fifo(N, core_latency, "c_valid", "c_y", "m_y")
+    L += fifo
+    L += ["    wire c_valid;", f"    wire [{N - 1}:0] c_y;",
+          f"    kh_fp_{f.name}_{op}_core core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), .i_x(s_a), "
+          ".o_valid(c_valid), .o_y(c_y));"]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", latency

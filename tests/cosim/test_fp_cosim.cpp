@@ -1,7 +1,7 @@
 // test_fp_cosim.cpp - a generated floating-point operator (add, sub, mul, sin or cos of one
 // format) == the C model (hls/primitives/kh_fp.h, kh_fp_trig.h), bit for bit. Built once per
 // format spec and operator with KH_VTOP / KH_VTOP_H, KH_FMT_H (the generated kh_fp_<name>.h),
-// KH_FMT (its _FMT initializer), KH_OP (0 add, 1 sub, 2 mul, 3 sin, 4 cos), KH_CYCLES (the
+// KH_FMT (its _FMT initializer), KH_OP (0 add, 1 sub, 2 mul, 3 sin, 4 cos, 5 atan), KH_CYCLES (the
 // top's latency) and KH_TEST_NAME.
 //
 // The model's operators are checked against the CPU's float and double and against MPFR in
@@ -58,8 +58,10 @@ struct Adapter {
         return Out{kh_fp_mul(F, in.a, in.b)};
 #elif KH_OP == 3
         return Out{kh_fp_sin(F, in.a)};
-#else
+#elif KH_OP == 4
         return Out{kh_fp_cos(F, in.a)};
+#else
+        return Out{kh_fp_atan(F, in.a)};
 #endif
     }
     static std::string show(const In& in)
@@ -137,7 +139,7 @@ std::vector<Adapter::In> random_inputs(uint64_t n, uint64_t seed)
 
 #endif
 
-#if KH_UNARY
+#if KH_OP == 3 || KH_OP == 4
 // sin/cos arguments from four generators, a quarter each: any bit pattern (NaN, infinities,
 // |x| beyond the domain); |x| below 2^10 with a random exponent of the whole format; the values
 // next to multiples of pi/2 (where the reduction cancels most); |x| in [2^-8, 2^10).
@@ -189,9 +191,41 @@ std::vector<uint64_t> specials()
     return v;
 }
 
+#if KH_OP == 5
+// atan arguments, a third each: any bit pattern; |x| in [2^-10, 2^11) (all three forms); the
+// neighbours of the forms' boundaries tan(pi/8), 1 and tan(3 pi/8)
+std::vector<Adapter::In> atan_inputs(uint64_t n, uint64_t seed)
+{
+    std::mt19937_64 g(seed);
+    const int64_t bias = (int64_t)EMAX / 2;
+    const int64_t lo = std::max<int64_t>(1, bias - 10), hi = std::min<int64_t>((int64_t)EMAX - 1, bias + 10);
+    const double edges[] = {0.41421356237309503, 1.0, 2.414213562373095};
+    std::vector<Adapter::In> v(n);
+    for (auto& in : v) {
+        const unsigned s = (unsigned)(g() & 1);
+        switch (g() % 3) {
+        case 0:
+            in.a = g() & MASK;
+            break;
+        case 1:
+            in.a = pack(s, (uint64_t)(lo + (int64_t)(g() % (uint64_t)(hi - lo + 1))), g() & ((1ull << F.m) - 1));
+            break;
+        default: {
+            const uint64_t x = kh_fp_from_double(F, edges[g() % 3]);
+            const uint64_t d = g() % 65;
+            in.a = (x + d >= 32 ? x + d - 32 : 0) | ((uint64_t)s << (F.e + F.m));
+        }
+        }
+    }
+    return v;
+}
+#endif
+
 std::vector<Adapter::In> inputs(uint64_t n, uint64_t seed)
 {
-#if KH_UNARY
+#if KH_OP == 5
+    return atan_inputs(n, seed);
+#elif KH_UNARY
     return unary_inputs(n, seed);
 #else
     return random_inputs(n, seed);
