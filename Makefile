@@ -79,7 +79,8 @@ lint: rtl
 	  done; echo "lint: $$n DH kernels (pipelined with its delay-line RAM and add/subtract modules, folded, bit-serial, CFR-CORDIC) clean"
 	@set -e; n=0; for d in $(BUILD)/gen/fp/*/; do k=$$(basename $$d); for op in add sub mul sin cos atan; do \
 	  verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_$$op $$d/kh_fp_$${k}_$$op.v; n=$$((n+1)); done; \
-	  done; echo "lint: $$n floating-point operators (with their cores) clean"
+	  if [ -f $$d/kh_fp_$${k}_fk5_pipe.v ]; then verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_fk5_pipe $$d/kh_fp_$${k}_fk5_pipe.v; n=$$((n+1)); fi; \
+	  done; echo "lint: $$n floating-point operators and seed 002 kernels (with their cores) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \

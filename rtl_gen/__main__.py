@@ -23,7 +23,7 @@ import sys
 
 from . import (biped, cordic, dh, emit_c, fp_trig, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
                verilog_dh_fold, verilog_dh_serial, verilog_fp,
-               verilog_fp_trig)
+               verilog_fp_trig, verilog_fp_fk5)
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -221,7 +221,29 @@ def cmd_fp(args) -> int:
         lat["atan"] = (acl, tl)
         modules["atan"] = f"kh_fp_{f.name}_atan"
         sources["atan"] = [f"kh_fp_{f.name}_atan.v", f"kh_fp_{f.name}_atan_core.v"]
-        _write(os.path.join(d, f"kh_fp_{f.name}.h"), verilog_fp.header(f, banner, lat))
+        extra = []
+        if f.fk5_robot:
+            try:
+                rb = robot.load_any(f.fk5_robot)
+                consts = verilog_fp_fk5.robot_constants(f, rb)
+            except (robot.RobotError, ValueError) as e:
+                print(f"rtl_gen: {sp}: fk5_robot: {e}", file=sys.stderr)
+                return 2
+            ul = {"mul": lat["mul"][0], "add": lat["add"][0], "sub": lat["sub"][0], "sincos": scl}
+            kc, kl = verilog_fp_fk5.emit_pipe_core(f, banner + f"\nrobot: {os.path.relpath(rb.path)}", consts, ul)
+            kt, ktl = verilog_fp_fk5.emit_pipe_top(f, banner, kl)
+            _write(os.path.join(d, f"kh_fp_{f.name}_fk5_pipe_core.v"), kc)
+            _write(os.path.join(d, f"kh_fp_{f.name}_fk5_pipe.v"), kt)
+            lat["fk5_pipe"] = (kl, ktl)
+            modules["fk5_pipe"] = f"kh_fp_{f.name}_fk5_pipe"
+            sources["fk5_pipe"] = [f"kh_fp_{f.name}_fk5_pipe.v", f"kh_fp_{f.name}_fk5_pipe_core.v",
+                                   f"kh_fp_{f.name}_sincos_core.v"] + \
+                [f"kh_fp_{f.name}_{op}_core.v" for op in ("mul", "add", "sub")]
+            sym = f"KH_FP_{f.name.upper()}_FK5"
+            extra = [f"/* seed 002's robot for the fk5 kernels: {rb.name} (d1, d2, l2 in the format) */",
+                     f"#define {sym}_D1 UINT64_C(0x{consts['d1']:x})", f"#define {sym}_D2 UINT64_C(0x{consts['d2']:x})",
+                     f"#define {sym}_L2 UINT64_C(0x{consts['l2']:x})"]
+        _write(os.path.join(d, f"kh_fp_{f.name}.h"), verilog_fp.header(f, banner, lat, extra))
         meta = {"name": f.name, "kind": "fp", "e": f.e, "m": f.m, "ftz": f.ftz, "modules": modules,
                 "sources": sources, "generated_by": banner,
                 **{f"{op}_latency": t for op, (c, t) in lat.items()},

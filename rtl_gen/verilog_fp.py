@@ -30,6 +30,7 @@ class FpFormat:
     e: int
     m: int
     ftz: bool
+    fk5_robot: str | None = None   # the seed 002 kernels for this robot (kh_fp_fk5.h), if any
 
     @property
     def n(self) -> int:
@@ -45,15 +46,16 @@ class SpecError(ValueError):
 
 
 def from_file(path: str) -> FpFormat:
-    """A format spec: {"name": ..., "e": 2..11, "m": 4..52, "ftz": bool} (the bounds of
-    kh_fp_fmt_ok, so that every value is exactly a double)."""
+    """A format spec: {"name": ..., "e": 2..11, "m": 4..52, "ftz": bool, "fk5_robot": name}
+    (the bounds of kh_fp_fmt_ok, so that every value is exactly a double; fk5_robot, optional:
+    generate seed 002's kernels for that robot in this format)."""
     import json
     with open(path) as fh:
         try:
             d = json.load(fh)
         except json.JSONDecodeError as ex:
             raise SpecError(f"{path}: not JSON: {ex}") from ex
-    extra = set(d) - {"name", "e", "m", "ftz"}
+    extra = set(d) - {"name", "e", "m", "ftz", "fk5_robot"}
     if extra:
         raise SpecError(f"{path}: unknown keys {sorted(extra)}")
     name, e, m, ftz = d.get("name"), d.get("e"), d.get("m"), d.get("ftz", False)
@@ -65,19 +67,23 @@ def from_file(path: str) -> FpFormat:
         raise SpecError(f"{path}: 'm' must be an integer in 4..52, not {m!r}")
     if not isinstance(ftz, bool):
         raise SpecError(f"{path}: 'ftz' must be true or false, not {ftz!r}")
-    return FpFormat(name, e, m, ftz)
+    rb = d.get("fk5_robot")
+    if rb is not None and not isinstance(rb, str):
+        raise SpecError(f"{path}: 'fk5_robot' must be a robot file or built-in name")
+    return FpFormat(name, e, m, ftz, rb)
 
 
-def header(f: FpFormat, banner: str, latencies: dict) -> str:
+def header(f: FpFormat, banner: str, latencies: dict, extra: list | None = None) -> str:
     """kh_fp_<name>.h: the format for the C model (kh_fp_fmt) and the units' latencies."""
     sym = f"KH_FP_{f.name.upper()}"
     L = [f"/* {line} */" for line in banner.splitlines()]
-    L += [f"#ifndef {sym}_H", f"#define {sym}_H", "",
+    L += [f"#ifndef {sym}_H", f"#define {sym}_H", "", "#include <stdint.h>", "",
           f"#define {sym}_E {f.e}", f"#define {sym}_M {f.m}", f"#define {sym}_FTZ {int(f.ftz)}",
           f"#define {sym}_FMT {{{f.e}, {f.m}, {int(f.ftz)}}}",
           "/* cycles from the input handshake to m_valid (tops) and enabled cycles of the cores */"]
     for op, (core, top) in sorted(latencies.items()):
         L += [f"#define {sym}_{op.upper()}_LATENCY {top}", f"#define {sym}_{op.upper()}_CORE_LATENCY {core}"]
+    L += extra or []
     L += ["", f"#endif /* {sym}_H */", ""]
     return "\n".join(L)
 
