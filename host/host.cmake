@@ -7,6 +7,7 @@ add_executable(kinhls
   ${KH_CLI_DIR}/cmd_fp.cpp
   ${KH_CLI_DIR}/fk_kernel.cpp
   ${KH_CLI_DIR}/fk_rtl.cpp
+  ${KH_CLI_DIR}/fp_rtl.cpp
   ${KH_CLI_DIR}/ik_config.cpp
   ${KH_CLI_DIR}/ik_leg.cpp
   ${KH_CLI_DIR}/batch.cpp

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "csv.hpp"
+#include "fp_rtl.hpp"
 #include "kh_fp.h"
 #include "kh_fp_trig.h"
 #include "kh_ref_fp.hpp"
@@ -27,7 +28,7 @@ void print_help()
 {
     std::printf(
         "usage: kinhls fp --op add|sub|mul|sin|cos|atan --fmt E,M [--ftz]\n"
-        "                 [--backend model|ref] [--in FILE]\n"
+        "                 [--backend model|rtl|ref] [--in FILE]\n"
         "\n"
         "One floating-point operation per row, on bit patterns (docs/fp.md). Reads rows of one\n"
         "(sin, cos, atan) or two (add, sub, mul) hexadecimal operands, e.g. 0x3f800000, from\n"
@@ -44,8 +45,10 @@ void print_help()
         "                 one unit in the last place)\n"
         "  --fmt E,M      the format\n"
         "  --ftz          flush subnormal operands and results to zero\n"
-        "  --backend B    model (default): the HLS C model; ref: MPFR set to the format,\n"
-        "                 correctly rounded for every operation; rtl is not yet available\n"
+        "  --backend B    model (default): the HLS C model; rtl: the generated pipelined unit\n"
+        "                 in Verilator (generated and built on first use into build/.../cache,\n"
+        "                 bit for bit the model); ref: MPFR set to the format, correctly\n"
+        "                 rounded for every operation\n"
         "  --in FILE      read FILE instead of stdin\n"
         "  --help         this text\n"
         "\n"
@@ -63,6 +66,7 @@ struct FpRun {
     kh_fp_fmt fmt{8, 23, 0};
     Backend backend = Backend::kModel;
     std::unique_ptr<fpref::Mpfr> ref;
+    std::unique_ptr<FpRtl> rtl;
 };
 
 bool parse_uint(const std::string& s, unsigned& v)
@@ -79,10 +83,6 @@ bool parse_uint(const std::string& s, unsigned& v)
 bool configure(const Options& opts, FpRun& run, std::string& error)
 {
     if (!parse_backend(opts, run.backend, error)) return false;
-    if (run.backend == Backend::kRtl) {
-        error = "--backend rtl: the floating-point RTL units are not yet available in this build";
-        return false;
-    }
     if (!opts.has("op")) {
         error = "--op add|sub|mul|sin|cos|atan is required";
         return false;
@@ -118,6 +118,13 @@ bool configure(const Options& opts, FpRun& run, std::string& error)
         return false;
     }
     if (run.backend == Backend::kRef) run.ref = std::make_unique<fpref::Mpfr>(run.fmt);
+    if (run.backend == Backend::kRtl) {
+        run.rtl = make_fp_rtl(run.fmt, op, error);
+        if (!run.rtl) {
+            error = "--backend rtl: " + error;
+            return false;
+        }
+    }
     return true;
 }
 
@@ -170,6 +177,10 @@ RowResult fp_row(FpRun& run, const std::vector<std::string>& fields)
         }
         // the units' domain, so that both backends say the same for the same row
         if ((run.op == Op::kSin || run.op == Op::kCos) && !(std::fabs(m.value(a[0])) < 1024.0)) r = kh_fp_nan(f);
+    } else if (run.backend == Backend::kRtl) {
+        std::string error;
+        if (!run.rtl->run(a, run.operands, r, error))
+            return RowResult::internal("error", "internal failure of the RTL unit: " + error);
     } else {
         switch (run.op) {
         case Op::kAdd: r = kh_fp_add(f, a[0], a[1]); break;

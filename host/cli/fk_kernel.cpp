@@ -26,8 +26,11 @@ bool slurp(const std::string& path, std::string& text)
     return true;
 }
 
-// FNV-1a, 64 bits: a cache key, not a security boundary (the cache is the user's own build tree)
-uint64_t fnv1a(const std::string& text, uint64_t h = 14695981039346656037ull)
+std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
+
+}  // namespace
+
+uint64_t fnv1a(const std::string& text, uint64_t h)
 {
     for (unsigned char ch : text) {
         h ^= ch;
@@ -35,10 +38,6 @@ uint64_t fnv1a(const std::string& text, uint64_t h = 14695981039346656037ull)
     }
     return h;
 }
-
-std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
-
-}  // namespace
 
 std::string shell_quote(const std::string& s)
 {

@@ -3,6 +3,7 @@
 // first use into a cache under build/ (python3 -m rtl_gen dh), keyed by the files' contents.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "kh_dh_fk.h"
@@ -18,6 +19,10 @@ struct FkKernelRequest {
 
 // s quoted for /bin/sh (the cache paths and user file names go into generator commands).
 std::string shell_quote(const std::string& s);
+
+// FNV-1a, 64 bits, of text after h: the kernel caches' keys (not a security boundary: the cache
+// is the user's own build tree).
+uint64_t fnv1a(const std::string& text, uint64_t h = 14695981039346656037ull);
 
 // Fills cfg; false with a message for the user (the generator's own message included). With
 // gen_dir, the kernel always comes from the cache (built-ins included) and *gen_dir receives the

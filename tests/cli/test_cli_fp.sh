@@ -69,6 +69,14 @@ run "" fp --op tan --fmt 8,23
 [ $rc -eq 2 ] && grep -q "expected add, sub, mul, sin, cos or atan" "$T/err" && pass "unknown --op: exit 2" || fail "unknown op"
 run "" fp --op add
 [ $rc -eq 2 ] && grep -q -- "--fmt E,M is required" "$T/err" && pass "missing --fmt: exit 2" || fail "missing fmt"
-run "" fp --op add --fmt 8,23 --backend rtl
-[ $rc -eq 2 ] && grep -q "not yet available" "$T/err" && pass "--backend rtl: exit 2, said plainly" || fail "rtl backend"
+# --backend rtl: the generated unit (built on first use into the build's cache) == the model
+awk 'BEGIN { srand(9); for (i = 0; i < 200; i++) printf "0x%06x 0x%06x\n", int(rand() * 16777216), int(rand() * 16777216) }' >"$T/in2"
+for op in add sin; do
+    [ $op = sin ] && f="$T/in" || f="$T/in2"
+    "$K" fp --op $op --fmt 6,17 --in "$f" >"$T/model" 2>"$T/err" && "$K" fp --op $op --fmt 6,17 --in "$f" --backend rtl >"$T/rtl" 2>"$T/err" \
+        && cmp -s "$T/model" "$T/rtl" && pass "$op (6,17): rtl == model on $(($(wc -l <"$T/rtl") - 1)) rows" || fail "$op rtl vs model"
+done
+awk 'BEGIN { srand(10); for (i = 0; i < 200; i++) printf "0x%04x 0x%04x\n", int(rand() * 65536), int(rand() * 65536) }' >"$T/in3"
+"$K" fp --op mul --fmt 5,10 --ftz --in "$T/in3" >"$T/model" 2>"$T/err" && "$K" fp --op mul --fmt 5,10 --ftz --in "$T/in3" --backend rtl >"$T/rtl" 2>"$T/err" \
+    && cmp -s "$T/model" "$T/rtl" && pass "mul (5,10) --ftz, a format generated on demand: rtl == model on 200 rows" || fail "mul 5,10 rtl"
 echo "1..$n"
