@@ -266,11 +266,14 @@ class _Pipe:
         self.regs: list[tuple[str, int]] = []  # (name, width) to declare
 
         self.assigns: list[str] = []           # nonblocking assignments under en
+        self.cleared: list[str] = []           # registers that rst also clears
         self.stages = 0
 
-    def reg(self, name: str, width: int, src: str, signed=True):
+    def reg(self, name: str, width: int, src: str, signed=True, clear=False):
         self.regs.append((name, width, signed))
         self.assigns.append(f"            {name} <= {src};")
+        if clear:
+            self.cleared.append(name)
 
     def prune(self, body: list[str], keep: set[str]):
         """Drop registers that nothing reads (e.g. an angle no later iteration needs)."""
@@ -283,6 +286,7 @@ class _Pipe:
                 return
             self.regs = [r for r in self.regs if r[0] not in dead]
             self.assigns = [a for a in self.assigns if a.split("<=", 1)[0].strip() not in dead]
+            self.cleared = [n for n in self.cleared if n not in dead]
 
 
 def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int]:
@@ -304,7 +308,7 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
         _pre_cv(c, "s_x", "s_y", "pre_X", "pre_Y", "pre_Z", B)
         P.reg(R(st, "x"), IW, "pre_X"); P.reg(R(st, "y"), IW, "pre_Y"); P.reg(R(st, "z"), ZW, "pre_Z")
         for v, e in _sub_exprs(c, f"!pre_Y[{IW - 1}]").items():
-            P.reg(R(st, "s" + v), 1, e, signed=False)
+            P.reg(R(st, "s" + v), 1, e, signed=False, clear=v == "z")  # see the iterations
         # atan2(0, 0) is defined as 0: the iterations alone would sum the whole atan table
         P.reg(R(st, "zin"), 1, f"(s_x == {c.W}'d0) && (s_y == {c.W}'d0)", signed=False)
         st += 1
@@ -312,7 +316,7 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
         _pre_cr(c, "s_x", "s_y", "s_theta", "pre_X", "pre_Y", "pre_Z", B)
         P.reg(R(st, "x"), IW, "pre_X"); P.reg(R(st, "y"), IW, "pre_Y"); P.reg(R(st, "z"), ZW, "pre_Z")
         for v, e in _sub_exprs(c, f"!pre_Z[{ZW - 1}]").items():
-            P.reg(R(st, "s" + v), 1, e, signed=False)
+            P.reg(R(st, "s" + v), 1, e, signed=False, clear=v == "z")  # see the iterations
         st += 1
     else:
         W = c.W
@@ -381,7 +385,10 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
         if j < c.N:  # the next stage's add/subtract controls, registered on their own
             d = f"!{Z}[{ZW - 1}]" if c.mode == "cr" else f"!{Y}[{IW - 1}]"
             for v, e in _sub_exprs(c, d).items():
-                P.reg(R(st, "s" + v), 1, e, signed=False)
+                # z's control equals x's: Yosys merges equal registers, and the one left drove
+                # the z adder from across the die (ik8 at 137.5 MHz on ECP5). Clearing it on rst
+                # too makes it a different cell, so it stays next to its adder.
+                P.reg(R(st, "s" + v), 1, e, signed=False, clear=v == "z")
         if Y is not None:
             P.reg(R(st, "y"), IW, Y)
         if Z is not None:
@@ -532,6 +539,10 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
         L.append("        if (en) begin")
     L.extend(P.assigns)
     if bare:
+        L.append("        end")
+    if P.cleared:
+        L.append("        if (rst) begin")
+        L += [f"            {n} <= 1'b0;" for n in P.cleared]
         L.append("        end")
     L.append("    end")
     if bare:
