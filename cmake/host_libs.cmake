@@ -12,7 +12,8 @@ target_compile_definitions(kh_robot PRIVATE KH_ROBOT_DIR="${CMAKE_SOURCE_DIR}/sp
 target_link_libraries(kh_robot PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 target_compile_options(kh_robot PRIVATE ${KH_STRICT_FLAGS})
 
-add_library(kh_dh_host STATIC ${CMAKE_SOURCE_DIR}/host/dh/kh_dh_config.cpp ${CMAKE_SOURCE_DIR}/host/cli/json.cpp)
+add_library(kh_dh_host STATIC ${CMAKE_SOURCE_DIR}/host/dh/kh_dh_config.cpp ${CMAKE_SOURCE_DIR}/host/dh/kh_fp_dh_config.cpp
+  ${CMAKE_SOURCE_DIR}/host/cli/json.cpp)
 target_include_directories(kh_dh_host PUBLIC ${CMAKE_SOURCE_DIR}/host/dh ${CMAKE_SOURCE_DIR}/host/cli)
 target_link_libraries(kh_dh_host PUBLIC kh_hls)
 target_compile_options(kh_dh_host PRIVATE ${KH_STRICT_FLAGS})

@@ -3,6 +3,9 @@
     python3 -m rtl_gen cordic SPEC.json [SPEC.json ...] --out DIR
     python3 -m rtl_gen biped SPEC.json [SPEC.json ...] --out DIR
     python3 -m rtl_gen dh --arith SPEC.json [...] --robot FILE|NAME [...] --out DIR
+    python3 -m rtl_gen fpdh --fmt SPEC.json [...] --robot FILE|NAME [...] --out DIR
+                        the floating-point DH chain: DIR/<robot>_<fmt>/kh_fpdh_<robot>_<fmt>.h
+                        and .json (hls/kernels/kh_fp_dh.h)
     python3 -m rtl_gen fp [SPEC.json ...] --out DIR
                         DIR/kh_fp_trig_consts.h (the trig units' constants) and, per format
                         spec, DIR/<name>/: kh_fp_<name>.h, kh_fp_<name>_<op>[_core].v, .json
@@ -23,7 +26,7 @@ import sys
 
 from . import (biped, cordic, dh, emit_c, fp_trig, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
                verilog_dh_fold, verilog_dh_serial, verilog_fp,
-               verilog_fp_trig, verilog_fp_fk5)
+               verilog_fp_trig, verilog_fp_fk5, fp_dh)
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -252,6 +255,33 @@ def cmd_fp(args) -> int:
     return 0
 
 
+def cmd_fpdh(args) -> int:
+    for sp in args.fmt:
+        try:
+            f = verilog_fp.from_file(sp)
+        except (verilog_fp.SpecError, OSError) as e:
+            print(f"rtl_gen: {e}", file=sys.stderr)
+            return 2
+        if not _name_matches_file(sp, f.name):
+            return 2
+        for rb in args.robots:
+            try:
+                r = robot.load_any(rb)
+                prog = fp_dh.build(f, r)
+            except (robot.RobotError, ValueError) as e:
+                print(f"rtl_gen: {e}", file=sys.stderr)
+                return 2
+            tag = f"{r.name.replace('-', '_')}_{f.name}"
+            d = os.path.join(args.out, tag)
+            os.makedirs(d, exist_ok=True)
+            banner = _banner(os.path.relpath(sp), {"name": f.name, "e": f.e, "m": f.m, "ftz": f.ftz}) + \
+                f"\nrobot: {os.path.relpath(r.path)}"
+            _write(os.path.join(d, f"kh_fpdh_{tag}.h"), fp_dh.header(f, prog, banner, f"KH_FPDH_{tag.upper()}"))
+            _write(os.path.join(d, f"kh_fpdh_{tag}.json"),
+                   json.dumps(fp_dh.to_json(f, prog, r, banner), indent=1) + "\n")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python3 -m rtl_gen", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -270,6 +300,11 @@ def main(argv=None) -> int:
                    help="robot files or built-in names")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_dh)
+    p = sub.add_parser("fpdh", help="floating-point DH chains: robots x format specs")
+    p.add_argument("--fmt", nargs="+", required=True, help="format specs (specs/fp/*.json)")
+    p.add_argument("--robot", dest="robots", nargs="+", required=True, help="robot files or built-in names")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_fpdh)
     p = sub.add_parser("fp", help="floating-point units: constants, and RTL per format spec")
     p.add_argument("specs", nargs="*")
     p.add_argument("--out", required=True)

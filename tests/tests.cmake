@@ -242,6 +242,25 @@ endforeach()
 file(WRITE ${KH_GEN_DIR}/dh/dh_cfr_kernels.inc.tmp "${inc}")
 configure_file(${KH_GEN_DIR}/dh/dh_cfr_kernels.inc.tmp ${KH_GEN_DIR}/dh/dh_cfr_kernels.inc COPYONLY)
 
+# the floating-point DH chain: configurations of the built-in and the random robots in the seed
+# formats, generated here, read at run time
+set(KH_FPDH_GEN_DIR ${KH_GEN_DIR}/fpdh)
+file(GLOB KH_DH_RANDOM_ROBOTS ${KH_DH_RANDOM_DIR}/rand_*.yaml)
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -m rtl_gen fpdh --fmt ${CMAKE_SOURCE_DIR}/specs/fp/fp64.json
+          ${CMAKE_SOURCE_DIR}/specs/fp/fp43.json ${CMAKE_SOURCE_DIR}/specs/fp/fp32.json ${CMAKE_SOURCE_DIR}/specs/fp/fp24.json
+          --robot ${KH_ROBOT_FILES} ${KH_DH_RANDOM_ROBOTS} --out ${KH_FPDH_GEN_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "rtl_gen fpdh failed (${rc})")
+endif()
+add_executable(test_fp_dh ${CMAKE_SOURCE_DIR}/tests/kernels/test_fp_dh.cpp)
+target_include_directories(test_fp_dh PRIVATE ${CMAKE_SOURCE_DIR}/host/ref)
+target_compile_definitions(test_fp_dh PRIVATE KH_DH_RANDOM_DIR="${KH_DH_RANDOM_DIR}" KH_FPDH_GEN_DIR="${KH_FPDH_GEN_DIR}"
+  KH_ROBOT_SPEC_DIR="${CMAKE_SOURCE_DIR}/specs/robots")
+target_link_libraries(test_fp_dh PRIVATE kh_dh_host kh_robot Eigen3::Eigen GTest::gtest_main)
+gtest_discover_tests(test_fp_dh PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 add_executable(test_dh_fk ${CMAKE_SOURCE_DIR}/tests/kernels/test_dh_fk.cpp)
 target_include_directories(test_dh_fk PRIVATE ${CMAKE_SOURCE_DIR}/host/ref ${KH_GEN_DIR}/dh)
 target_compile_definitions(test_dh_fk PRIVATE KH_DH_RANDOM_DIR="${KH_DH_RANDOM_DIR}" KH_DH_GEN_DIR="${KH_GEN_DIR}/dh")
