@@ -70,7 +70,7 @@ double bound(const kh::FpDhConfig& fc, const kh::Robot& robot)
 }
 
 void check(const std::string& robot_file, const std::string& json, const char* fmt, int poses, unsigned seed,
-           double& worst_ratio)
+           double& worst_ratio, double& worst_abs)
 {
     SCOPED_TRACE(json);
     kh::FpDhConfig fc;
@@ -86,6 +86,7 @@ void check(const std::string& robot_file, const std::string& json, const char* f
         EXPECT_LE(e.rot, 1e-12);
     }
     worst_ratio = std::max(worst_ratio, std::max(e.pos, e.rot) / B);
+    worst_abs = std::max(worst_abs, std::max(e.pos, e.rot));
 }
 
 const char* const kFormats[] = {"fp64", "fp43", "fp32", "fp24"};
@@ -93,13 +94,14 @@ const char* const kFormats[] = {"fp64", "fp43", "fp32", "fp24"};
 TEST(FpDh, BuiltInRobotsWithinTheWrittenBoundInEverySeedFormat)
 {
     for (const char* f : kFormats) {
-        double worst = 0;
+        double worst = 0, wabs = 0;
         for (const char* r : {"puma560", "ur5", "panda", "sanchez5"}) {
             const std::string tag = std::string(r) + "_" + f;
             check(std::string(KH_ROBOT_SPEC_DIR) + "/" + r + ".yaml",
-                  std::string(KH_FPDH_GEN_DIR) + "/" + tag + "/kh_fpdh_" + tag + ".json", f, 20000, 7, worst);
+                  std::string(KH_FPDH_GEN_DIR) + "/" + tag + "/kh_fpdh_" + tag + ".json", f, 20000, 7, worst, wabs);
         }
-        std::printf("[fpdh] %s built-in robots: worst error / bound %.3f\n", f, worst);
+        std::printf("[fpdh] %s built-in robots: worst error / bound %.3f, worst error %.3g (of the reach for p)\n", f,
+                    worst, wabs);
     }
 }
 
@@ -108,17 +110,18 @@ TEST(FpDh, RandomRobotsWithinTheWrittenBoundAndBinary64Within1e12OfTheReach)
     namespace fs = std::filesystem;
     for (const char* f : kFormats) {
         int robots = 0;
-        double worst = 0;
+        double worst = 0, wabs = 0;
         for (int k = 0;; k++) {
             const std::string base = std::string(KH_DH_RANDOM_DIR) + "/rand_" + std::to_string(k);
             if (!fs::exists(base + ".yaml")) break;
             const std::string tag = "rand_" + std::to_string(k) + "_" + f;
             check(base + ".yaml", std::string(KH_FPDH_GEN_DIR) + "/" + tag + "/kh_fpdh_" + tag + ".json", f, 2000,
-                  100 + k, worst);
+                  100 + k, worst, wabs);
             robots++;
         }
         EXPECT_GE(robots, 50);
-        std::printf("[fpdh] %s, %d random robots: worst error / bound %.3f\n", f, robots, worst);
+        std::printf("[fpdh] %s, %d random robots: worst error / bound %.3f, worst error %.3g (of the reach for p)\n", f,
+                    robots, worst, wabs);
     }
 }
 
