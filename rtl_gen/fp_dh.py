@@ -25,7 +25,7 @@ from fractions import Fraction
 
 from . import fp_trig
 from .dh import SNAP
-from .verilog_fp_fk5 import fp_bits
+from .verilog_fp import round_to_format
 
 MAX_JOINTS = 8
 MAX_OPS = 4 * MAX_JOINTS
@@ -61,24 +61,6 @@ def _cos_sin(x: float) -> tuple[Fraction, Fraction]:
     return Fraction(c, one), Fraction(-s if neg else s, one)
 
 
-def _fp_bits_exact(f, v: Fraction) -> int:
-    """A rational rounded to nearest even in the format (fp_bits for a Fraction)."""
-    s = 1 if v < 0 else 0
-    a = abs(v)
-    if a == 0:
-        return s << (f.e + f.m)
-    e = a.numerator.bit_length() - a.denominator.bit_length()
-    if Fraction(2) ** e > a:
-        e -= 1
-    e = max(e, 1 - f.bias)
-    sig = fp_trig.rne(a / Fraction(2) ** e, f.m)
-    if sig >> (f.m + 1):
-        sig >>= 1
-        e += 1
-    be = e + f.bias if sig >> f.m else 0
-    return (s << (f.e + f.m)) | (be << f.m) | (sig & ((1 << f.m) - 1))
-
-
 def _rotation(f, ops: list, axis: int, angle: float) -> None:
     k = round(angle / (math.pi / 2))
     if abs(angle - k * math.pi / 2) < SNAP:
@@ -86,7 +68,7 @@ def _rotation(f, ops: list, axis: int, angle: float) -> None:
             ops.append({"kind": ROT_QUARTER, "axis": axis, "k": k % 4})
         return
     c, s = _cos_sin(angle)
-    ops.append({"kind": ROT_CONST, "axis": axis, "c": _fp_bits_exact(f, c), "s": _fp_bits_exact(f, s)})
+    ops.append({"kind": ROT_CONST, "axis": axis, "c": round_to_format(f, c), "s": round_to_format(f, s)})
 
 
 def build(f, robot) -> dict:
@@ -98,16 +80,16 @@ def build(f, robot) -> dict:
         rot_x, add_x, rot_z, add_z = [], [], [], []
         _rotation(f, rot_x, X, l.alpha)
         if l.a != 0:
-            add_x.append({"kind": ADD_CONST, "axis": X, "c": fp_bits(f, l.a)})
+            add_x.append({"kind": ADD_CONST, "axis": X, "c": round_to_format(f, l.a)})
         if l.prismatic:
             add_z.append({"kind": ADD_JOINT, "axis": Z, "joint": j, "k": int(l.offset != 0),
-                          "c": fp_bits(f, l.offset)})
+                          "c": round_to_format(f, l.offset)})
             _rotation(f, rot_z, Z, l.theta)
         else:
             if l.d != 0:
-                add_z.append({"kind": ADD_CONST, "axis": Z, "c": fp_bits(f, l.d)})
+                add_z.append({"kind": ADD_CONST, "axis": Z, "c": round_to_format(f, l.d)})
             rot_z.append({"kind": ROT_JOINT, "axis": Z, "joint": j, "k": int(l.offset != 0),
-                          "c": fp_bits(f, l.offset)})
+                          "c": round_to_format(f, l.offset)})
         ops += (rot_x + add_x + rot_z + add_z) if robot.modified else (rot_z + add_z + add_x + rot_x)
     for o in ops:
         o.setdefault("joint", 0)
@@ -116,8 +98,8 @@ def build(f, robot) -> dict:
         o.setdefault("s", 0)
 
     def mat(m):  # R row-major, then p
-        return [fp_bits(f, float(m[i][j])) for i in range(3) for j in range(3)] + \
-               [fp_bits(f, float(m[i][3])) for i in range(3)]
+        return [round_to_format(f, float(m[i][j])) for i in range(3) for j in range(3)] + \
+               [round_to_format(f, float(m[i][3])) for i in range(3)]
 
     ident = [[1.0 if i == j else 0.0 for j in range(4)] for i in range(4)]
     return {"n_joints": len(robot.links), "ops": ops, "base": mat(robot.base), "tool": mat(robot.tool),

@@ -88,6 +88,30 @@ def header(f: FpFormat, banner: str, latencies: dict, extra: list | None = None)
     return "\n".join(L)
 
 
+def round_to_format(f: FpFormat, x) -> int:
+    """A finite value (a float or a Fraction) rounded to nearest even in the format: its bits
+    (normal, subnormal or signed zero), as kh_fp_from_double rounds a double."""
+    import math
+    from fractions import Fraction
+    from .fp_trig import rne
+    s = 1 if x < 0 or (isinstance(x, float) and x == 0 and math.copysign(1.0, x) < 0) else 0
+    a = abs(Fraction(x))
+    if a == 0:
+        return s << (f.e + f.m)
+    e = a.numerator.bit_length() - a.denominator.bit_length()
+    if Fraction(2) ** e > a:
+        e -= 1
+    e = max(e, 1 - f.bias)                 # below the normals: the subnormals' last place
+    sig = rne(a / Fraction(2) ** e, f.m)
+    if sig >> (f.m + 1):
+        sig >>= 1
+        e += 1
+    if e > f.bias:
+        raise ValueError(f"{x} overflows the format")
+    be = e + f.bias if sig >> f.m else 0
+    return (s << (f.e + f.m)) | (be << f.m) | (sig & ((1 << f.m) - 1))
+
+
 def _clog2(n: int) -> int:
     return max(1, (n - 1).bit_length())
 
@@ -377,18 +401,24 @@ def emit_core(f: FpFormat, op: str, banner: str) -> tuple[str, int]:
     return "\n".join(L) + "\n", n
 
 
-def emit_top(f: FpFormat, op: str, banner: str, core_latency: int) -> tuple[str, int]:
-    """kh_fp_<fmt>_<op>: the core running free behind the output FIFO; returns (text, latency
-    from the input handshake to m_valid)."""
+def top(f: FpFormat, op: str, banner: str, core_latency: int, operands: int, core: list[str]) -> tuple[str, int]:
+    """kh_fp_<fmt>_<op>: a core running free behind the output FIFO; core holds the instance
+    (inputs s_a and, for two operands, s_b; outputs c_valid and c_y) and what it needs declared.
+    Returns (text, latency from the input handshake to m_valid)."""
     N = f.n
     ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready",
-             f"input  wire [{N - 1}:0] s_a", f"input  wire [{N - 1}:0] s_b",
-             "output wire m_valid", "input  wire m_ready", f"output wire [{N - 1}:0] m_y"]
+             f"input  wire [{N - 1}:0] s_a"] + ([f"input  wire [{N - 1}:0] s_b"] if operands == 2 else []) + \
+            ["output wire m_valid", "input  wire m_ready", f"output wire [{N - 1}:0] m_y"]
     L = vpipe.module(f"kh_fp_{f.name}_{op}", banner, ports)
     fifo, latency = vpipe.credit_fifo(N, core_latency, "c_valid", "c_y", "m_y")
     L += fifo
-    L += ["    wire c_valid;", f"    wire [{N - 1}:0] c_y;",
-          f"    kh_fp_{f.name}_{op}_core core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), .i_a(s_a), "
-          ".i_b(s_b), .o_valid(c_valid), .o_y(c_y));"]
+    L += ["    wire c_valid;", f"    wire [{N - 1}:0] c_y;"] + core
     L += vpipe.end_module()
     return "\n".join(L) + "\n", latency
+
+
+def emit_top(f: FpFormat, op: str, banner: str, core_latency: int) -> tuple[str, int]:
+    """kh_fp_<fmt>_<op> for add, sub and mul."""
+    return top(f, op, banner, core_latency, 2,
+               [f"    kh_fp_{f.name}_{op}_core core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), .i_a(s_a), "
+                ".i_b(s_b), .o_valid(c_valid), .o_y(c_y));"])

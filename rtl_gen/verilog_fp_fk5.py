@@ -8,10 +8,8 @@ file, rounded to the format by the generator as the C model's kh_fp_from_double 
 """
 from __future__ import annotations
 
-from fractions import Fraction
-
-from . import fp_trig, vpipe
-from .verilog_fp import FpFormat
+from . import vpipe
+from .verilog_fp import FpFormat, round_to_format
 
 # (result, operator, operand, operand); "-x" is x negated (exact: the sign flips)
 OPS = [
@@ -44,28 +42,7 @@ def robot_constants(f: FpFormat, robot) -> dict:
     """d1, d2, l2 of the robot (hls/kernels/kh_fp_fk5.h) rounded to the format: the double the
     robot loader reads, rounded to nearest even (kh_fp_from_double)."""
     vals = {"d1": robot.links[0].d, "d2": robot.links[1].d, "l2": robot.links[1].a}
-    return {k: fp_bits(f, x) for k, x in vals.items()}
-
-
-def fp_bits(f: FpFormat, x: float) -> int:
-    """A finite double rounded to nearest even in the format (normal, subnormal or zero)."""
-    s = 1 if x < 0 or (x == 0 and str(x).startswith("-")) else 0
-    a = Fraction(abs(x))
-    if a == 0:
-        return s << (f.e + f.m)
-    emin = 1 - f.bias
-    e = a.numerator.bit_length() - a.denominator.bit_length()
-    if Fraction(2) ** e > a:
-        e -= 1
-    e = max(e, emin)                       # below the normals: the subnormals' last place
-    sig = fp_trig.rne(a / Fraction(2) ** e, f.m)
-    if sig >> (f.m + 1):
-        sig >>= 1
-        e += 1
-    if e > f.bias:
-        raise ValueError(f"{x} overflows the format")
-    be = e + f.bias if sig >> f.m else 0
-    return (s << (f.e + f.m)) | (be << f.m) | (sig & ((1 << f.m) - 1))
+    return {k: round_to_format(f, x) for k, x in vals.items()}
 
 
 def schedule(lat: dict) -> tuple[dict, dict]:

@@ -12,7 +12,7 @@ Products are split into 17-bit pieces, one MULT18 each, registered on both sides
 from __future__ import annotations
 
 from . import fp_trig, vpipe
-from .verilog_fp import FpFormat, _clz_function, _round_pack
+from .verilog_fp import FpFormat, _clz_function, _round_pack, round_to_format, top
 from .vstage import Stages, mul_pieces, mul_sum
 
 SW = 14  # signed exponent-like values: |x| exponents, r's exponent, result exponents
@@ -31,6 +31,33 @@ def _lit(w: int, v: int) -> str:
 
 def _slit(w: int, v: int) -> str:
     return f"{w}'sd{v}" if v >= 0 else f"-{w}'sd{-v}"
+
+
+def _below_normals(P: Stages, NW: int) -> None:
+    """In an open stage: the NW-bit significand "ns" with exponent "es" of a result below the
+    smallest normal shifted right by 1 - es (sticky into its last bit), es raised to 1."""
+    W, S, v = P.wire, P.set, P.v
+    RW = vpipe._clog2(NW + 2)
+    es = v("es")
+    W(f"wire signed [{SW - 1}:0] {P.w('rse')} = {_slit(SW, 1)} - {es};")
+    rse = P.w("rse")
+    W(f"wire [{RW - 1}:0] {P.w('rs')} = {es} >= {_slit(SW, 1)} ? {RW}'d0 : {rse} > {_slit(SW, NW + 1)} ? "
+      f"{RW}'d{NW + 1} : {rse}[{RW - 1}:0];")
+    W(f"wire [{2 * NW + 1}:0] {P.w('t')} = {{{v('ns')}, 1'b0, {NW + 1}'d0}} >> {P.w('rs')};")
+    t = P.w("t")
+    S("ns", NW, f"{{{t}[{2 * NW + 1}:{NW + 3}], {t}[{NW + 2}] || (|{t}[{NW + 1}:0])}}")
+    S("es", SW, f"{es} >= {_slit(SW, 1)} ? {es} : {_slit(SW, 1)}", signed=True)
+
+
+def _round_window(f: FpFormat, P: Stages, val: str, width: int, e: str, tag: str, out: str) -> None:
+    """In an open stage: the positive width-bit significand val (leading one at its top, or a
+    subnormal's with e = 1) with exponent e rounded and packed into wire P.w(out); its kept bits,
+    round bit and sticky are wires k<tag>, rb<tag>, sb<tag>."""
+    Pb = f.m + 1
+    P.wire(f"wire [{f.m}:0] {P.w('k' + tag)} = {val}[{width - 1}:{width - Pb}];")
+    P.wire(f"wire {P.w('rb' + tag)} = {val}[{width - Pb - 1}];")
+    P.wire(f"wire {P.w('sb' + tag)} = |{val}[{width - Pb - 2}:0];")
+    _round_pack(f, _Shim(P), "1'b0", e, SW, P.w("k" + tag), P.w("rb" + tag), P.w("sb" + tag), P.w(out))
 
 
 def sincos_params(f: FpFormat) -> dict:
@@ -248,34 +275,16 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     NW = 2 * q + 1
     if not f.ftz:
         P.begin()
-        RW = vpipe._clog2(NW + 2)
-        es = v("es")
-        W(f"wire signed [{SW - 1}:0] {P.w('rse')} = {_slit(SW, 1)} - {es};")
-        rse = P.w("rse")
-        W(f"wire [{RW - 1}:0] {P.w('rs')} = {es} >= {_slit(SW, 1)} ? {RW}'d0 : {rse} > {_slit(SW, NW + 1)} ? "
-          f"{RW}'d{NW + 1} : {rse}[{RW - 1}:0];")
-        W(f"wire [{2 * NW + 1}:0] {P.w('t')} = {{{v('ns')}, 1'b0, {NW + 1}'d0}} >> {P.w('rs')};")
-        t = P.w("t")
-        S("ns", NW, f"{{{t}[{2 * NW + 1}:{NW + 3}], {t}[{NW + 2}] || (|{t}[{NW + 1}:0])}}")
-        S("es", SW, f"{es} >= {_slit(SW, 1)} ? {es} : {_slit(SW, 1)}", signed=True)
+        _below_normals(P, NW)
         P.end()
 
     # round both, then the quadrant: sin |x| = (sin r, cos r, -sin r, -cos r)[k mod 4],
     # cos |x| = (cos r, -sin r, -cos r, sin r)[k mod 4]; sin r has r's sign, sin x x's
     P.begin()
-    U = _Shim(P)
-    nsv = v("ns")
-    W(f"wire [{M}:0] {P.w('ks')} = {nsv}[{NW - 1}:{NW - Pb}];")
-    W(f"wire {P.w('rbs')} = {nsv}[{NW - Pb - 1}];")
-    W(f"wire {P.w('sbs')} = |{nsv}[{NW - Pb - 2}:0];")
     W("/* verilator lint_off UNUSEDSIGNAL */  // |sin r|: its sign is r's")
-    _round_pack(f, U, "1'b0", v("es"), SW, P.w("ks"), P.w("rbs"), P.w("sbs"), P.w("sr"))
+    _round_window(f, P, v("ns"), NW, v("es"), "s", "sr")
     W("/* verilator lint_on UNUSEDSIGNAL */")
-    ncv = v("nc")
-    W(f"wire [{M}:0] {P.w('kc')} = {ncv}[{q}:{q - M}];")
-    W(f"wire {P.w('rbc')} = {ncv}[{q - M - 1}];")
-    W(f"wire {P.w('sbc')} = |{ncv}[{q - M - 2}:0];")
-    _round_pack(f, U, "1'b0", v("ec"), SW, P.w("kc"), P.w("rbc"), P.w("sbc"), P.w("cr"))
+    _round_window(f, P, v("nc"), q + 1, v("ec"), "c", "cr")
     quad = v("quad")
     sr = f"{{{v('rneg')}, {P.w('sr')}[{N - 2}:0]}}"
     cr = P.w("cr")
@@ -308,37 +317,13 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
 def emit_sincos_top(f: FpFormat, which: str, banner: str, core_latency: int) -> tuple[str, int]:
     """kh_fp_<fmt>_sin or _cos: the sin/cos core running free behind the output FIFO."""
     N = f.n
-    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready",
-             f"input  wire [{N - 1}:0] s_a", "output wire m_valid", "input  wire m_ready",
-             f"output wire [{N - 1}:0] m_y"]
-    L = vpipe.module(f"kh_fp_{f.name}_{which}", banner, ports)
-    fifo, latency = vpipe.credit_fifo(N, core_latency, "c_valid", "c_y", "m_y")
-    L += fifo
     other = "c" if which == "sin" else "s"
-    L += ["    wire c_valid;", f"    wire [{N - 1}:0] c_y;",
-          "    /* verilator lint_off UNUSEDSIGNAL */  // the other result of the shared reduction",
-          f"    wire [{N - 1}:0] c_{other}_unused;",
-          "    /* verilator lint_on UNUSEDSIGNAL */",
-          f"    kh_fp_{f.name}_sincos_core core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), .i_x(s_a), "
-          f".o_valid(c_valid), .o_{which[0]}(c_y), .o_{other}(c_{other}_unused));"]
-    L += vpipe.end_module()
-    return "\n".join(L) + "\n", latency
-
-
-def _round_rational(f: FpFormat, x) -> int:
-    """A positive normal value x (a Fraction) rounded to nearest even in the format: its bits."""
-    from fractions import Fraction
-    e = 0
-    while x >= 2 * (Fraction(2) ** e):
-        e += 1
-    while x < Fraction(2) ** e:
-        e -= 1
-    sig = fp_trig.rne(x / (Fraction(2) ** e), f.m)
-    if sig == 1 << (f.m + 1):
-        sig >>= 1
-        e += 1
-    assert 1 <= e + f.bias < (1 << f.e) - 1
-    return ((e + f.bias) << f.m) | (sig - (1 << f.m))
+    return top(f, which, banner, core_latency, 1, [
+        "    /* verilator lint_off UNUSEDSIGNAL */  // the other result of the shared reduction",
+        f"    wire [{N - 1}:0] c_{other}_unused;",
+        "    /* verilator lint_on UNUSEDSIGNAL */",
+        f"    kh_fp_{f.name}_sincos_core core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), .i_x(s_a), "
+        f".o_valid(c_valid), .o_{which[0]}(c_y), .o_{other}(c_{other}_unused));"])
 
 
 def emit_atan_core(f: FpFormat, banner: str) -> tuple[str, int]:
@@ -354,7 +339,7 @@ def emit_atan_core(f: FpFormat, banner: str) -> tuple[str, int]:
     T = M + 2                            # t in [1/4, 4) is exact at T fraction bits
     th1 = -((-kk["tan_pi8"]) >> (60 - T))      # t < tan(pi/8) (Q60)  <=> tT < th1
     th3 = kk["tan_3pi8"] >> (60 - T)           # t <= tan(3pi/8) (Q60) <=> tT <= th3
-    inf_val = _round_rational(f, Fraction(pio2, 1 << q))
+    inf_val = round_to_format(f, Fraction(pio2, 1 << q))
     TW = T + 3                           # tT < 4 2^T
     RU = T + 4                           # the (t - 1)/(t + 1) divider's remainder
     RV = M + 2                           # the 1/t divider's remainder
@@ -533,34 +518,16 @@ def emit_atan_core(f: FpFormat, banner: str) -> tuple[str, int]:
     P.funcs += _clz_function(f"clz{q + 1}", q + 1)
     S("lzr", RLW, f"clz{q + 1}({v('res')})")
     if not f.ftz:
-        RW = vpipe._clog2(NS + 2)
-        es = v("es")
-        W(f"wire signed [{SW - 1}:0] {P.w('rse')} = {_slit(SW, 1)} - {es};")
-        rse = P.w("rse")
-        W(f"wire [{RW - 1}:0] {P.w('rs')} = {es} >= {_slit(SW, 1)} ? {RW}'d0 : {rse} > {_slit(SW, NS + 1)} ? "
-          f"{RW}'d{NS + 1} : {rse}[{RW - 1}:0];")
-        W(f"wire [{2 * NS + 1}:0] {P.w('t')} = {{{v('ns')}, 1'b0, {NS + 1}'d0}} >> {P.w('rs')};")
-        t = P.w("t")
-        S("ns", NS, f"{{{t}[{2 * NS + 1}:{NS + 3}], {t}[{NS + 2}] || (|{t}[{NS + 1}:0])}}")
-        S("es", SW, f"{es} >= {_slit(SW, 1)} ? {es} : {_slit(SW, 1)}", signed=True)
+        _below_normals(P, NS)
     P.end()
 
     # round either form; sign and specials
     P.begin()
-    U = _Shim(P)
-    nsv = v("ns")
-    W(f"wire [{M}:0] {P.w('ks')} = {nsv}[{NS - 1}:{NS - Pb}];")
-    W(f"wire {P.w('rbs')} = {nsv}[{NS - Pb - 1}];")
-    W(f"wire {P.w('sbs')} = |{nsv}[{NS - Pb - 2}:0];")
     W("/* verilator lint_off UNUSEDSIGNAL */  // positive: the sign is x's")
-    _round_pack(f, U, "1'b0", v("es"), SW, P.w("ks"), P.w("rbs"), P.w("sbs"), P.w("ys"))
+    _round_window(f, P, v("ns"), NS, v("es"), "s", "ys")
     W(f"wire [{q}:0] {P.w('nr')} = {v('res')} << {v('lzr')};")
-    nr = P.w("nr")
-    W(f"wire [{M}:0] {P.w('kr')} = {nr}[{q}:{q - M}];")
-    W(f"wire {P.w('rbr')} = {nr}[{q - M - 1}];")
-    W(f"wire {P.w('sbr')} = |{nr}[{q - M - 2}:0];")
     W(f"wire signed [{SW - 1}:0] {P.w('er')} = {_slit(SW, bias)} - $signed({{{SW - RLW}'d0, {v('lzr')}}});")
-    _round_pack(f, U, "1'b0", P.w("er"), SW, P.w("kr"), P.w("rbr"), P.w("sbr"), P.w("yr"))
+    _round_window(f, P, P.w("nr"), q + 1, P.w("er"), "r", "yr")
     W("/* verilator lint_on UNUSEDSIGNAL */")
     W(f"wire [{N - 2}:0] {P.w('yv')} = {v('small')} ? {P.w('ys')}[{N - 2}:0] : {P.w('yr')}[{N - 2}:0];")
     S("y", N, f"{v('spec')} ? {v('spec_v')} : {{{v('sx')}, {P.w('yv')}}}")
@@ -584,15 +551,6 @@ def emit_atan_core(f: FpFormat, banner: str) -> tuple[str, int]:
 
 def emit_unary_top(f: FpFormat, op: str, banner: str, core_latency: int) -> tuple[str, int]:
     """kh_fp_<fmt>_<op> for a one-output core kh_fp_<fmt>_<op>_core."""
-    N = f.n
-    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready",
-             f"input  wire [{N - 1}:0] s_a", "output wire m_valid", "input  wire m_ready",
-             f"output wire [{N - 1}:0] m_y"]
-    L = vpipe.module(f"kh_fp_{f.name}_{op}", banner, ports)
-    fifo, latency = vpipe.credit_fifo(N, core_latency, "c_valid", "c_y", "m_y")
-    L += fifo
-    L += ["    wire c_valid;", f"    wire [{N - 1}:0] c_y;",
-          f"    kh_fp_{f.name}_{op}_core core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), .i_x(s_a), "
-          ".o_valid(c_valid), .o_y(c_y));"]
-    L += vpipe.end_module()
-    return "\n".join(L) + "\n", latency
+    return top(f, op, banner, core_latency, 1,
+               [f"    kh_fp_{f.name}_{op}_core core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), .i_x(s_a), "
+                ".o_valid(c_valid), .o_y(c_y));"])
