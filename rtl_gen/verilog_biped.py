@@ -22,20 +22,6 @@ def _clog2(n: int) -> int:
     return max(1, (n - 1).bit_length())
 
 
-def _bitlen_function(fname: str, W: int, of_bits=None) -> list[str]:
-    """A priority encoder: the bit length b of a W-bit word, or of_bits(b) when given (a value
-    computed from b here, at generation time, instead of by adders after the encoder)."""
-    f = of_bits or (lambda b: b)
-    KW = _clog2(max(f(b) for b in range(W + 1)) + 1)
-    L = [f"    function [{KW - 1}:0] {fname};", f"        input [{W - 1}:0] val;", "        begin",
-         "            casez (val)"]
-    for b in range(W, 0, -1):
-        pat = "0" * (W - b) + "1" + "?" * (b - 1)
-        L.append(f"            {W}'b{pat}: {fname} = {KW}'d{f(b)};")
-    L += [f"            default: {fname} = {KW}'d{f(0)};", "            endcase", "        end", "    endfunction"]
-    return L
-
-
 def _sx(expr: str, frm: int, to: int) -> str:
     return expr if frm == to else f"{{{{{to - frm}{{{expr}[{frm - 1}]}}}}, {expr}}}"
 
@@ -75,12 +61,12 @@ def emit_leg(b: Biped, banner: str, cv_latency: int, sq_latency: int) -> tuple[s
              f"output wire [{w.AO - 1}:0] th_side0", f"output wire [{w.AO - 1}:0] th_side1",
              f"output wire [{w.AO - 1}:0] th_side2", "output wire [3:0] flags"]
     body = P.body
-    body += _bitlen_function("bitlen_a6", w.AW6)
+    body += vpipe.priority_function("bitlen_a6", w.AW6)
     # st5's offset o5 = ceil(M5W / 2) - ceil(bits of M5 / 2) straight from the encoder (encoder,
     # +1, shift and subtract in one stage were three carry chains in a row)
     h5max = (w.M5W + 1) // 2
-    body += _bitlen_function("o5_of_m5", w.M5W, lambda b: h5max - (b + 1) // 2)
-    body += _bitlen_function("bitlen_v", w.VW)
+    body += vpipe.priority_function("o5_of_m5", w.M5W, lambda b: h5max - (b + 1) // 2)
+    body += vpipe.priority_function("bitlen_v", w.VW)
     # st1: exact squares and products; front-view and (-z, x) vectors
     P.wire(f"wire signed [{WI - 1}:0] xs = x;")
     P.wire(f"wire signed [{WI - 1}:0] ys = y;")
@@ -416,9 +402,9 @@ def emit_fold(b: Biped, banner: str, cv_fold_cycles: int) -> tuple[str, int]:
     L.append("    assign s_ready = (state == S_IDLE);")
     L.append("    assign m_valid = o_valid;")
     L.append("    assign {" + ", ".join(names) + ", m_flags_r, m_flags_l} = o_data;")
-    L += _bitlen_function("bitlen_a6", w.AW6)
-    L += _bitlen_function("bitlen_m5", w.M5W)
-    L += _bitlen_function("bitlen_v", w.VW)
+    L += vpipe.priority_function("bitlen_a6", w.AW6)
+    L += vpipe.priority_function("bitlen_m5", w.M5W)
+    L += vpipe.priority_function("bitlen_v", w.VW)
     # the current leg's inputs
     for n, wd in (("x", WI), ("y", WI), ("z", WI), ("l1", WL), ("l2", WL)):
         L.append(f"    wire [{wd - 1}:0] c_{n} = leg ? il_{n} : ir_{n};")

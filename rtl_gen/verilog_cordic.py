@@ -33,17 +33,6 @@ def _place(expr: str, frm: int, width: int, shift: int) -> str:
     return f"{{{body}, {shift}'d0}}" if shift else body
 
 
-def _clz_function(W: int, KW: int) -> list[str]:
-    L = [f"    function [{KW - 1}:0] clz{W};", f"        input [{W - 1}:0] val;", "        begin",
-         "            casez (val)"]
-    for lz in range(W):
-        pat = "0" * lz + "1" + "?" * (W - lz - 1)
-        L.append(f"            {W}'b{pat}: clz{W} = {KW}'d{lz};")
-    L += [f"            default: clz{W} = {KW}'d{W};", "            endcase", "        end",
-          "    endfunction"]
-    return L
-
-
 class _Ports:
     """Port lists per mode: (name, width, signed)."""
 
@@ -327,7 +316,7 @@ def emit_pipelined(c: Cordic, banner: str, bare: bool = False) -> tuple[str, int
         P.reg(R(0, "zero"), 1, f"!h_ok || (h_v == {W + 1}'d0)", signed=False)
         P.reg(R(0, "ok"), 1, "h_ok", signed=False)
         # stage 1: leading zeros of u and v, k = (clz(v) - clz(u)) >> 1
-        B.extend(_clz_function(W, KW))
+        B.extend(vpipe.clz_function(f"clz{W}", W))
         B.append(f"    wire [{KW - 1}:0] h_lu = clz{W}(r0_u);")
         B.append(f"    wire [{KW - 1}:0] h_lv = clz{W}(r0_v);")
         B.append(f"    wire [{KW - 1}:0] h_dk = h_lv - h_lu;")
@@ -638,7 +627,7 @@ def emit_folded(c: Cordic, banner: str) -> tuple[str, int]:
         _pre_cr(c, "s_x", "s_y", "s_theta", "pre_X", "pre_Y", "pre_Z", B)
     else:
         _hv_pre(c, B)
-        B.extend(_clz_function(W, KW))
+        B.extend(vpipe.clz_function(f"clz{W}", W))
         B.append(f"    wire [{KW - 1}:0] h_dk = clz{W}(hv) - clz{W}(hu);")
         B.append(f"    wire [{KW - 1}:0] h_k = hzero ? {KW}'d0 : (h_dk >> 1);")
         B.append(f"    wire [{W - 1}:0] h_vs = hv << {{h_k, 1'b0}};")

@@ -116,17 +116,6 @@ def _clog2(n: int) -> int:
     return max(1, (n - 1).bit_length())
 
 
-def _clz_function(fname: str, W: int) -> list[str]:
-    """Leading zeros of a W-bit word (W when it is zero), as a priority encoder."""
-    KW = _clog2(W + 1)
-    L = [f"    function [{KW - 1}:0] {fname};", f"        input [{W - 1}:0] val;", "        begin",
-         "            casez (val)"]
-    for lz in range(W):
-        L.append(f"            {W}'b{'0' * lz}1{'?' * (W - lz - 1)}: {fname} = {KW}'d{lz};")
-    L += [f"            default: {fname} = {KW}'d{W};", "            endcase", "        end", "    endfunction"]
-    return L
-
-
 class _Unit:
     """Stage registers of one core; wires and registers in stage order."""
 
@@ -247,7 +236,7 @@ def _add_core(f: FpFormat, U: _Unit, sub: bool) -> str:
     U.next_stage()
     # st4: leading zeros below a carry; the shift that normalizes (at most ex - 1 with
     # subnormals, to keep the exponent at 1)
-    U.funcs += _clz_function(f"clz{WA}", WA)
+    U.funcs += vpipe.clz_function(f"clz{WA}", WA)
     W(f"wire [{LW - 1}:0] lz = clz{WA}(r3_sum[{WA - 1}:0]);")
     W(f"wire signed [{EW - 1}:0] ex_s = {{{EW - E}'d0, r3_ex}};")
     W(f"wire signed [{EW - 1}:0] lz_s = {{{EW - LW}'d0, lz}};")
@@ -336,7 +325,7 @@ def _mul_core(f: FpFormat, U: _Unit) -> str:
         W(f"wire [{LW - 1}:0] lz = {{{LW - 1}'d0, !r3_p[{PW - 1}]}};  // normal operands only")
         R("r4_n", PW, f"r3_p[{PW - 1}] ? r3_p : {{r3_p[{PW - 2}:0], 1'b0}}")
     else:
-        U.funcs += _clz_function(f"clz{PW}", PW)
+        U.funcs += vpipe.clz_function(f"clz{PW}", PW)
         W(f"wire [{LW - 1}:0] lz = clz{PW}(r3_p);")
         R("r4_p", PW, "r3_p")
         R("r4_lz", LW, "lz")

@@ -12,7 +12,7 @@ Products are split into 17-bit pieces, one MULT18 each, registered on both sides
 from __future__ import annotations
 
 from . import fp_trig, vpipe
-from .verilog_fp import FpFormat, _clz_function, _round_pack, round_to_format, top
+from .verilog_fp import FpFormat, _round_pack, round_to_format, top
 from .vstage import Stages, mul_pieces, mul_sum
 
 SW = 14  # signed exponent-like values: |x| exponents, r's exponent, result exponents
@@ -98,7 +98,7 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     W(f"wire [{E - 1}:0] w1_be = {x}[{N - 2}:{M}];")
     W(f"wire [{M - 1}:0] w1_fr = {x}[{M - 1}:0];")
     W(f"wire [{Pb - 1}:0] w1_sig = {{|w1_be, w1_fr}};")
-    P.funcs += _clz_function(f"clz{Pb}", Pb)
+    P.funcs += vpipe.clz_function(f"clz{Pb}", Pb)
     W(f"wire [{LZW - 1}:0] w1_lz = clz{Pb}(w1_sig);")
     W(f"wire signed [{SW - 1}:0] w1_ex = (w1_be == {E}'d0 ? {_slit(SW, 1)} : $signed({{{SW - E}'d0, w1_be}})) - "
       f"{_slit(SW, bias + M)};")
@@ -184,7 +184,7 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     # 8: leading zeros of |r|
     P.begin()
     FRW = vpipe._clog2(fr + 1)
-    P.funcs += _clz_function(f"clz{fr}", fr)
+    P.funcs += vpipe.clz_function(f"clz{fr}", fr)
     S("lzA", FRW, f"clz{fr}({v('A')})")
     P.end()
 
@@ -354,7 +354,7 @@ def emit_atan_core(f: FpFormat, banner: str) -> tuple[str, int]:
     W(f"wire [{E - 1}:0] w1_be = {x}[{N - 2}:{M}];")
     W(f"wire [{M - 1}:0] w1_fr = {x}[{M - 1}:0];")
     W(f"wire [{Pb - 1}:0] w1_sig = {{|w1_be, w1_fr}};")
-    P.funcs += _clz_function(f"clz{Pb}", Pb)
+    P.funcs += vpipe.clz_function(f"clz{Pb}", Pb)
     W(f"wire [{LZW - 1}:0] w1_lz = clz{Pb}(w1_sig);")
     W(f"wire signed [{SW - 1}:0] w1_ex = (w1_be == {E}'d0 ? {_slit(SW, 1)} : $signed({{{SW - E}'d0, w1_be}})) - "
       f"{_slit(SW, bias + M)};")
@@ -515,7 +515,7 @@ def emit_atan_core(f: FpFormat, banner: str) -> tuple[str, int]:
     # the shift below the normals (small t only; non-ftz); leading zeros of res (at most 2)
     P.begin()
     RLW = vpipe._clog2(q + 2)
-    P.funcs += _clz_function(f"clz{q + 1}", q + 1)
+    P.funcs += vpipe.clz_function(f"clz{q + 1}", q + 1)
     S("lzr", RLW, f"clz{q + 1}({v('res')})")
     if not f.ftz:
         _below_normals(P, NS)

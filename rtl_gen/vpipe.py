@@ -62,6 +62,26 @@ def end_module() -> list[str]:
     return ["endmodule", "`default_nettype wire"]
 
 
+def priority_function(fname: str, W: int, of_bits=None) -> list[str]:
+    """A priority encoder as a Verilog function: the bit length b of a W-bit word, or
+    of_bits(b) when given (a value computed from b here, at generation time, instead of by
+    adders after the encoder)."""
+    f = of_bits or (lambda b: b)
+    KW = _clog2(max(f(b) for b in range(W + 1)) + 1)
+    L = [f"    function [{KW - 1}:0] {fname};", f"        input [{W - 1}:0] val;", "        begin",
+         "            casez (val)"]
+    for b in range(W, 0, -1):
+        pat = "0" * (W - b) + "1" + "?" * (b - 1)
+        L.append(f"            {W}'b{pat}: {fname} = {KW}'d{f(b)};")
+    L += [f"            default: {fname} = {KW}'d{f(0)};", "            endcase", "        end", "    endfunction"]
+    return L
+
+
+def clz_function(fname: str, W: int) -> list[str]:
+    """Leading zeros of a W-bit word (W when it is zero)."""
+    return priority_function(fname, W, lambda b: W - b)
+
+
 def _clog2(n: int) -> int:
     return max(1, (n - 1).bit_length())
 
