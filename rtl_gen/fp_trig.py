@@ -8,8 +8,10 @@ Contract of the unit, for a format (E, M), with q = M + QG working fraction bits
              exponent. |x| >= 2^DOMAIN_LOG2 is outside the unit (NaN).
   series     z = r^2 at q bits (truncated); S(z) = sum_n (-1)^n z^n / (2n+1)!, C(z) = sum_n
              (-1)^n z^n / (2n)!, Horner from the last term, every product truncated to q bits;
-             coefficients 1/n! rounded to Q62, then half up to q bits (coef_at). sin r = r S(z),
-             cos r = C(z).
+             coefficients 1/n! rounded to Q62, then half up to q bits (coef_at). The step
+             acc_i = c_i - z acc_(i+1) drops z's d lowest bits first (horner_drop: acc_(i+1) <=
+             c_(i+1) has b bits, d = q - b) and truncates the product at q - d bits, so that it
+             multiplies two b-bit words. sin r = r S(z), cos r = C(z).
   terms      the least N per M whose first omitted term is below 2^-(M + TERM_GUARD) for
              |r| <= pi/4 + 2^-20 (a k one off at a rounding boundary leaves |r| just above pi/4).
   quadrant   k mod 4 picks (+-sin r, +-cos r); one rounding at the end (kh_fp_round_pack).
@@ -35,7 +37,7 @@ from fractions import Fraction
 Q = 62             # fraction bits of the Q62 tables (the widest working precision)
 QG = 10            # working precision of a format: q(M) = M + QG fraction bits (<= Q)
 FR = 192           # fraction bits of the stored pi/2 (three 64-bit words, floor)
-K2 = 34            # fraction bits of 2/pi for the quadrant k (two 17-bit multiplier pieces)
+K2 = 34            # fraction bits of 2/pi for the quadrant k (sig x 2/pi: one MULT18 column and LUTs for fp32)
 DOMAIN_LOG2 = 10   # |x| < 2^10
 TERM_GUARD = 8
 M_MIN, M_MAX = 4, 52
@@ -145,6 +147,13 @@ def coef_at(c62: int, q: int) -> int:
     """A Q62 constant at q fraction bits, rounded half up (the units' coefficients: the same
     integer in the C model, computed at run time, and in the generated RTL)."""
     return c62 if q == Q else (c62 + (1 << (Q - q - 1))) >> (Q - q)
+
+
+def horner_drop(c_next_q: int, q: int) -> int:
+    """Low bits of z dropped in the sin/cos Horner step whose accumulator is bounded by the next
+    coefficient c_next_q (at q bits): the accumulator has b = bits(c_next_q) bits, and z keeps
+    as many (the dropped part of z times the accumulator is below 2^-q)."""
+    return q - c_next_q.bit_length()
 
 
 def fr_of(m: int) -> int:

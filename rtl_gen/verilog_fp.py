@@ -11,7 +11,7 @@ Datapaths (P = M + 1 significand bits):
        add or subtract (P + 4 bits) | count leading zeros | normalize | round and pack.
        Three bits below the last place suffice: a cancellation of more than one bit happens only
        when the exponents differ by at most one, and then nothing was shifted out.
-  mul: unpack | partial products of 17-bit pieces (one MULT18 each, registered) | their sum |
+  mul: unpack | partial products (rtl_gen/vmul.py, registered) | their sum |
        count leading zeros and the exponent | normalize | shift a subnormal result right with
        sticky | round and pack.
 """
@@ -19,9 +19,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from . import vpipe
+from . import vmul, vpipe
 
-PIECE = 17  # unsigned operand bits per partial product: 17 x 17 fits one signed 18 x 18 MULT18
 
 
 @dataclass(frozen=True)
@@ -291,32 +290,16 @@ def _mul_core(f: FpFormat, U: _Unit) -> str:
     R("r1_sp", 1, "x0_sp")
     R("r1_sv", N, "x0_sv")
     U.next_stage()
-    # st2: partial products of PIECE-bit pieces, one MULT18 each, registered on both sides
-    k = (P + PIECE - 1) // PIECE
-    pieces = []
-    for i in range(k):
-        lo, hi = i * PIECE, min(P, (i + 1) * PIECE)
-        pieces.append((lo, hi))
-    for i, (alo, ahi) in enumerate(pieces):
-        for j, (blo, bhi) in enumerate(pieces):
-            R(f"r2_p{i}_{j}", (ahi - alo) + (bhi - blo), f"r1_ga[{ahi - 1}:{alo}] * r1_gb[{bhi - 1}:{blo}]")
+    # st2: partial products (vmul: 18-bit pieces in MULT18s, narrow ones in LUTs), registered
+    parts = []
+    for k, (expr, wd, sh, _dsp) in enumerate(vmul.partial_products("r1_ga", P, "r1_gb", P)):
+        R(f"r2_p{k}", wd, expr)
+        parts.append((f"r2_p{k}", wd, sh))
     for n, w, sg in (("s", 1, False), ("e", EW, True), ("sp", 1, False), ("sv", N, False)):
         R(f"r2_{n}", w, f"r1_{n}", signed=sg)
     U.next_stage()
     # st3: the sum of the partial products (exact, PW bits)
-    terms = []
-    for i, (alo, ahi) in enumerate(pieces):
-        for j, (blo, bhi) in enumerate(pieces):
-            wd = (ahi - alo) + (bhi - blo)
-            sh = alo + blo
-            ext = PW - wd - sh
-            t = f"r2_p{i}_{j}"
-            if sh:
-                t = f"{{{t}, {sh}'d0}}"
-            if ext:
-                t = f"{{{ext}'d0, {t}}}" if sh == 0 else f"{{{ext}'d0, r2_p{i}_{j}, {sh}'d0}}"
-            terms.append(t)
-    R("r3_p", PW, " + ".join(terms))
+    R("r3_p", PW, vmul.sum_expr(parts, PW))
     for n, w, sg in (("s", 1, False), ("e", EW, True), ("sp", 1, False), ("sv", N, False)):
         R(f"r3_{n}", w, f"r2_{n}", signed=sg)
     U.next_stage()

@@ -7,7 +7,8 @@ rtl_gen/fp_trig.py's. The stages follow the model's steps:
   sin and cos side by side | r S products | r S, C normalized | below the normals | round |
   quadrant and specials
 
-Products are split into 17-bit pieces, one MULT18 each, registered on both sides.
+Products are split by rtl_gen/vmul.py (18-bit pieces in MULT18s, narrow ones in LUTs), registered on
+both sides.
 """
 from __future__ import annotations
 
@@ -153,7 +154,7 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     # 4: k C in pieces; the quadrant
     P.begin()
     W(f"wire [{CW - 1}:0] w4_c = {CW}'d{k['cfr']};")
-    parts = mul_pieces(P, "kc", v("k"), KW, "w4_c", CW)
+    parts = mul_pieces(P, "kc", v("k"), KW, "w4_c", CW, lut=True)  # k < 2^KW times a constant
     S("quad", 2, f"{v('small')} ? 2'd0 : {v('k')}[1:0]")
     P.drop("k")
     P.end()
@@ -221,8 +222,8 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     W("/* verilator lint_on UNUSEDSIGNAL */")
     S("z", q, f"w{P.n}_zz[{2 * q - 1}:{q}]")
     # the Horner accumulators start at their last coefficient
-    S("aS", q + 1, _lit(q + 1, k["sin"][-1]))
-    S("aC", q + 1, _lit(q + 1, k["cos"][-1]))
+    S("aS", k["sin"][-1].bit_length(), _lit(k["sin"][-1].bit_length(), k["sin"][-1]))
+    S("aC", k["cos"][-1].bit_length(), _lit(k["cos"][-1].bit_length(), k["cos"][-1]))
     P.end()
 
     # Horner: acc = c_i - (z acc) >> q, two stages a step; the shorter series starts later
@@ -230,22 +231,31 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     H = max(ns, nc) - 1
     for j in range(H):
         active = [(nm, co) for nm, co, n in (("aS", k["sin"], ns), ("aC", k["cos"], nc)) if j >= H - (n - 1)]
+        # acc_(i+1) <= c_(i+1) has b bits; z keeps its top b bits (fp_trig.horner_drop)
+        step = {}
+        for nm, co in active:
+            n = ns if nm == "aS" else nc
+            i = (n - 2) - (j - (H - (n - 1)))   # the coefficient this step adds
+            b = P.width(nm)
+            assert b == co[i + 1].bit_length() and fp_trig.horner_drop(co[i + 1], q) == q - b
+            step[nm] = (co, i, b)
         P.begin()
-        pp = {nm: mul_pieces(P, f"h{nm}", v("z"), q, v(nm), q + 1) for nm, _ in active}
+        pp = {nm: mul_pieces(P, f"h{nm}", v("z"), b, v(nm), b, a_off=q - b)
+              for nm, (co, i, b) in step.items()}
         for nm, _ in active:
             P.drop(nm)
         if j == H - 1:
             P.drop("z")
         P.end()
         P.begin()
-        for nm, co in active:
-            n = ns if nm == "aS" else nc
-            i = (n - 2) - (j - (H - (n - 1)))   # the coefficient this step adds
+        for nm, (co, i, b) in step.items():
             t = P.w(f"p{nm}")
+            ow = co[i].bit_length()              # acc_i <= c_i
             W("/* verilator lint_off UNUSEDSIGNAL */")
-            W(f"wire [{2 * q}:0] {t} = {mul_sum(P, pp[nm], 2 * q + 1)};")
+            W(f"wire [{2 * b - 1}:0] {t} = {mul_sum(P, pp[nm], 2 * b)};")
             W("/* verilator lint_on UNUSEDSIGNAL */")
-            S(nm, q + 1, f"{_lit(q + 1, co[i])} - {t}[{2 * q}:{q}]")
+            S(nm, ow, f"{_lit(ow, co[i])} - {{{ow - b}'d0, {t}[{2 * b - 1}:{b}]}}" if ow > b
+              else f"{_lit(ow, co[i])} - {t}[{2 * b - 1}:{b}]")
         P.end()
     if H == 0:
         P.drop("z")

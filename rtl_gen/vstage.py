@@ -11,7 +11,7 @@ stage; P.drop(name) ends a value's ride. Registers are named s<stage>_<name>, so
 wires should carry the stage in their names too (P.w(name) gives w<stage>_<name>)."""
 from __future__ import annotations
 
-from . import vpipe
+from . import vmul, vpipe
 
 
 class Stages:
@@ -73,32 +73,20 @@ class Stages:
                 self.cur.pop(n)
 
 
-def mul_pieces(P: Stages, name: str, a: str, aw: int, b: str, bw: int, piece: int = 17) -> list[tuple[str, int, int]]:
-    """Registers of this stage: the partial products of unsigned a (aw bits) and b (bw bits) in
-    piece-bit pieces (one MULT18 each). Returns (value name, width, shift) for mul_sum."""
+def mul_pieces(P: Stages, name: str, a: str, aw: int, b: str, bw: int, a_off: int = 0,
+               b_off: int = 0, lut: bool = False) -> list[tuple[str, int, int]]:
+    """Registers of this stage: the partial products of unsigned a[a_off +: aw] and
+    b[b_off +: bw] (vmul.partial_products). Returns (value name, width, shift) for mul_sum."""
     out = []
-    pa = [(lo, min(aw, lo + piece)) for lo in range(0, aw, piece)]
-    pb = [(lo, min(bw, lo + piece)) for lo in range(0, bw, piece)]
-    for i, (alo, ahi) in enumerate(pa):
-        for j, (blo, bhi) in enumerate(pb):
-            w = (ahi - alo) + (bhi - blo)
-            nm = f"{name}_p{i}{j}"
-            asel = a if (alo, ahi) == (0, aw) else f"{a}[{ahi - 1}:{alo}]"
-            bsel = b if (blo, bhi) == (0, bw) else f"{b}[{bhi - 1}:{blo}]"
-            P.set(nm, w, f"{asel} * {bsel}")
-            out.append((nm, w, alo + blo))
+    for k, (expr, w, sh, _dsp) in enumerate(vmul.partial_products(a, aw, b, bw, a_off, b_off, lut)):
+        nm = f"{name}_p{k}"
+        P.set(nm, w, expr)
+        out.append((nm, w, sh))
     return out
 
 
 def mul_sum(P: Stages, parts: list[tuple[str, int, int]], width: int) -> str:
     """An expression (for this stage) of the sum of the partial products, width bits."""
-    terms = []
-    for nm, w, sh in parts:
-        t = P.v(nm)
-        ext = width - w - sh
-        if ext < 0:
-            raise ValueError("product wider than its sum")
-        inner = f"{t}, {sh}'d0" if sh else t
-        terms.append(f"{{{ext}'d0, {inner}}}" if ext else (f"{{{inner}}}" if sh else t))
+    expr = vmul.sum_expr([(P.v(nm), w, sh) for nm, w, sh in parts], width)
     P.drop(*(nm for nm, _, _ in parts))
-    return " + ".join(terms)
+    return expr

@@ -2,7 +2,7 @@
  * kh_fp_trig.c - sin and cos of a kh_fp format: the contract is rtl_gen/fp_trig.py's.
  *
  * The work is in fixed point with q = M + QG fraction bits, so that a format's hardware unit
- * multiplies q-bit words (two 17-bit pieces each for binary32) and the model is its bit-true
+ * multiplies q-bit words (in pieces, rtl_gen/vmul.py) and the model is its bit-true
  * twin. The reduced argument r is kept as q + 1 significant bits and an exponent, so that
  * sin r = r S(r^2) keeps its relative precision however small r is; S and C, whose values lie in
  * [0.70, 1], are fixed point. The result is rounded once, by kh_fp_round_pack.
@@ -40,6 +40,24 @@ horner:
     for (int i = KH_FP_SERIES_LEN - 1; i >= 0; i--) {
 #pragma HLS unroll
         if ((unsigned)i < n) acc = at_q(coef[i], q) - mulq(z, acc, q);
+    }
+    return acc;
+}
+
+/* The same for sin and cos, whose accumulators shrink fast: acc_i <= c_i, so acc_(i+1) has
+   only b = bits(c_(i+1) at q) bits, and z's q - b lowest bits are dropped before the product
+   (an error below 1 unit of 2^-q, as the truncation of the product): the step multiplies b-bit
+   words instead of q-bit ones (rtl_gen/fp_trig.py horner_drop). */
+static uint64_t series_narrow(const uint64_t coef[KH_FP_SERIES_LEN], unsigned n, uint64_t z, unsigned q)
+{
+    uint64_t acc = at_q(coef[n - 1u], q);
+horner:
+    for (int i = KH_FP_SERIES_LEN - 2; i >= 0; i--) {
+#pragma HLS unroll
+        if ((unsigned)i + 1u < n) {
+            const unsigned d = q - 1u - kh_msb64(at_q(coef[i + 1], q));
+            acc = at_q(coef[i], q) - mulq(z >> d, acc, q - d);
+        }
     }
     return acc;
 }
@@ -180,8 +198,8 @@ void kh_fp_sincos(kh_fp_fmt f, uint64_t x, uint64_t *s, uint64_t *c)
         const uint64_t rq = sh >= 64 ? 0 : rs >> sh;
         zq = mulq(rq, rq, q);
     }
-    S = series(KH_FP_SIN_COEF, KH_FP_SIN_TERMS[m - KH_FP_TRIG_M_MIN], zq, q);
-    C = series(KH_FP_COS_COEF, KH_FP_COS_TERMS[m - KH_FP_TRIG_M_MIN], zq, q);
+    S = series_narrow(KH_FP_SIN_COEF, KH_FP_SIN_TERMS[m - KH_FP_TRIG_M_MIN], zq, q);
+    C = series_narrow(KH_FP_COS_COEF, KH_FP_COS_TERMS[m - KH_FP_TRIG_M_MIN], zq, q);
     {
         /* |sin r| = rs S 2^(er - 2q) */
         int32_t lead;

@@ -1,0 +1,86 @@
+"""Exact unsigned products split into partial products that an ECP5 maps well.
+
+A MULT18X18D multiplies two unsigned 18-bit words (Yosys 0.23 maps an unsigned 18 x 18 `*` to
+one block; the LFE5U-85F has 156). An operand wider than 18 bits is cut into 18-bit pieces from
+the top, leaving a narrower piece at the bottom. A partial product whose narrower piece has at
+most LUT_MAX bits is written as a shift-and-add over that piece's bits, so that Yosys builds it
+from LUTs and carry chains instead of spending a whole block on it (24 x 24 = one block and
+three LUT products instead of four blocks). A product by a constant may also be asked for in
+LUTs as a whole (lut=True), where a ROM-like shift-and-add is cheaper than a column of blocks.. Every partial product is exact, so their sum is the
+exact product whatever the split.
+"""
+from __future__ import annotations
+
+DSP_W = 18   # unsigned operand bits of one MULT18X18D
+LUT_MAX = 9  # a piece this narrow or narrower multiplies in LUTs (at most 9 rows to add)
+
+
+def pieces(w: int) -> list[tuple[int, int]]:
+    """(lo, hi) bit ranges of a w-bit operand: 18-bit pieces from the top, the rest at the bottom."""
+    out = []
+    hi = w
+    while hi > 0:
+        lo = max(0, hi - DSP_W)
+        out.append((lo, hi))
+        hi = lo
+    return out[::-1]
+
+
+def _slice(x: str, off: int, w: int, lo: int, hi: int) -> str:
+    if (lo, hi) == (0, w) and off == 0:
+        return x
+    return f"{x}[{off + hi - 1}:{off + lo}]"
+
+
+def _lut_product(x: str, wx: int, bit, wt: int) -> str:
+    """x (wx bits) times a wt-bit t, whose bit i is bit(i), as the sum of x shifted by each set
+    bit of t: wx + wt bits."""
+    terms = []
+    for i in range(wt):
+        row = f"({{{wx}{{{bit(i)}}}}} & {x})"
+        hi_pad = wt - i
+        terms.append(f"{{{hi_pad}'d0, {row}, {i}'d0}}" if i else f"{{{hi_pad}'d0, {row}}}")
+    return " + ".join(terms)
+
+
+def partial_products(a: str, aw: int, b: str, bw: int, a_off: int = 0, b_off: int = 0,
+                     lut: bool = False) -> list[tuple[str, int, int, bool]]:
+    """The partial products of unsigned a[a_off +: aw] and b[b_off +: bw] (a and b names, so
+    that they can be indexed): (expression, width, shift, in_dsp) for each, the expression to be
+    registered as it is. lut: one shift-and-add over the narrower operand's bits, no block."""
+    out = []
+    if lut:
+        xa, xb = _slice(a, a_off, aw, 0, aw), _slice(b, b_off, bw, 0, bw)
+        if bw <= aw:
+            return [(_lut_product(xa, aw, lambda i: f"{b}[{b_off + i}]", bw), aw + bw, 0, False)]
+        return [(_lut_product(xb, bw, lambda i: f"{a}[{a_off + i}]", aw), aw + bw, 0, False)]
+    for alo, ahi in pieces(aw):
+        for blo, bhi in pieces(bw):
+            wa, wb = ahi - alo, bhi - blo
+            xa, xb = _slice(a, a_off, aw, alo, ahi), _slice(b, b_off, bw, blo, bhi)
+            if min(wa, wb) <= LUT_MAX:
+                if wb <= wa:
+                    expr = _lut_product(xa, wa, lambda i: f"{b}[{b_off + blo + i}]", wb)
+                else:
+                    expr = _lut_product(xb, wb, lambda i: f"{a}[{a_off + alo + i}]", wa)
+                out.append((expr, wa + wb, alo + blo, False))
+            else:
+                out.append((f"{xa} * {xb}", wa + wb, alo + blo, True))
+    return out
+
+
+def sum_expr(parts: list[tuple[str, int, int]], width: int) -> str:
+    """The sum of registered partial products (name, width, shift), zero-extended to width bits."""
+    terms = []
+    for nm, w, sh in parts:
+        ext = width - w - sh
+        if ext < 0:
+            raise ValueError("product wider than its sum")
+        inner = f"{nm}, {sh}'d0" if sh else nm
+        terms.append(f"{{{ext}'d0, {inner}}}" if ext else (f"{{{inner}}}" if sh else nm))
+    return " + ".join(terms)
+
+
+def dsp_count(aw: int, bw: int) -> int:
+    """MULT18X18D blocks of one aw x bw product split as above."""
+    return sum(1 for *_, d in partial_products("a", aw, "b", bw) if d)
