@@ -247,8 +247,14 @@ def cmd_fp(args) -> int:
                      f"#define {sym}_D1 UINT64_C(0x{consts['d1']:x})", f"#define {sym}_D2 UINT64_C(0x{consts['d2']:x})",
                      f"#define {sym}_L2 UINT64_C(0x{consts['l2']:x})"]
         _write(os.path.join(d, f"kh_fp_{f.name}.h"), verilog_fp.header(f, banner, lat, extra))
+        N = f.n
+        ports = {op: {"inputs": [["s_a", N]] + ([["s_b", N]] if op in verilog_fp.OPS else []),
+                      "outputs": [["m_y", N]]} for op in modules}
+        if "fk5_pipe" in modules:
+            ports["fk5_pipe"] = {"inputs": [[f"s_q{i}", N] for i in range(5)],
+                                 "outputs": [[f"m_{o}", N] for o in verilog_fp_fk5.OUTS] + [["m_status", 1]]}
         meta = {"name": f.name, "kind": "fp", "e": f.e, "m": f.m, "ftz": f.ftz, "modules": modules,
-                "sources": sources, "generated_by": banner,
+                "sources": sources, "ports": ports, "generated_by": banner,
                 **{f"{op}_latency": t for op, (c, t) in lat.items()},
                 **{f"{op}_core_latency": c for op, (c, t) in lat.items()}}
         _write(os.path.join(d, f"kh_fp_{f.name}.json"), json.dumps(meta, indent=2) + "\n")
