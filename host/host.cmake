@@ -5,6 +5,7 @@ add_executable(kinhls
   ${KH_CLI_DIR}/cmd_ik.cpp
   ${KH_CLI_DIR}/cmd_fk.cpp
   ${KH_CLI_DIR}/cmd_fp.cpp
+  ${KH_CLI_DIR}/fk_fp_kernel.cpp
   ${KH_CLI_DIR}/fk_kernel.cpp
   ${KH_CLI_DIR}/fk_rtl.cpp
   ${KH_CLI_DIR}/fp_rtl.cpp

@@ -10,9 +10,11 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "csv.hpp"
+#include "fk_fp_kernel.hpp"
 #include "fk_kernel.hpp"
 #include "fk_rtl.hpp"
 #include "kh_dh_fk.h"
+#include "kh_fp_dh.h"
 #include "kh_ref_dh.hpp"
 #include "kh_robot.hpp"
 #include "options.hpp"
@@ -27,7 +29,7 @@ const char* const kHeader = "px,py,pz,r11,r12,r13,r21,r22,r23,r31,r32,r33,status
 void print_help()
 {
     std::printf(
-        "usage: kinhls fk --robot FILE|NAME [--arith cordic] [--config FILE]\n"
+        "usage: kinhls fk --robot FILE|NAME [--arith cordic|fp32|fp64|fp:E,M] [--config FILE]\n"
         "                 [--backend model|rtl|ref] [--in FILE]\n"
         "\n"
         "Forward kinematics (SPEC 1.2, 3.3): the pose of the robot's last frame (tool included)\n"
@@ -38,15 +40,19 @@ void print_help()
         "(position in the robot's length unit, R row-major). A joint value outside its limits\n"
         "gives status out_of_range and nan everywhere else.\n"
         "\n"
-        "Joint values are rounded to the kernel's input format (q * 2^frac to nearest, ties to\n"
-        "even; the fraction bits follow from the robot's limits, see docs/dh_fk.md).\n"
+        "Joint values are rounded to the kernel's input format: for cordic, q * 2^frac to\n"
+        "nearest, ties to even (the fraction bits follow from the robot's limits, see\n"
+        "docs/dh_fk.md); for a floating-point format, to nearest even in that format\n"
+        "(docs/fp.md), and the pose is printed as the exact value of the format's result.\n"
         "\n"
         "options:\n"
         "  --robot FILE|NAME  a robot file (docs/robot_files.md) or a built-in robot:\n"
         "                     panda, puma560, sanchez5, ur5\n"
-        "  --arith cordic     the CORDIC fixed-point kernel (default; the floating-point\n"
-        "                     kernels fp32, fp64, fp:E,M are not yet available in this build)\n"
-        "  --config FILE      its arithmetic spec: specs/dh/d32.json (default: 32-bit) or\n"
+        "  --arith A          cordic (default): the CORDIC fixed-point kernel; fp32, fp64 or\n"
+        "                     fp:E,M (2 <= E <= 11, 4 <= M <= 52): the floating-point DH chain\n"
+        "                     in that format (model and ref; its RTL is not built yet), its\n"
+        "                     program generated on first use by rtl_gen into build/cache/\n"
+        "  --config FILE      cordic's arithmetic spec: specs/dh/d32.json (default: 32-bit) or\n"
         "                     specs/dh/d12.json (seed 001's 12-bit inputs, 16-bit outputs); a\n"
         "                     robot or spec that was not built in is generated on first use by\n"
         "                     rtl_gen into build/cache/ (a message on stderr says so)\n"
@@ -67,6 +73,8 @@ struct FkRun {
     Backend backend = Backend::kModel;
     kh_dh_cfg cfg{};
     std::unique_ptr<FkRtl> rtl;  // --backend rtl
+    bool fp = false;             // --arith fp32|fp64|fp:E,M
+    FpDhConfig fpcfg;
 };
 
 bool is_builtin_name(const std::string& s)
@@ -84,11 +92,20 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
     if (!parse_backend(opts, run.backend, error))
         return false;
     const std::string arith = opts.value_or("arith", "cordic");
-    if (arith != "cordic") {
-        if (arith == "fp32" || arith == "fp64" || arith.compare(0, 3, "fp:") == 0)
-            error = "--arith " + arith + ": the floating-point kernels are not yet available in this build";
-        else
-            error = "--arith " + quote_token(arith) + ": expected cordic, fp32, fp64 or fp:E,M";
+    kh_fp_fmt fmt{};
+    run.fp = parse_fp_arith(arith, fmt, error);
+    if (!error.empty())
+        return false;
+    if (arith != "cordic" && !run.fp) {
+        error = "--arith " + quote_token(arith) + ": expected cordic, fp32, fp64 or fp:E,M";
+        return false;
+    }
+    if (run.fp && opts.has("config")) {
+        error = "--config is the CORDIC kernel's spec; a floating-point --arith names its format itself";
+        return false;
+    }
+    if (run.fp && run.backend == Backend::kRtl) {
+        error = "--backend rtl: the RTL of the floating-point DH chain is not built yet (model and ref are)";
         return false;
     }
     if (!opts.has("robot")) {
@@ -107,6 +124,16 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
     req.robot_file = req.builtin ? std::string(KH_SOURCE_DIR) + "/specs/robots/" + req.robot + ".yaml"
                                  : req.robot;
     req.spec_file = opts.value_or("config", "");
+    if (run.fp) {
+        if (run.backend == Backend::kModel && !fk_fp_kernel(req.robot_file, fmt, run.fpcfg, error))
+            return false;
+        if (run.backend == Backend::kModel && run.fpcfg.cfg.n_joints != run.robot.links.size()) {
+            error = "the generated program has " + std::to_string(run.fpcfg.cfg.n_joints) + " joints, the robot " +
+                    std::to_string(run.robot.links.size());
+            return false;
+        }
+        return true;
+    }
     // the rtl backend takes its kernel from the cache, where the generated Verilog is
     std::string gen_dir;
     const bool rtl = run.backend == Backend::kRtl;
@@ -143,7 +170,16 @@ RowResult fk_row(FkRun& run, const std::vector<std::string>& fields)
     if (!within_limits(run.robot, q))
         return RowResult::ok(nan_row("out_of_range"));
     double p[3], r[9];
-    if (run.backend == Backend::kRef) {
+    if (run.fp && run.backend == Backend::kModel) {
+        const kh_fp_dh_cfg& c = run.fpcfg.cfg;
+        uint64_t qf[KH_FP_DH_MAX_JOINTS] = {0}, pf[3], rf[9];
+        for (std::size_t j = 0; j < n; j++) qf[j] = kh_fp_from_double(c.f, q[j]);
+        // an angle within the limits but beyond the sin/cos units' domain (|q| >= 2^10)
+        if (kh_fp_dh(&c, qf, pf, rf) & KH_FP_DH_DOMAIN)
+            return RowResult::ok(nan_row("out_of_range"));
+        for (int k = 0; k < 3; k++) p[k] = kh_fp_to_double(c.f, pf[k]);
+        for (int k = 0; k < 9; k++) r[k] = kh_fp_to_double(c.f, rf[k]);
+    } else if (run.backend == Backend::kRef) {
         const Eigen::Isometry3d T = ref_fk(run.robot, q);
         for (int k = 0; k < 3; k++) {
             p[k] = T.translation()(k);

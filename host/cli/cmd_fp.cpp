@@ -69,17 +69,6 @@ struct FpRun {
     std::unique_ptr<FpRtl> rtl;
 };
 
-bool parse_uint(const std::string& s, unsigned& v)
-{
-    if (s.empty() || s.size() > 3) return false;
-    v = 0;
-    for (char ch : s) {
-        if (!std::isdigit(static_cast<unsigned char>(ch))) return false;
-        v = 10 * v + static_cast<unsigned>(ch - '0');
-    }
-    return true;
-}
-
 bool configure(const Options& opts, FpRun& run, std::string& error)
 {
     if (!parse_backend(opts, run.backend, error)) return false;
@@ -106,9 +95,8 @@ bool configure(const Options& opts, FpRun& run, std::string& error)
         return false;
     }
     const std::string fmt = opts.value("fmt");
-    const auto comma = fmt.find(',');
     unsigned e = 0, m = 0;
-    if (comma == std::string::npos || !parse_uint(fmt.substr(0, comma), e) || !parse_uint(fmt.substr(comma + 1), m)) {
+    if (!parse_em(fmt, e, m)) {
         error = "--fmt " + quote_token(fmt) + ": expected E,M, two integers such as 8,23";
         return false;
     }

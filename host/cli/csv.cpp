@@ -1,6 +1,7 @@
 // csv.cpp - line reader, field splitter and strict number parser (see csv.hpp).
 #include "csv.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -64,6 +65,27 @@ bool split_fields(const std::string& text, std::vector<std::string>& fields, std
             return true;
         ++i;  // the comma
     }
+}
+
+namespace {
+
+bool parse_uint(const std::string& s, unsigned& v)
+{
+    if (s.empty() || s.size() > 3) return false;
+    v = 0;
+    for (char ch : s) {
+        if (!std::isdigit(static_cast<unsigned char>(ch))) return false;
+        v = 10 * v + static_cast<unsigned>(ch - '0');
+    }
+    return true;
+}
+
+}  // namespace
+
+bool parse_em(const std::string& token, unsigned& e, unsigned& m)
+{
+    const auto comma = token.find(',');
+    return comma != std::string::npos && parse_uint(token.substr(0, comma), e) && parse_uint(token.substr(comma + 1), m);
 }
 
 bool parse_real(const std::string& token, double& value)

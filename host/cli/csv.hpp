@@ -36,6 +36,10 @@ bool split_fields(const std::string& text, std::vector<std::string>& fields, std
 // "inf" and "nan"): digits, sign, point and exponent only, and a finite value.
 bool parse_real(const std::string& token, double& value);
 
+// "E,M": two unsigned integers of at most three digits each (a format's exponent and fraction
+// bits), nothing else.
+bool parse_em(const std::string& token, unsigned& e, unsigned& m);
+
 // The token quoted for an error message: non-printable bytes escaped, long tokens shortened, so
 // that binary garbage on the input gives a readable message.
 std::string quote_token(const std::string& token);

@@ -15,6 +15,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
+
+}  // namespace
+
 bool slurp(const std::string& path, std::string& text)
 {
     std::ifstream f(path, std::ios::in | std::ios::binary);
@@ -26,9 +30,21 @@ bool slurp(const std::string& path, std::string& text)
     return true;
 }
 
-std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
-
-}  // namespace
+bool run_rtl_gen(const std::string& args, const std::string& log, std::string& error)
+{
+    const std::string cmd = "cd " + shell_quote(KH_SOURCE_DIR) + " && " + shell_quote(KH_PYTHON) + " -m rtl_gen " +
+                            args + " > " + shell_quote(log) + " 2>&1";
+    if (std::system(cmd.c_str()) == 0)
+        return true;
+    std::string msg;
+    slurp(log, msg);
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == '\r')) msg.pop_back();
+    const std::string prefix = "rtl_gen: ";
+    if (msg.compare(0, prefix.size(), prefix) == 0)
+        msg = msg.substr(prefix.size());
+    error = msg.empty() ? "the generator failed (python3 -m rtl_gen " + args.substr(0, args.find(' ')) + ")" : msg;
+    return false;
+}
 
 uint64_t fnv1a(const std::string& text, uint64_t h)
 {
@@ -86,22 +102,10 @@ bool fk_kernel(const FkKernelRequest& req, kh_dh_cfg& cfg, std::string& error, s
         }
         std::fprintf(stderr, "kinhls: fk: generating the DH kernel for %s with %s (rtl_gen, cached in %s)\n",
                      req.robot_file.c_str(), spec.c_str(), dir.c_str());
-        const std::string log = (dir / "rtl_gen.log").string();
-        const std::string cmd = "cd " + shell_quote(KH_SOURCE_DIR) + " && " + shell_quote(KH_PYTHON) +
-                                " -m rtl_gen dh --arith " + shell_quote(spec) + " --robot " +
-                                shell_quote(req.robot_file) + " --out " + shell_quote((dir / "gen").string()) +
-                                " > " + shell_quote(log) + " 2>&1";
-        const int rc = std::system(cmd.c_str());
-        if (rc != 0) {
-            std::string msg;
-            slurp(log, msg);
-            while (!msg.empty() && (msg.back() == '\n' || msg.back() == '\r')) msg.pop_back();
-            const std::string prefix = "rtl_gen: ";
-            if (msg.compare(0, prefix.size(), prefix) == 0)
-                msg = msg.substr(prefix.size());
-            error = msg.empty() ? "the generator failed (python3 -m rtl_gen dh)" : msg;
+        if (!run_rtl_gen("dh --arith " + shell_quote(spec) + " --robot " + shell_quote(req.robot_file) + " --out " +
+                             shell_quote((dir / "gen").string()),
+                         (dir / "rtl_gen.log").string(), error))
             return false;
-        }
         // the one JSON the generator wrote, whatever the robot's name inside the file
         std::string found;
         for (const auto& d : fs::directory_iterator(dir / "gen", ec))

@@ -24,6 +24,13 @@ std::string shell_quote(const std::string& s);
 // is the user's own build tree).
 uint64_t fnv1a(const std::string& text, uint64_t h = 14695981039346656037ull);
 
+// The whole of a file; false if it cannot be read.
+bool slurp(const std::string& path, std::string& text);
+
+// Runs `python3 -m rtl_gen ARGS` from the source tree with its output in log; false with the
+// generator's own message (its "rtl_gen: " prefix dropped), or a plain one, in error.
+bool run_rtl_gen(const std::string& args, const std::string& log, std::string& error);
+
 // Fills cfg; false with a message for the user (the generator's own message included). With
 // gen_dir, the kernel always comes from the cache (built-ins included) and *gen_dir receives the
 // directory of its generated files (header, JSON, Verilog).

@@ -58,16 +58,6 @@ private:
     FILE *to_, *from_;
 };
 
-bool slurp(const fs::path& p, std::string& text)
-{
-    std::ifstream f(p);
-    if (!f.is_open()) return false;
-    std::ostringstream s;
-    s << f.rdbuf();
-    text = s.str();
-    return true;
-}
-
 }  // namespace
 
 std::unique_ptr<FpRtl> make_fp_rtl(const kh_fp_fmt& f, const std::string& op, std::string& error)
@@ -90,17 +80,10 @@ std::unique_ptr<FpRtl> make_fp_rtl(const kh_fp_fmt& f, const std::string& op, st
         std::ofstream(dir / (name + ".json")) << spec;
         std::fprintf(stderr, "kinhls: fp: generating the (%u,%u) units with rtl_gen (once; cached in %s)\n",
                      unsigned(f.e), unsigned(f.m), dir.c_str());
-        const std::string log = (dir / "rtl_gen.log").string();
-        const std::string cmd = "cd " + shell_quote(KH_SOURCE_DIR) + " && " + shell_quote(KH_PYTHON) +
-                                " -m rtl_gen fp " + shell_quote((dir / (name + ".json")).string()) + " --out " +
-                                shell_quote((dir / "gen").string()) + " > " + shell_quote(log) + " 2>&1";
-        if (std::system(cmd.c_str()) != 0) {
-            std::string msg;
-            slurp(log, msg);
-            while (!msg.empty() && (msg.back() == '\n' || msg.back() == '\r')) msg.pop_back();
-            error = msg.empty() ? "the generator failed (python3 -m rtl_gen fp)" : msg;
+        if (!run_rtl_gen("fp " + shell_quote((dir / (name + ".json")).string()) + " --out " +
+                             shell_quote((dir / "gen").string()),
+                         (dir / "rtl_gen.log").string(), error))
             return nullptr;
-        }
     }
     if (!fs::exists(exe)) {
         const std::string top = "kh_fp_" + name + "_" + op;

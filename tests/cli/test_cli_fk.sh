@@ -93,9 +93,48 @@ run "0 0
 [ $rc -eq 0 ] && ! grep -q "generating" "$T/err" && pass "second use: from the cache, no message" || fail "cache"
 
 # --- options ---------------------------------------------------------------------------------
-run "0 0 0 0 0 0
-" fk --robot puma560 --arith fp32
-[ $rc -eq 2 ] && grep -q "not yet available" "$T/err" && pass "--arith fp32 (not built yet): exit 2 with a message" || fail "arith fp32"
+# --- floating point: the DH chain's C model in a format (docs/fp.md) -----------------------------
+# within_all A B TOL: every one of the 12 pose columns of row 1 of files A and B within TOL
+within_all() {
+    awk -F, -v t="$3" 'FNR == 2 { for (i = 1; i <= 12; i++) v[FILENAME, i] = $i; f[++k] = FILENAME }
+        END { for (i = 1; i <= 12; i++) { d = v[f[1], i] - v[f[2], i]; if (d < 0) d = -d; if (!(d <= t)) exit 1 } }' "$1" "$2"
+}
+QF="0.3 1.2 -0.5 2.0 -1.1 4.0
+"
+run "$QF" fk --robot puma560 --backend ref
+cp "$T/out" "$T/ref"
+# fp64: the issue's 1e-12 x reach (puma560 reach 1.70578 m; R entries are below 1)
+run "$QF" fk --robot puma560 --arith fp64
+[ $rc -eq 0 ] && [ "$(head -1 "$T/out")" = "$HEADER" ] && [ "$(field 1 13)" = ok ] && within_all "$T/out" "$T/ref" 1.7e-12 \
+    && pass "--arith fp64: within 1e-12 x reach of the double reference" \
+    || fail "arith fp64 (rc $rc)"
+# fp32: docs/fp.md's bound (16 n + T) u with n = 6, T = 4, u = 2^-24, plus the rounding of the
+# joints themselves (sum |q_i| u = 9.1 u), times the reach: 110 u x 1.70578 m = 1.12e-5
+run "$QF" fk --robot puma560 --arith fp32
+cp "$T/out" "$T/fp32"
+[ $rc -eq 0 ] && [ "$(field 1 13)" = ok ] && within_all "$T/out" "$T/ref" 1.12e-5 \
+    && ! within_all "$T/out" "$T/ref" 1e-9 && pass "--arith fp32: within its bound of the reference, and not double" \
+    || fail "arith fp32 (rc $rc)"
+run "$QF" fk --robot puma560 --arith fp:8,23
+[ $rc -eq 0 ] && cmp -s "$T/out" "$T/fp32" && ! grep -q generating "$T/err" \
+    && pass "--arith fp:8,23 is fp32, bit for bit, from the same cache" || fail "arith fp:8,23"
+run "$QF" fk --robot puma560 --arith fp:5,10
+# (5,10): 110 u with u = 2^-11, times the reach: 0.0916
+[ $rc -eq 0 ] && within_all "$T/out" "$T/ref" 0.0916 && pass "--arith fp:5,10 (a format of its own)" || fail "arith fp:5,10"
+run "0 0
+10 0
+" fk --robot "$T/arm.yaml" --arith fp32
+[ $rc -eq 0 ] && pose 1 2 0 0 0 && [ "$(field 2 13)" = out_of_range ] && grep -q "generating the (8,23)" "$T/err" \
+    && pass "--arith fp32 on a new robot file: generated on first use, exact at q = 0, limits kept" || fail "arith fp32 arm"
+for bad in fp:1,3 fp:8,60 fp:8 fp:x,y; do
+    run "" fk --robot puma560 --arith $bad
+    [ $rc -eq 2 ] && grep -q -- "--arith" "$T/err" && [ ! -s "$T/out" ] || fail "arith $bad (rc $rc)"
+done
+pass "--arith fp:1,3, fp:8,60, fp:8, fp:x,y: exit 2 with a message"
+run "" fk --robot puma560 --arith fp32 --backend rtl
+[ $rc -eq 2 ] && grep -q "not built yet" "$T/err" && pass "--arith fp32 --backend rtl (no RTL yet): exit 2" || fail "fp rtl"
+run "" fk --robot puma560 --arith fp32 --config "$ROOT/specs/dh/d12.json"
+[ $rc -eq 2 ] && grep -q -- "--config" "$T/err" && pass "--arith fp32 with --config: exit 2" || fail "fp config"
 run "" fk --robot puma560 --arith bogus
 [ $rc -eq 2 ] && grep -q "expected cordic" "$T/err" && pass "--arith bogus: exit 2" || fail "arith bogus"
 if [ "$RTL" = rtl ]; then
