@@ -43,6 +43,7 @@ rtl: $(DEPS_STAMP)
 	$(PY) -m rtl_gen biped specs/biped/*.json --out $(BUILD)/gen/biped
 	$(PY) -m rtl_gen dh --arith specs/dh/*.json --robot specs/robots/*.yaml --out $(BUILD)/gen/dh
 	$(PY) -m rtl_gen fp specs/fp/*.json --out $(BUILD)/gen/fp
+	$(PY) -m rtl_gen fpdh --rtl --fmt specs/fp/fp32.json --robot specs/robots/*.yaml --out $(BUILD)/gen/fpdh
 
 test: build test-sanitize
 	cd $(BUILD)/release && ctest --output-on-failure -j $(JOBS)
@@ -81,6 +82,9 @@ lint: rtl
 	  verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_$$op $$d/kh_fp_$${k}_$$op.v; n=$$((n+1)); done; \
 	  if [ -f $$d/kh_fp_$${k}_fk5_pipe.v ]; then verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_fk5_pipe $$d/kh_fp_$${k}_fk5_pipe.v; n=$$((n+1)); fi; \
 	  done; echo "lint: $$n floating-point operators and seed 002 kernels (with their cores) clean"
+	@set -e; n=0; for d in $(BUILD)/gen/fpdh/*/; do k=$$(basename $$d); \
+	  verilator --lint-only -Wall -y $$d --top-module kh_fpdh_$${k}_pipe $$d/kh_fpdh_$${k}_pipe.v; n=$$((n+1)); \
+	  done; echo "lint: $$n floating-point DH chains (fp32, the built-in robots, pipelined) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \

@@ -3,9 +3,10 @@
     python3 -m rtl_gen cordic SPEC.json [SPEC.json ...] --out DIR
     python3 -m rtl_gen biped SPEC.json [SPEC.json ...] --out DIR
     python3 -m rtl_gen dh --arith SPEC.json [...] --robot FILE|NAME [...] --out DIR
-    python3 -m rtl_gen fpdh --fmt SPEC.json [...] --robot FILE|NAME [...] --out DIR
+    python3 -m rtl_gen fpdh --fmt SPEC.json [...] --robot FILE|NAME [...] [--rtl] --out DIR
                         the floating-point DH chain: DIR/<robot>_<fmt>/kh_fpdh_<robot>_<fmt>.h
-                        and .json (hls/kernels/kh_fp_dh.h)
+                        and .json (hls/kernels/kh_fp_dh.h); --rtl: also its pipeline
+                        kh_fpdh_<robot>_<fmt>_pipe[_core].v and the unit cores it uses
     python3 -m rtl_gen fp [SPEC.json ...] --out DIR
                         DIR/kh_fp_trig_consts.h (the trig units' constants) and, per format
                         spec, DIR/<name>/: kh_fp_<name>.h, kh_fp_<name>_<op>[_core].v, .json
@@ -26,7 +27,7 @@ import sys
 
 from . import (biped, cordic, dh, emit_c, fp_trig, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
                verilog_dh_fold, verilog_dh_serial, verilog_fp,
-               verilog_fp_trig, verilog_fp_fk5, fp_dh)
+               verilog_fp_trig, verilog_fp_fk5, verilog_fp_flow, fp_dh)
 
 
 def _banner(spec_path: str, spec: dict) -> str:
@@ -261,6 +262,32 @@ def cmd_fp(args) -> int:
     return 0
 
 
+def _fpdh_rtl(f, prog: dict, tag: str, d: str, banner: str) -> dict:
+    """The DH chain's pipeline (verilog_fp_flow) and the unit cores it instantiates, into d;
+    returns what the JSON adds: modules, sources, ports, latencies."""
+    lat, files = {}, []
+    for op in verilog_fp.OPS:
+        core, cl = verilog_fp.emit_core(f, op, banner)
+        _write(os.path.join(d, f"kh_fp_{f.name}_{op}_core.v"), core)
+        lat[op] = cl
+        files.append(f"kh_fp_{f.name}_{op}_core.v")
+    sc, lat["sincos"] = verilog_fp_trig.emit_sincos_core(f, banner)
+    _write(os.path.join(d, f"kh_fp_{f.name}_sincos_core.v"), sc)
+    files.append(f"kh_fp_{f.name}_sincos_core.v")
+    fl = fp_dh.dataflow(prog)
+    core, cl = verilog_fp_flow.emit_core(f, f"kh_fpdh_{tag}_pipe_core", banner, fl, lat)
+    top, tl = verilog_fp_flow.emit_top(f, f"kh_fpdh_{tag}_pipe", f"kh_fpdh_{tag}_pipe_core", banner, fl, cl,
+                                       "the robot's floating-point DH chain, pipelined")
+    _write(os.path.join(d, f"kh_fpdh_{tag}_pipe_core.v"), core)
+    _write(os.path.join(d, f"kh_fpdh_{tag}_pipe.v"), top)
+    N = f.n
+    return {"modules": {"pipe": f"kh_fpdh_{tag}_pipe"},
+            "sources": {"pipe": [f"kh_fpdh_{tag}_pipe.v", f"kh_fpdh_{tag}_pipe_core.v"] + files},
+            "inputs": [[f"s_{x}", N] for x in fl.inputs],
+            "outputs": [[f"m_{o}", N] for o, _ in fl.outs] + [["m_status", 1]],
+            "pipe_latency": tl, "pipe_core_latency": cl, "operators": fl.counts}
+
+
 def cmd_fpdh(args) -> int:
     for sp in args.fmt:
         try:
@@ -283,8 +310,10 @@ def cmd_fpdh(args) -> int:
             banner = _banner(os.path.relpath(sp), {"name": f.name, "e": f.e, "m": f.m, "ftz": f.ftz}) + \
                 f"\nrobot: {os.path.relpath(r.path)}"
             _write(os.path.join(d, f"kh_fpdh_{tag}.h"), fp_dh.header(f, prog, banner, f"KH_FPDH_{tag.upper()}"))
-            _write(os.path.join(d, f"kh_fpdh_{tag}.json"),
-                   json.dumps(fp_dh.to_json(f, prog, r, banner), indent=1) + "\n")
+            meta = fp_dh.to_json(f, prog, r, banner)
+            if args.rtl:
+                meta.update(_fpdh_rtl(f, prog, tag, d, banner))
+            _write(os.path.join(d, f"kh_fpdh_{tag}.json"), json.dumps(meta, indent=1) + "\n")
     return 0
 
 
@@ -310,6 +339,7 @@ def main(argv=None) -> int:
     p.add_argument("--fmt", nargs="+", required=True, help="format specs (specs/fp/*.json)")
     p.add_argument("--robot", dest="robots", nargs="+", required=True, help="robot files or built-in names")
     p.add_argument("--out", required=True)
+    p.add_argument("--rtl", action="store_true", help="also the pipelined chain (Verilog) and its unit cores")
     p.set_defaults(func=cmd_fpdh)
     p = sub.add_parser("fp", help="floating-point units: constants, and RTL per format spec")
     p.add_argument("specs", nargs="*")

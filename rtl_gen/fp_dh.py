@@ -136,3 +136,78 @@ def to_json(f, prog: dict, robot, banner: str) -> dict:
             "base": [hexs(v) for v in prog["base"]], "tool": [hexs(v) for v in prog["tool"]],
             "prismatic": prog["prismatic"], "lo": prog["lo"], "hi": prog["hi"],
             "reach": robot.reach(), "generated_by": banner}
+
+
+def dataflow(prog: dict):
+    """The program as a dataflow graph (verilog_fp_flow.Flow) in kh_fp_dh.c's order of
+    operations: inputs q0.., outputs p0..p2, r0..r8 (row-major R). The state holds, for each
+    entry of T, an operand: a constant, an input or a node's result, possibly negated (quarter
+    turns only rename and flip signs, as the model's XOR of the sign bit does)."""
+    from .verilog_fp_flow import Flow
+    n = prog["n_joints"]
+    consts: dict = {}
+    nodes: list = []
+
+    def const(v: int) -> str:
+        nm = f"c{v:x}"
+        consts[nm] = v
+        return nm
+
+    def neg(x: str) -> str:
+        return x[1:] if x.startswith("-") else "-" + x
+
+    def node(op: str, a: str, b: str) -> str:
+        r = f"n{len(nodes)}"
+        nodes.append((r, op, a, b))
+        return r
+
+    base = prog["base"]
+    col = [[const(base[3 * i + j]) for i in range(3)] for j in range(3)]   # col[j][i] = R_ij
+    pos = [const(base[9 + i]) for i in range(3)]
+    qv = {}
+
+    def joint(o) -> str:  # q_j, or q_j + offset
+        return node("add", f"q{o['joint']}", const(o["c"])) if o["k"] else f"q{o['joint']}"
+
+    for o in prog["ops"]:
+        ui, vi = (0, 1) if o["axis"] == Z else (1, 2)
+        u, v = col[ui], col[vi]
+        if o["kind"] in (ROT_JOINT, ROT_CONST):
+            if o["kind"] == ROT_JOINT:
+                t = joint(o)
+                r = f"t{len(nodes)}"
+                nodes.append((r, "sincos", t, None))
+                cs, sn = f"C{r}", f"S{r}"
+            else:
+                cs, sn = const(o["c"]), const(o["s"])
+            for k in range(3):
+                nu = node("add", node("mul", cs, u[k]), node("mul", sn, v[k]))
+                nv = node("sub", node("mul", cs, v[k]), node("mul", sn, u[k]))
+                u[k], v[k] = nu, nv
+        elif o["kind"] == ROT_QUARTER:
+            for i in range(3):
+                a, b = u[i], v[i]
+                u[i] = b if o["k"] == 1 else neg(a) if o["k"] == 2 else neg(b)
+                v[i] = neg(a) if o["k"] == 1 else neg(b) if o["k"] == 2 else a
+        else:
+            l = const(o["c"]) if o["kind"] == ADD_CONST else joint(o)
+            w = col[2 if o["axis"] == Z else 0]
+            for k in range(3):
+                pos[k] = node("add", pos[k], node("mul", l, w[k]))
+    if prog["has_tool"]:
+        t = prog["tool"]
+        nc = [[None] * 3 for _ in range(3)]
+        np_ = [None] * 3
+        for i in range(3):
+            for j in range(3):
+                acc = node("mul", col[0][i], const(t[j]))
+                acc = node("add", acc, node("mul", col[1][i], const(t[3 + j])))
+                nc[j][i] = node("add", acc, node("mul", col[2][i], const(t[6 + j])))
+            np_[i] = node("add", pos[i], node("mul", col[0][i], const(t[9])))
+            np_[i] = node("add", np_[i], node("mul", col[1][i], const(t[10])))
+            np_[i] = node("add", np_[i], node("mul", col[2][i], const(t[11])))
+        col, pos = nc, np_
+    outs = [(f"p{i}", pos[i]) for i in range(3)] + [(f"r{3 * i + j}", col[j][i]) for i in range(3) for j in range(3)]
+    used = {x.lstrip("-") for _, _, a, b in nodes for x in (a, b) if x} | {x.lstrip("-") for _, x in outs}
+    return Flow(inputs=[f"q{j}" for j in range(n)], consts={k: v for k, v in consts.items() if k in used},
+                nodes=nodes, outs=outs)

@@ -145,7 +145,8 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed):
 def find_meta(build, core):
     """The generator's description of a core: a CORDIC core or a kinematics kernel."""
     for kind, fname in (("cordic", f"kh_cordic_{core}.json"), ("biped", f"kh_biped_{core}.json"),
-                        ("dh", f"kh_dh_{core}.json"), ("fp", f"kh_fp_{core}.json")):
+                        ("dh", f"kh_dh_{core}.json"), ("fp", f"kh_fp_{core}.json"),
+                        ("fpdh", f"kh_fpdh_{core}.json")):
         p = os.path.join(build, "gen", kind, core, fname)
         if os.path.exists(p):
             return os.path.dirname(p), json.load(open(p))
@@ -205,8 +206,8 @@ def main():
         for meta in sorted(glob.glob(os.path.join(args.build, "gen", "*", "*", "kh_*.json"))):
             core = os.path.basename(os.path.dirname(meta))
             m = json.load(open(meta))
-            if m.get("kind") == "fp":
-                continue  # floating-point units one at a time (--core fp32 --variant mul)
+            if m.get("kind") in ("fp", "fp_dh"):
+                continue  # floating point one at a time (--core fp32 --variant mul, --core puma560_fp32)
             for v in m["modules"]:
                 one(core, v, args)
     elif args.core:

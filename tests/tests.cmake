@@ -197,6 +197,46 @@ if(KH_WITH_RTL)
       set_tests_properties(${t} PROPERTIES LABELS "cosim")
     endif()
   endforeach()
+  # the floating-point DH chain's pipeline: two small robots with every kind of operation
+  # (tests/cosim/robots) in fp32 and fp24, and seed 002's robot in fp32 (beside its closed form)
+  set(KH_FPDH_RTL_DIR ${KH_GEN_DIR}/fpdh_rtl)
+  set(cov ${CMAKE_SOURCE_DIR}/tests/cosim/robots/fpdh_std.yaml ${CMAKE_SOURCE_DIR}/tests/cosim/robots/fpdh_mod.yaml)
+  execute_process(
+    COMMAND ${Python3_EXECUTABLE} -m rtl_gen fpdh --rtl --fmt ${CMAKE_SOURCE_DIR}/specs/fp/fp32.json
+            ${CMAKE_SOURCE_DIR}/specs/fp/fp24.json --robot ${cov} --out ${KH_FPDH_RTL_DIR}
+    COMMAND ${Python3_EXECUTABLE} -m rtl_gen fpdh --rtl --fmt ${CMAKE_SOURCE_DIR}/specs/fp/fp32.json
+            --robot sanchez5 --out ${KH_FPDH_RTL_DIR}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "rtl_gen fpdh --rtl failed (${rc})")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${cov})
+  foreach(tag fpdh_std_fp32 fpdh_mod_fp32 fpdh_std_fp24 fpdh_mod_fp24 sanchez5_fp32)
+    set(d ${KH_FPDH_RTL_DIR}/${tag})
+    file(READ ${d}/kh_fpdh_${tag}.json js)
+    string(JSON nj GET "${js}" n_joints)
+    string(JSON lat GET "${js}" pipe_latency)
+    string(JSON nsrc LENGTH "${js}" sources pipe)
+    set(srcs "")
+    math(EXPR last "${nsrc} - 1")
+    foreach(i RANGE ${last})
+      string(JSON f GET "${js}" sources pipe ${i})
+      list(APPEND srcs ${d}/${f})
+    endforeach()
+    set(t cosim_fpdh_${tag})
+    set(top kh_fpdh_${tag}_pipe)
+    add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_dh_cosim.cpp)
+    target_compile_definitions(${t} PRIVATE KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_NJ=${nj}
+      KH_FPDH_JSON="${d}/kh_fpdh_${tag}.json" KH_CYCLES=${lat} KH_TEST_NAME=CosimFpDh_${tag})
+    target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim)
+    target_link_libraries(${t} PRIVATE kh_hls kh_dh_host GTest::gtest)
+    verilate(${t} SOURCES ${srcs} TOP_MODULE ${top} PREFIX V${top} TRACE
+             VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
+    # a large model: -O1 halves the compile time of its generated C++
+    target_compile_options(${t} PRIVATE -O1)
+    add_test(NAME ${t} COMMAND ${t})
+    set_tests_properties(${t} PROPERTIES LABELS "cosim")
+  endforeach()
   # the synthesized add/subtract body (Yosys $alu) == the simulated one, every width, every core
   find_program(KH_YOSYS yosys REQUIRED)
   add_test(NAME rtl_addsub_equiv COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/addsub_equiv.sh ${KH_GEN_DIR}/dh)

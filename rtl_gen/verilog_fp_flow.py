@@ -1,0 +1,151 @@
+"""A floating-point dataflow graph as one pipeline (II = 1), for the kernels built from the units:
+seed 002's closed form (verilog_fp_fk5) and the DH chain of any robot (fp_dh.dataflow).
+
+The graph lists its nodes in the order of a C model's operations (so that each node's operands
+exist before it): (result, "mul" | "add" | "sub", a, b) and (base, "sincos", x, None), which makes
+S<base> and C<base>. An operand is an input (i_<name>), a constant, an earlier result, or one of
+those negated, "-x" (exact: the sign bit flips, as the models' XOR does). Each node is one bare
+core (kh_fp_<fmt>_<op>_core, the sin/cos one shared), started as soon as its operands are ready;
+an operand that waits comes through a shift register as long as its latest use. Every output
+leaves at the same cycle, registered, NaN when any sin/cos argument was outside the units'
+domain (the status output says so), as the models do.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from . import vpipe
+from .verilog_fp import FpFormat
+
+
+@dataclass
+class Flow:
+    inputs: list                 # input names, in port order (i_<name>)
+    consts: dict                 # name -> bit pattern in the format
+    nodes: list                  # (result, op, a, b), in the model's order
+    outs: list                   # (port name, operand)
+    note: str = ""               # one line on what the graph computes
+    counts: dict = field(default_factory=dict)
+
+
+def _name(x: str) -> str:
+    return x[1:] if x.startswith("-") else x
+
+
+def schedule(flow: Flow, lat: dict) -> tuple[dict, dict]:
+    """ASAP: the cycle each node takes its operands (start) and each value's ready cycle (None
+    for constants)."""
+    ready = {x: 0 for x in flow.inputs}
+    ready.update({k: None for k in flow.consts})
+    start = {}
+    for res, op, a, b in flow.nodes:
+        ts = [ready[_name(x)] for x in (a, b) if x is not None and ready[_name(x)] is not None]
+        t = max(ts) if ts else 0
+        start[res] = t
+        if op == "sincos":
+            ready[f"S{res}"] = ready[f"C{res}"] = ready[f"D{res}"] = t + lat["sincos"]
+        else:
+            ready[res] = t + lat[op]
+    return start, ready
+
+
+def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict) -> tuple[str, int]:
+    """The bare pipeline `module`; lat: the cores' latencies {"mul", "add", "sub", "sincos"}.
+    Returns (text, latency: enabled cycles from i_valid to o_valid)."""
+    N, E, M = f.n, f.e, f.m
+    start, ready = schedule(flow, lat)
+    trig = [res for res, op, _, _ in flow.nodes if op == "sincos"]
+    timed = [ready[_name(x)] for _, x in flow.outs if ready[_name(x)] is not None]
+    timed += [ready[f"D{t}"] for t in trig]
+    t_out = max(timed) if timed else 0
+    P = vpipe.StallPipe()
+    taps: dict = {}            # value -> delays needed
+
+    def use(x: str, at: int, width: int = N) -> str:
+        neg, x = x.startswith("-"), _name(x)
+        if ready[x] is None:
+            w = f"k_{x}"
+        else:
+            d = at - ready[x]
+            assert d >= 0, (x, at, ready[x])
+            taps.setdefault(x, (width, set()))[1].add(d)
+            w = f"y_{x}" if d == 0 else f"y_{x}_d{d - 1}"
+        return f"{{~{w}[{N - 1}], {w}[{N - 2}:0]}}" if neg else w
+
+    nan = f"{{1'b0, {{{E}{{1'b1}}}}, 1'b1, {M - 1}'d0}}"
+    inst = [f"    wire [{N - 1}:0] y_{x} = i_{x};" for x in flow.inputs]
+    inst += [f"    wire [{N - 1}:0] k_{k} = {N}'d{v};" for k, v in flow.consts.items()]
+    units = []
+    for res, op, a, b in flow.nodes:
+        at = start[res]
+        if op == "sincos":
+            units.append(f"vu_sc{res}")
+            inst.append(f"    wire [{N - 1}:0] y_S{res}, y_C{res};")
+            inst.append(f"    kh_fp_{f.name}_sincos_core sc{res} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), "
+                        f".i_x({use(a, at)}), .o_valid(vu_sc{res}), .o_s(y_S{res}), .o_c(y_C{res}));")
+            # an argument outside the domain (the unit's NaN) makes the whole pose NaN
+            inst.append(f"    wire y_D{res} = y_S{res} == {nan};")
+        else:
+            units.append(f"vu_{res}")
+            inst.append(f"    wire [{N - 1}:0] y_{res};")
+            inst.append(f"    kh_fp_{f.name}_{op}_core u_{res} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), "
+                        f".i_a({use(a, at)}), .i_b({use(b, at)}), .o_valid(vu_{res}), .o_y(y_{res}));")
+    outs = [use(x, t_out) for _, x in flow.outs]
+    doms = [use(f"D{t}", t_out, 1) for t in trig]
+    dom = " || ".join(doms) if doms else "1'b0"
+    # delay lines: one shift register per value, as long as its latest use
+    for x, (w, ds) in sorted(taps.items()):
+        if max(ds) > 0:
+            P.delay(f"y_{x}", w, f"y_{x}", max(ds))
+    inst.append(f"    wire dom = {dom};")
+    for (o, _), v in zip(flow.outs, outs):
+        P.reg(f"f_{o}", N, f"dom ? {nan} : {v}")
+    P.reg("f_dom", 1, "dom")
+    n = t_out + 1
+    ports = ["input  wire clk", "input  wire rst", "input  wire en", "input  wire i_valid"]
+    ports += [f"input  wire [{N - 1}:0] i_{x}" for x in flow.inputs]
+    ports += ["output wire o_valid"] + [f"output wire [{N - 1}:0] o_{o}" for o, _ in flow.outs]
+    ports += ["output wire o_status"]
+    L = vpipe.module(module, banner, ports)
+    cnt = {op: sum(1 for _, o, _, _ in flow.nodes if o == op) for op in ("mul", "add", "sub", "sincos")}
+    flow.counts = cnt
+    L.append(f"    // {n} cycles: sin/cos {lat['sincos']}, mul {lat['mul']}, add/sub {lat['add']}; "
+             f"{cnt['mul']} multipliers, {cnt['add'] + cnt['sub']} adders, {cnt['sincos']} sin/cos units"
+             + (f"; {flow.note}" if flow.note else ""))
+    L += P.decls()
+    L += vpipe.valid_chain(n, "i_valid")
+    if units:
+        L.append("    /* verilator lint_off UNUSEDSIGNAL */  // the units run in lock step with v")
+        L.append("    wire " + ", ".join(units) + ";")
+        L.append("    /* verilator lint_on UNUSEDSIGNAL */")
+    L += inst
+    L += P.body
+    L += P.always()
+    L += [f"    assign o_valid = v[{n - 1}];"] + [f"    assign o_{o} = f_{o};" for o, _ in flow.outs]
+    L += ["    assign o_status = f_dom;"]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", n
+
+
+def emit_top(f: FpFormat, module: str, core: str, banner: str, flow: Flow, core_latency: int,
+             what: str) -> tuple[str, int]:
+    """`module`: the pipeline `core` running free behind the output FIFO with credits (full
+    backpressure): inputs s_<input>, outputs m_<out> and m_status. Returns (text, latency)."""
+    N = f.n
+    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready"]
+    ports += [f"input  wire [{N - 1}:0] s_{x}" for x in flow.inputs]
+    ports += ["output wire m_valid", "input  wire m_ready"]
+    ports += [f"output wire [{N - 1}:0] m_{o}" for o, _ in flow.outs] + ["output wire m_status"]
+    L = vpipe.module(module, banner, ports)
+    L.append(f"    // {what}")
+    outs = [o for o, _ in flow.outs]
+    W = len(outs) * N + 1
+    fifo, latency = vpipe.credit_fifo(W, core_latency, "c_valid", "c_y", "{" + ", ".join(f"m_{o}" for o in outs) + ", m_status}")
+    L += fifo
+    L += ["    wire c_valid;", f"    wire [{N - 1}:0] " + ", ".join(f"c_{o}" for o in outs) + ";", "    wire c_status;",
+          "    wire [%d:0] c_y = {%s, c_status};" % (W - 1, ", ".join(f"c_{o}" for o in outs)),
+          f"    {core} core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), "
+          + ", ".join(f".i_{x}(s_{x})" for x in flow.inputs) + ", .o_valid(c_valid), "
+          + ", ".join(f".o_{o}(c_{o})" for o in outs) + ", .o_status(c_status));"]
+    L += vpipe.end_module()
+    return "\n".join(L) + "\n", latency
