@@ -5,10 +5,12 @@ add_executable(kinhls
   ${KH_CLI_DIR}/cmd_ik.cpp
   ${KH_CLI_DIR}/cmd_fk.cpp
   ${KH_CLI_DIR}/cmd_fp.cpp
+  ${KH_CLI_DIR}/child.cpp
   ${KH_CLI_DIR}/fk_fp_kernel.cpp
   ${KH_CLI_DIR}/fk_kernel.cpp
   ${KH_CLI_DIR}/fk_rtl.cpp
   ${KH_CLI_DIR}/fp_rtl.cpp
+  ${KH_CLI_DIR}/fpdh_rtl.cpp
   ${KH_CLI_DIR}/ik_config.cpp
   ${KH_CLI_DIR}/ik_leg.cpp
   ${KH_CLI_DIR}/batch.cpp

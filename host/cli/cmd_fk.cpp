@@ -13,6 +13,7 @@
 #include "fk_fp_kernel.hpp"
 #include "fk_kernel.hpp"
 #include "fk_rtl.hpp"
+#include "fpdh_rtl.hpp"
 #include "kh_dh_fk.h"
 #include "kh_fp_dh.h"
 #include "kh_ref_dh.hpp"
@@ -50,8 +51,8 @@ void print_help()
         "                     panda, puma560, sanchez5, ur5\n"
         "  --arith A          cordic (default): the CORDIC fixed-point kernel; fp32, fp64 or\n"
         "                     fp:E,M (2 <= E <= 11, 4 <= M <= 52): the floating-point DH chain\n"
-        "                     in that format (model and ref; its RTL is not built yet), its\n"
-        "                     program generated on first use by rtl_gen into build/cache/\n"
+        "                     in that format, its program and RTL generated on first use\n"
+        "                     by rtl_gen into build/cache/\n"
         "  --config FILE      cordic's arithmetic spec: specs/dh/d32.json (default: 32-bit) or\n"
         "                     specs/dh/d12.json (seed 001's 12-bit inputs, 16-bit outputs); a\n"
         "                     robot or spec that was not built in is generated on first use by\n"
@@ -75,6 +76,7 @@ struct FkRun {
     std::unique_ptr<FkRtl> rtl;  // --backend rtl
     bool fp = false;             // --arith fp32|fp64|fp:E,M
     FpDhConfig fpcfg;
+    std::unique_ptr<FpDhRtl> fprtl;  // --arith fp... --backend rtl
 };
 
 bool is_builtin_name(const std::string& s)
@@ -104,10 +106,7 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
         error = "--config is the CORDIC kernel's spec; a floating-point --arith names its format itself";
         return false;
     }
-    if (run.fp && run.backend == Backend::kRtl) {
-        error = "--backend rtl: the RTL of the floating-point DH chain is not built yet (model and ref are)";
-        return false;
-    }
+
     if (!opts.has("robot")) {
         error = "--robot FILE|NAME is required";
         return false;
@@ -125,9 +124,14 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
                                  : req.robot;
     req.spec_file = opts.value_or("config", "");
     if (run.fp) {
-        if (run.backend == Backend::kModel && !fk_fp_kernel(req.robot_file, fmt, run.fpcfg, error))
+        if (run.backend == Backend::kRef)
+            return true;
+        std::string gen_dir;
+        if (!fk_fp_kernel(req.robot_file, fmt, run.fpcfg, error, &gen_dir))
             return false;
-        if (run.backend == Backend::kModel && run.fpcfg.cfg.n_joints != run.robot.links.size()) {
+        if (run.backend == Backend::kRtl && !(run.fprtl = make_fpdh_rtl(gen_dir, run.fpcfg.cfg.n_joints, error)))
+            return false;
+        if (run.fpcfg.cfg.n_joints != run.robot.links.size()) {
             error = "the generated program has " + std::to_string(run.fpcfg.cfg.n_joints) + " joints, the robot " +
                     std::to_string(run.robot.links.size());
             return false;
@@ -170,15 +174,22 @@ RowResult fk_row(FkRun& run, const std::vector<std::string>& fields)
     if (!within_limits(run.robot, q))
         return RowResult::ok(nan_row("out_of_range"));
     double p[3], r[9];
-    if (run.fp && run.backend == Backend::kModel) {
+    if (run.fp && run.backend != Backend::kRef) {
         const kh_fp_dh_cfg& c = run.fpcfg.cfg;
-        uint64_t qf[KH_FP_DH_MAX_JOINTS] = {0}, pf[3], rf[9];
+        uint64_t qf[KH_FP_DH_MAX_JOINTS] = {0}, y[12];
         for (std::size_t j = 0; j < n; j++) qf[j] = kh_fp_from_double(c.f, q[j]);
+        unsigned dom = 0;
+        if (run.backend == Backend::kRtl) {
+            std::string error;
+            if (!run.fprtl->pose(qf, c.n_joints, y, dom, error))
+                return RowResult::internal(nan_row("error"), "internal failure of the RTL core: " + error);
+        } else {
+            dom = kh_fp_dh(&c, qf, y, y + 3) & KH_FP_DH_DOMAIN;
+        }
         // an angle within the limits but beyond the sin/cos units' domain (|q| >= 2^10)
-        if (kh_fp_dh(&c, qf, pf, rf) & KH_FP_DH_DOMAIN)
+        if (dom)
             return RowResult::ok(nan_row("out_of_range"));
-        for (int k = 0; k < 3; k++) p[k] = kh_fp_to_double(c.f, pf[k]);
-        for (int k = 0; k < 9; k++) r[k] = kh_fp_to_double(c.f, rf[k]);
+        for (int k = 0; k < 12; k++) (k < 3 ? p[k] : r[k - 3]) = kh_fp_to_double(c.f, y[k]);
     } else if (run.backend == Backend::kRef) {
         const Eigen::Isometry3d T = ref_fk(run.robot, q);
         for (int k = 0; k < 3; k++) {

@@ -36,7 +36,8 @@ bool parse_fp_arith(const std::string& arith, kh_fp_fmt& f, std::string& error)
     return true;
 }
 
-bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig& cfg, std::string& error)
+bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig& cfg, std::string& error,
+                  std::string* gen_dir)
 {
     std::string robot_text;
     if (!slurp(robot_file, robot_text)) {
@@ -60,9 +61,9 @@ bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig&
             return false;
         }
         std::ofstream(dir / (name + ".json")) << spec;
-        std::fprintf(stderr, "kinhls: fk: generating the (%u,%u) floating-point DH program for %s (rtl_gen, cached in %s)\n",
+        std::fprintf(stderr, "kinhls: fk: generating the (%u,%u) floating-point DH program and RTL for %s (rtl_gen, cached in %s)\n",
                      unsigned(f.e), unsigned(f.m), robot_file.c_str(), dir.c_str());
-        if (!run_rtl_gen("fpdh --fmt " + shell_quote((dir / (name + ".json")).string()) + " --robot " +
+        if (!run_rtl_gen("fpdh --rtl --fmt " + shell_quote((dir / (name + ".json")).string()) + " --robot " +
                              shell_quote(robot_file) + " --out " + shell_quote((dir / "gen").string()),
                          (dir / "rtl_gen.log").string(), error))
             return false;
@@ -77,6 +78,16 @@ bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig&
         fs::copy_file(found, done, fs::copy_options::overwrite_existing, ec);
         if (ec) {
             error = "cannot write " + done.string() + ": " + ec.message();
+            return false;
+        }
+    }
+    if (gen_dir) {
+        gen_dir->clear();
+        for (const auto& d : fs::directory_iterator(dir / "gen", ec))
+            if (d.is_directory())
+                *gen_dir = d.path().string();
+        if (gen_dir->empty()) {
+            error = "the kernel cache " + dir.string() + " is incomplete; delete it and try again";
             return false;
         }
     }

@@ -15,7 +15,9 @@ namespace kh::cli {
 // error empty when it does not look like one, with error set when it does but is not valid.
 bool parse_fp_arith(const std::string& arith, kh_fp_fmt& f, std::string& error);
 
-// The configuration of robot_file in f; false with a message for the user.
-bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig& cfg, std::string& error);
+// The configuration of robot_file in f; false with a message for the user. The cache holds the
+// chain's RTL too (rtl_gen fpdh --rtl); with gen_dir, *gen_dir receives its directory.
+bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig& cfg, std::string& error,
+                  std::string* gen_dir = nullptr);
 
 }  // namespace kh::cli

@@ -131,8 +131,6 @@ for bad in fp:1,3 fp:8,60 fp:8 fp:x,y; do
     [ $rc -eq 2 ] && grep -q -- "--arith" "$T/err" && [ ! -s "$T/out" ] || fail "arith $bad (rc $rc)"
 done
 pass "--arith fp:1,3, fp:8,60, fp:8, fp:x,y: exit 2 with a message"
-run "" fk --robot puma560 --arith fp32 --backend rtl
-[ $rc -eq 2 ] && grep -q "not built yet" "$T/err" && pass "--arith fp32 --backend rtl (no RTL yet): exit 2" || fail "fp rtl"
 run "" fk --robot puma560 --arith fp32 --config "$ROOT/specs/dh/d12.json"
 [ $rc -eq 2 ] && grep -q -- "--config" "$T/err" && pass "--arith fp32 with --config: exit 2" || fail "fp config"
 run "" fk --robot puma560 --arith bogus
@@ -147,9 +145,15 @@ if [ "$RTL" = rtl ]; then
     run "$ROWS" fk --robot "$T/arm.yaml"
     cp "$T/out" "$T/model"
     run "$ROWS" fk --robot "$T/arm.yaml" --backend rtl
-    [ $rc -eq 0 ] && cmp -s "$T/out" "$T/model" && grep -q "building the RTL core" "$T/err" \
+    [ $rc -eq 0 ] && cmp -s "$T/out" "$T/model" && grep -q "building the RTL core of" "$T/err" \
         && pass "--backend rtl: verilated on first use (message on stderr), rows identical to the model's" \
         || fail "backend rtl (rc $rc)"
+    # the floating-point chain's pipeline, generated and verilated on first use: == the model
+    run "$ROWS" fk --robot "$T/arm.yaml" --arith fp:6,17
+    cp "$T/out" "$T/fpmodel"
+    run "$ROWS" fk --robot "$T/arm.yaml" --arith fp:6,17 --backend rtl
+    [ $rc -eq 0 ] && cmp -s "$T/out" "$T/fpmodel" && grep -q "building the floating-point DH core" "$T/err" \
+        && pass "--arith fp:6,17 --backend rtl: the generated pipeline prints what the model prints" || fail "fp rtl (rc $rc)"
 fi
 run "0 0 300 0 0
 " fk --robot sanchez5 --config "$ROOT/specs/dh/d12.json"

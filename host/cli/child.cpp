@@ -1,0 +1,87 @@
+// child.cpp - see child.hpp.
+#include "child.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+
+#include "fk_kernel.hpp"
+
+namespace kh::cli {
+
+namespace fs = std::filesystem;
+
+bool verilate_once(const std::string& dir, const std::string& exe_name, const std::string& top,
+                   const std::string& top_v, const std::string& ydir, const std::string& driver_cpp,
+                   const std::string& what, std::string& error)
+{
+    if (fs::exists(fs::path(dir) / exe_name))
+        return true;
+    std::fprintf(stderr, "kinhls: building %s with Verilator (once; cached in %s)\n", what.c_str(), dir.c_str());
+    const std::string log = (fs::path(dir) / ("verilator_" + exe_name + ".log")).string();
+    const std::string cmd = "cd " + shell_quote(dir) + " && verilator --cc --exe --build -O3 -j 2 --top-module " + top +
+                            " --Mdir obj_" + exe_name + " -o " + exe_name + " -y " + shell_quote(ydir) + " " +
+                            shell_quote(top_v) + " " + shell_quote(driver_cpp) + " > " + shell_quote(log) +
+                            " 2>&1 && mv obj_" + exe_name + "/" + exe_name + " .";
+    if (std::system(cmd.c_str()) != 0 || !fs::exists(fs::path(dir) / exe_name)) {
+        error = "building " + what + " failed (is verilator installed? scripts/deps.sh); log: " + log;
+        return false;
+    }
+    return true;
+}
+
+std::unique_ptr<Child> Child::start(const std::string& exe, std::string& error)
+{
+    int in_pipe[2], out_pipe[2];
+    if (pipe(in_pipe) != 0 || pipe(out_pipe) != 0) {
+        error = "cannot create pipes for the simulated core";
+        return nullptr;
+    }
+    const pid_t pid = fork();
+    if (pid < 0) {
+        error = "cannot start the simulated core";
+        return nullptr;
+    }
+    if (pid == 0) {
+        dup2(in_pipe[0], 0);
+        dup2(out_pipe[1], 1);
+        close(in_pipe[1]);
+        close(out_pipe[0]);
+        execl(exe.c_str(), exe.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    close(in_pipe[0]);
+    close(out_pipe[1]);
+    std::signal(SIGPIPE, SIG_IGN);  // a dead child is reported by exchange(), not by a signal
+    return std::unique_ptr<Child>(new Child(pid, fdopen(in_pipe[1], "w"), fdopen(out_pipe[0], "r")));
+}
+
+Child::~Child()
+{
+    std::fclose(to_);  // end of input: the driver exits
+    std::fclose(from_);
+    int st = 0;
+    waitpid(pid_, &st, 0);
+}
+
+bool Child::exchange(const std::string& line, std::string& reply, std::string& error)
+{
+    std::fprintf(to_, "%s\n", line.c_str());
+    std::fflush(to_);
+    char buf[2048];
+    if (!std::fgets(buf, sizeof buf, from_)) {
+        error = "the simulated core exited";
+        return false;
+    }
+    reply = buf;
+    if (reply.rfind("timeout", 0) == 0) {
+        error = "the simulated core did not answer (timeout)";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace kh::cli
