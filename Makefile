@@ -80,8 +80,9 @@ lint: rtl
 	  done; echo "lint: $$n DH kernels (pipelined with its delay-line RAM and add/subtract modules, folded, bit-serial, CFR-CORDIC) clean"
 	@set -e; n=0; for d in $(BUILD)/gen/fp/*/; do k=$$(basename $$d); for op in add sub mul sin cos atan; do \
 	  verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_$$op $$d/kh_fp_$${k}_$$op.v; n=$$((n+1)); done; \
-	  if [ -f $$d/kh_fp_$${k}_fk5_pipe.v ]; then verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_fk5_pipe $$d/kh_fp_$${k}_fk5_pipe.v; n=$$((n+1)); fi; \
-	  done; echo "lint: $$n floating-point operators and seed 002 kernels (with their cores) clean"
+	  if [ -f $$d/kh_fp_$${k}_fk5_pipe.v ]; then verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_fk5_pipe $$d/kh_fp_$${k}_fk5_pipe.v; \
+	    verilator --lint-only -Wall -y $$d --top-module kh_fp_$${k}_fk5_sched $$d/kh_fp_$${k}_fk5_sched.v; n=$$((n+2)); fi; \
+	  done; echo "lint: $$n floating-point operators and seed 002 kernels (pipelined and scheduled, with their cores) clean"
 	@set -e; n=0; for d in $(BUILD)/gen/fpdh/*/; do k=$$(basename $$d); \
 	  verilator --lint-only -Wall -y $$d --top-module kh_fpdh_$${k}_pipe $$d/kh_fpdh_$${k}_pipe.v; n=$$((n+1)); \
 	  done; echo "lint: $$n floating-point DH chains (fp32, the built-in robots, pipelined) clean"

@@ -225,7 +225,7 @@ def cmd_fp(args) -> int:
         lat["atan"] = (acl, tl)
         modules["atan"] = f"kh_fp_{f.name}_atan"
         sources["atan"] = [f"kh_fp_{f.name}_atan.v", f"kh_fp_{f.name}_atan_core.v"]
-        extra = []
+        extra, sched_facts = [], None
         if f.fk5_robot:
             try:
                 rb = robot.load_any(f.fk5_robot)
@@ -243,8 +243,16 @@ def cmd_fp(args) -> int:
             sources["fk5_pipe"] = [f"kh_fp_{f.name}_fk5_pipe.v", f"kh_fp_{f.name}_fk5_pipe_core.v",
                                    f"kh_fp_{f.name}_sincos_core.v"] + \
                 [f"kh_fp_{f.name}_{op}_core.v" for op in ("mul", "add", "sub")]
+            st, sf = verilog_fp_fk5.emit_sched(f, banner + f"\nrobot: {os.path.relpath(rb.path)}", consts, ul)
+            _write(os.path.join(d, f"kh_fp_{f.name}_fk5_sched.v"), st)
+            modules["fk5_sched"] = f"kh_fp_{f.name}_fk5_sched"
+            sources["fk5_sched"] = [f"kh_fp_{f.name}_fk5_sched.v", f"kh_fp_{f.name}_sincos_core.v",
+                                    f"kh_fp_{f.name}_mul_core.v", f"kh_fp_{f.name}_add_core.v"]
+            sched_facts = sf
             sym = f"KH_FP_{f.name.upper()}_FK5"
-            extra = [f"/* seed 002's robot for the fk5 kernels: {rb.name} (d1, d2, l2 in the format) */",
+            extra = [f"/* the scheduled kernel: one pose per {sf['cycles']} cycles from the input handshake */",
+                     f"#define KH_FP_{f.name.upper()}_FK5_SCHED_CYCLES {sf['cycles']}",
+                     f"/* seed 002's robot for the fk5 kernels: {rb.name} (d1, d2, l2 in the format) */",
                      f"#define {sym}_D1 UINT64_C(0x{consts['d1']:x})", f"#define {sym}_D2 UINT64_C(0x{consts['d2']:x})",
                      f"#define {sym}_L2 UINT64_C(0x{consts['l2']:x})"]
         _write(os.path.join(d, f"kh_fp_{f.name}.h"), verilog_fp.header(f, banner, lat, extra))
@@ -254,10 +262,16 @@ def cmd_fp(args) -> int:
         if "fk5_pipe" in modules:
             ports["fk5_pipe"] = {"inputs": [[f"s_q{i}", N] for i in range(5)],
                                  "outputs": [[f"m_{o}", N] for o in verilog_fp_fk5.OUTS] + [["m_status", 1]]}
+            ports["fk5_sched"] = ports["fk5_pipe"]
         meta = {"name": f.name, "kind": "fp", "e": f.e, "m": f.m, "ftz": f.ftz, "modules": modules,
                 "sources": sources, "ports": ports, "generated_by": banner,
                 **{f"{op}_latency": t for op, (c, t) in lat.items()},
                 **{f"{op}_core_latency": c for op, (c, t) in lat.items()}}
+        if sched_facts:
+            # one pose at a time: its cycles from the input handshake, and in which cycle after
+            # it each output leaves its unit (seed 002's Table 7)
+            meta.update({"fk5_sched_cycles": sched_facts["cycles"], "fk5_sched_outputs": sched_facts["outputs"],
+                         "fk5_sched_units": sched_facts["units"]})
         _write(os.path.join(d, f"kh_fp_{f.name}.json"), json.dumps(meta, indent=2) + "\n")
     return 0
 

@@ -8,7 +8,7 @@ file, rounded to the format by the generator as the C model's kh_fp_from_double 
 """
 from __future__ import annotations
 
-from . import verilog_fp_flow
+from . import verilog_fp_flow, verilog_fp_sched
 from .verilog_fp import FpFormat, round_to_format
 
 # (result, operator, operand, operand); "-x" is x negated (exact: the sign flips)
@@ -65,3 +65,9 @@ def emit_pipe_top(f: FpFormat, banner: str, core_latency: int) -> tuple[str, int
     m_status (1: an angle outside the sin/cos domain, every result NaN)."""
     return verilog_fp_flow.emit_top(f, f"kh_fp_{f.name}_fk5_pipe", f"kh_fp_{f.name}_fk5_pipe_core", banner,
                                     flow({}), core_latency, "seed 002's closed form, pipelined")
+
+
+def emit_sched(f: FpFormat, banner: str, consts: dict, lat: dict) -> tuple[str, dict]:
+    """kh_fp_<fmt>_fk5_sched: the kernel as seed 002 builds it, 4 multipliers, 2 add/subtract
+    units and 4 sin/cos units (its 8 trig units) under a cycle counter, one pose at a time."""
+    return verilog_fp_sched.emit_core(f, f"kh_fp_{f.name}_fk5_sched", banner, flow(consts), lat, 4, 2)

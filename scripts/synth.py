@@ -168,8 +168,8 @@ def one(core, variant, args):
                     if k in meta},
            # pipelined cores (pipe, cfr, every floating-point unit): a pose per clock; folded and
            # bit-serial: one at a time
-           "latency_cycles": meta[f"{variant}_cycles"] if variant in ("fold", "serial") else meta[f"{variant}_latency"],
-           "ii_cycles": meta[f"{variant}_cycles"] if variant in ("fold", "serial") else 1}
+           "latency_cycles": meta[f"{variant}_cycles"] if f"{variant}_cycles" in meta else meta[f"{variant}_latency"],
+           "ii_cycles": meta[f"{variant}_cycles"] if f"{variant}_cycles" in meta else 1}
     if "ports" in meta:
         meta = {**meta, **meta["ports"][variant]}
     if not args.no_generic:
@@ -192,7 +192,7 @@ def main():
     ap.add_argument("--core")
     ap.add_argument("--variant", default="pipe",
                     help="pipe, fold, serial, cfr; for a floating-point format: add, sub, mul, sin, cos, "
-                         "atan, fk5_pipe")
+                         "atan, fk5_pipe, fk5_sched")
     ap.add_argument("--all", action="store_true", help="every generated core, both variants")
     ap.add_argument("--build", default=os.path.join(TOP, "build"))
     ap.add_argument("--freq", type=float, default=150.0, help="nextpnr target in MHz")

@@ -184,7 +184,7 @@ if(KH_WITH_RTL)
       add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_fk5_cosim.cpp)
       target_compile_definitions(${t} PRIVATE
         KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_FMT=KH_FP_${F}_FMT KH_FMT_H="kh_fp_${f}.h" KH_SYM=KH_FP_${F}
-        KH_CYCLES=KH_FP_${F}_FK5_PIPE_LATENCY KH_TEST_NAME=CosimFp${F}Fk5Pipe)
+        KH_CYCLES=KH_FP_${F}_FK5_PIPE_LATENCY KH_II=1 KH_TEST_NAME=CosimFp${F}Fk5Pipe)
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       verilate(${t} SOURCES ${d}/${top}.v ${d}/${top}_core.v ${d}/kh_fp_${f}_sincos_core.v
@@ -193,6 +193,20 @@ if(KH_WITH_RTL)
                VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
       # a large model: -O1 halves the compile time of its generated C++
       target_compile_options(${t} PRIVATE -O1)
+      add_test(NAME ${t} COMMAND ${t})
+      set_tests_properties(${t} PROPERTIES LABELS "cosim")
+      # the same closed form scheduled on 4 multipliers and 2 adders, one pose at a time
+      set(t cosim_fp_${f}_fk5_sched)
+      set(top kh_fp_${f}_fk5_sched)
+      add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_fk5_cosim.cpp)
+      target_compile_definitions(${t} PRIVATE
+        KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_FMT=KH_FP_${F}_FMT KH_FMT_H="kh_fp_${f}.h" KH_SYM=KH_FP_${F}
+        KH_CYCLES=KH_FP_${F}_FK5_SCHED_CYCLES KH_II=KH_FP_${F}_FK5_SCHED_CYCLES KH_TEST_NAME=CosimFp${F}Fk5Sched)
+      target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
+      target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
+      verilate(${t} SOURCES ${d}/${top}.v ${d}/kh_fp_${f}_sincos_core.v ${d}/kh_fp_${f}_mul_core.v
+               ${d}/kh_fp_${f}_add_core.v TOP_MODULE ${top} PREFIX V${top} TRACE
+               VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
       add_test(NAME ${t} COMMAND ${t})
       set_tests_properties(${t} PROPERTIES LABELS "cosim")
     endif()

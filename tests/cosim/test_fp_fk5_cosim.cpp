@@ -1,7 +1,9 @@
 // test_fp_fk5_cosim.cpp - the generated seed 002 kernel (kh_fp_<fmt>_fk5_pipe) == the C model
-// kh_fp_fk5 with w = f, bit for bit, pose and status. Built once per format spec that names a
-// robot, with KH_VTOP / KH_VTOP_H, KH_FMT_H, KH_FMT, KH_SYM (the header's KH_FP_<NAME>),
-// KH_CYCLES (the top's latency) and KH_TEST_NAME.
+// kh_fp_fk5 with w = f, bit for bit, pose and status; and so is the scheduled kernel
+// (kh_fp_<fmt>_fk5_sched, one pose at a time). Built once per format spec that names a robot and
+// kernel, with KH_VTOP / KH_VTOP_H, KH_FMT_H, KH_FMT, KH_SYM (the header's KH_FP_<NAME>),
+// KH_CYCLES (the top's latency), KH_II (cycles per pose: 1 for the pipeline, KH_CYCLES for the
+// scheduled kernel) and KH_TEST_NAME.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -129,9 +131,9 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     auto r = h.run(random_inputs(n, 5), o);
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
-    EXPECT_EQ(r.cycles, n + KH_CYCLES) << "II = 1: n poses in n + latency cycles";
-    std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = 1)\n",
-                (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles);
+    EXPECT_EQ(r.cycles, (n - 1) * KH_II + KH_CYCLES + 1) << "a pose every KH_II cycles after the first";
+    std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = %d)\n",
+                (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles, (int)KH_II);
 }
 
 }  // namespace
