@@ -61,6 +61,8 @@ run: build
 	scripts/report_biped.py --build $(BUILD)
 	@echo
 	scripts/report_dh.py --build $(BUILD)
+	@echo
+	scripts/report_fp.py --build $(BUILD)
 
 lint: rtl
 	@set -e; n=0; for f in $(BUILD)/gen/cordic/*/*.v; do \
