@@ -127,6 +127,14 @@ class _Unit:
         self.stages += 1
 
 
+def _signed_bits(lo: int, hi: int) -> int:
+    """Bits of a two's-complement word that holds every integer in [lo, hi]."""
+    n = 1
+    while not (-(1 << (n - 1)) <= lo and hi < (1 << (n - 1))):
+        n += 1
+    return n
+
+
 def _unpack(f: FpFormat, U: _Unit, x: str, neg: str = "") -> None:
     """Fields and classes of operand x (a wire of f.n bits): {x}_s, {x}_e (the exponent with 1
     for subnormals), {x}_g (significand, 0 for zeros and flushed subnormals), {x}_zero, _inf,
@@ -196,7 +204,9 @@ def _add_core(f: FpFormat, U: _Unit, sub: bool) -> str:
     P = M + 1
     WA = P + 3                      # significand, guard, round, sticky
     DW = _clog2(WA + 1)             # alignment shift, clamped to WA
-    EW = E + 3                      # signed exponent in normalization
+    # signed exponent in normalization: ex + 1 down to ex - lz, lz <= WA + 1 (a format with few
+    # exponent bits and many fraction bits needs more than E + 3)
+    EW = max(E + 3, _signed_bits(-(P + 5), 1 << E))
     LW = _clog2(WA + 2)
     W, R = U.P.wire, U.P.reg
     # st1: unpack, specials, order by magnitude (|x| >= |y|)
@@ -273,7 +283,8 @@ def _mul_core(f: FpFormat, U: _Unit) -> str:
     E, M, N = f.e, f.m, f.n
     P = M + 1
     PW = 2 * P
-    EW = E + 3
+    # signed exponent of the product's top bit, ea + eb - bias + 1, down to that minus lz <= PW
+    EW = max(E + 3, _signed_bits(3 - f.bias - PW - 1, 1 << (E + 1)))
     LW = _clog2(PW + 1)
     W, R = U.P.wire, U.P.reg
     # st1: unpack, specials

@@ -79,4 +79,13 @@ done
 awk 'BEGIN { srand(10); for (i = 0; i < 200; i++) printf "0x%04x 0x%04x\n", int(rand() * 65536), int(rand() * 65536) }' >"$T/in3"
 "$K" fp --op mul --fmt 5,10 --ftz --in "$T/in3" >"$T/model" 2>"$T/err" && "$K" fp --op mul --fmt 5,10 --ftz --in "$T/in3" --backend rtl >"$T/rtl" 2>"$T/err" \
     && cmp -s "$T/model" "$T/rtl" && pass "mul (5,10) --ftz, a format generated on demand: rtl == model on 200 rows" || fail "mul 5,10 rtl"
+# a format with few exponent and many fraction bits (the exponent words of add and mul need more
+# than E + 3 bits there; they once came out too narrow): rtl == model, subnormals included
+awk 'BEGIN { srand(11); for (i = 0; i < 1000; i++) printf "0x%03x%04x%04x 0x%03x%04x%04x\n",
+    int(rand() * (rand() < 0.3 ? 1 : 4096)), int(rand() * 65536), int(rand() * 65536),
+    int(rand() * (rand() < 0.3 ? 1 : 4096)), int(rand() * 65536), int(rand() * 65536) }' >"$T/in4"
+for op in add mul; do
+    "$K" fp --op $op --fmt 3,40 --in "$T/in4" >"$T/model" 2>"$T/err" && "$K" fp --op $op --fmt 3,40 --in "$T/in4" --backend rtl >"$T/rtl" 2>"$T/err" \
+        && cmp -s "$T/model" "$T/rtl" && pass "$op (3,40): rtl == model on 1000 rows" || fail "$op 3,40 rtl"
+done
 echo "1..$n"
