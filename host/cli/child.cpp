@@ -1,6 +1,8 @@
 // child.cpp - see child.hpp.
 #include "child.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +15,25 @@
 namespace kh::cli {
 
 namespace fs = std::filesystem;
+
+DirLock::DirLock(const std::string& dir)
+{
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    fd_ = open((fs::path(dir) / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ >= 0 && flock(fd_, LOCK_EX) != 0) {
+        close(fd_);
+        fd_ = -1;
+    }
+}
+
+DirLock::~DirLock()
+{
+    if (fd_ >= 0) {
+        flock(fd_, LOCK_UN);
+        close(fd_);
+    }
+}
 
 bool verilate_once(const std::string& dir, const std::string& exe_name, const std::string& top,
                    const std::string& top_v, const std::string& ydir, const std::string& driver_cpp,

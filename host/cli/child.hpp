@@ -1,6 +1,7 @@
-// child.hpp - what the RTL backends of kinhls share: a Verilator model built once into the
-// cache around a driver program (host/cli/*_rtl_driver.cpp), and that program run as a child
-// process spoken to one line at a time.
+// child.hpp - what the generated backends of kinhls share: a lock on a cache directory (two
+// kinhls runs that need the same kernel generate it once, the second waits), a Verilator model
+// built once into the cache around a driver program (host/cli/*_rtl_driver.cpp), and that
+// program run as a child process spoken to one line at a time.
 #pragma once
 
 #include <sys/types.h>
@@ -10,6 +11,19 @@
 #include <string>
 
 namespace kh::cli {
+
+// Holds an exclusive lock on dir/.lock (creating dir) while it lives; without a lock file (a
+// read-only cache) it holds nothing, and the cache works as before.
+class DirLock {
+public:
+    explicit DirLock(const std::string& dir);
+    ~DirLock();
+    DirLock(const DirLock&) = delete;
+    DirLock& operator=(const DirLock&) = delete;
+
+private:
+    int fd_ = -1;
+};
 
 // Verilates top (file top_v, other modules found in ydir) with driver_cpp into dir/exe_name,
 // unless it is there; what says what is built (the message on stderr). false with a message.

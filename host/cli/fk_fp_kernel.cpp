@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "csv.hpp"
+#include "child.hpp"
 #include "fk_kernel.hpp"
 
 namespace kh::cli {
@@ -53,6 +54,7 @@ bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig&
                   static_cast<unsigned long long>(fnv1a(robot_text, fnv1a(spec, fnv1a(KH_GEN_FINGERPRINT)))));
     const fs::path dir = fs::path(KH_CACHE_DIR) / "fpdh" / key;
     const fs::path done = dir / "config.json";
+    const DirLock lock(dir.string());  // another kinhls generating the same kernel: wait for it
     std::error_code ec;
     if (!fs::exists(done)) {
         fs::create_directories(dir / "gen", ec);

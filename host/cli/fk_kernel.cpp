@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "child.hpp"
 #include "kh_dh_config.hpp"
 
 namespace kh::cli {
@@ -94,6 +95,7 @@ bool fk_kernel(const FkKernelRequest& req, kh_dh_cfg& cfg, std::string& error, s
                   static_cast<unsigned long long>(fnv1a(robot_text, fnv1a(spec_text, fnv1a(KH_GEN_FINGERPRINT)))));
     const fs::path dir = fs::path(KH_CACHE_DIR) / "dh" / key;
     const fs::path done = dir / "config.json";
+    const DirLock lock(dir.string());  // another kinhls generating the same kernel: wait for it
     if (!fs::exists(done)) {
         fs::create_directories(dir / "gen", ec);
         if (ec) {

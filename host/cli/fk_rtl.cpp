@@ -44,6 +44,7 @@ std::unique_ptr<FkRtl> make_fk_rtl(const FkKernelRequest& req, const kh_dh_cfg& 
     const fs::path g(gen_dir), dir = g.parent_path().parent_path();
     const std::string tag = g.filename().string();
     const fs::path rtl = dir / "rtl";
+    const DirLock lock(rtl.string());  // another kinhls building the same core: wait for it
     if (!fs::exists(rtl / "fk_rtl")) {
         std::error_code ec;
         fs::create_directories(rtl, ec);

@@ -55,6 +55,7 @@ std::unique_ptr<FpRtl> make_fp_rtl(const kh_fp_fmt& f, const std::string& op, st
     const fs::path dir = fs::path(KH_CACHE_DIR) / "fp" / key, gen = dir / "gen" / name;
     const fs::path exe = dir / ("fp_rtl_" + op);
     std::error_code ec;
+    const DirLock lock(dir.string());  // another kinhls building the same unit: wait for it
     if (!fs::exists(gen / ("kh_fp_" + name + ".json"))) {
         fs::create_directories(dir, ec);
         if (ec) {

@@ -47,6 +47,7 @@ std::unique_ptr<FpDhRtl> make_fpdh_rtl(const std::string& gen_dir, unsigned n_jo
 {
     const fs::path g(gen_dir), rtl = g.parent_path().parent_path() / "rtl";
     const std::string tag = g.filename().string(), top = "kh_fpdh_" + tag + "_pipe";
+    const DirLock lock(rtl.string());  // another kinhls building the same core: wait for it
     if (!fs::exists(rtl / "fpdh_rtl")) {
         std::error_code ec;
         fs::create_directories(rtl, ec);

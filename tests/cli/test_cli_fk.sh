@@ -91,6 +91,15 @@ run "0 0
 run "0 0
 " fk --robot "$T/arm.yaml"
 [ $rc -eq 0 ] && ! grep -q "generating" "$T/err" && pass "second use: from the cache, no message" || fail "cache"
+# two runs at once on a robot file the cache has not seen: one generates, the other waits for
+# it (a lock on the cache entry) and reads the result; both print the same poses
+sed "s/^# run .*/# run $$-$RANDOM-$(date +%s%N)-concurrent/" "$T/arm.yaml" >"$T/arm2.yaml"
+printf '0 0\n0.5 -0.5\n' >"$T/q2"
+"$K" fk --robot "$T/arm2.yaml" --in "$T/q2" >"$T/c1" 2>"$T/e1" & p1=$!
+"$K" fk --robot "$T/arm2.yaml" --in "$T/q2" >"$T/c2" 2>"$T/e2" & p2=$!
+wait $p1; r1=$?; wait $p2; r2=$?
+[ $r1 -eq 0 ] && [ $r2 -eq 0 ] && cmp -s "$T/c1" "$T/c2" && [ "$(cat "$T/e1" "$T/e2" | grep -c generating)" -eq 1 ] \
+    && pass "two concurrent runs on a new robot file: generated once, same poses" || fail "concurrent runs ($r1 $r2)"
 
 # --- options ---------------------------------------------------------------------------------
 # --- floating point: the DH chain's C model in a format (docs/fp.md) -----------------------------
