@@ -34,20 +34,21 @@ def _slit(w: int, v: int) -> str:
     return f"{w}'sd{v}" if v >= 0 else f"-{w}'sd{-v}"
 
 
-def _below_normals(P: Stages, NW: int) -> None:
-    """In an open stage: the NW-bit significand "ns" with exponent "es" of a result below the
-    smallest normal shifted right by 1 - es (sticky into its last bit), es raised to 1."""
+def _below_normals(P: Stages, NW: int, n: str = "ns", e: str = "es") -> None:
+    """In an open stage: the NW-bit significand n with exponent e of a result below the
+    smallest normal shifted right by 1 - e (sticky into its last bit), e raised to 1."""
     W, S, v = P.wire, P.set, P.v
     RW = vpipe._clog2(NW + 2)
-    es = v("es")
-    W(f"wire signed [{SW - 1}:0] {P.w('rse')} = {_slit(SW, 1)} - {es};")
-    rse = P.w("rse")
-    W(f"wire [{RW - 1}:0] {P.w('rs')} = {es} >= {_slit(SW, 1)} ? {RW}'d0 : {rse} > {_slit(SW, NW + 1)} ? "
+    es = v(e)
+    x = "" if n == "ns" else n   # the wires of a second shift in the same stage
+    W(f"wire signed [{SW - 1}:0] {P.w('rse' + x)} = {_slit(SW, 1)} - {es};")
+    rse = P.w("rse" + x)
+    W(f"wire [{RW - 1}:0] {P.w('rs' + x)} = {es} >= {_slit(SW, 1)} ? {RW}'d0 : {rse} > {_slit(SW, NW + 1)} ? "
       f"{RW}'d{NW + 1} : {rse}[{RW - 1}:0];")
-    W(f"wire [{2 * NW + 1}:0] {P.w('t')} = {{{v('ns')}, 1'b0, {NW + 1}'d0}} >> {P.w('rs')};")
-    t = P.w("t")
-    S("ns", NW, f"{{{t}[{2 * NW + 1}:{NW + 3}], {t}[{NW + 2}] || (|{t}[{NW + 1}:0])}}")
-    S("es", SW, f"{es} >= {_slit(SW, 1)} ? {es} : {_slit(SW, 1)}", signed=True)
+    W(f"wire [{2 * NW + 1}:0] {P.w('t' + x)} = {{{v(n)}, 1'b0, {NW + 1}'d0}} >> {P.w('rs' + x)};")
+    t = P.w("t" + x)
+    S(n, NW, f"{{{t}[{2 * NW + 1}:{NW + 3}], {t}[{NW + 2}] || (|{t}[{NW + 1}:0])}}")
+    S(e, SW, f"{es} >= {_slit(SW, 1)} ? {es} : {_slit(SW, 1)}", signed=True)
 
 
 def _round_window(f: FpFormat, P: Stages, val: str, width: int, e: str, tag: str, out: str) -> None:
@@ -281,11 +282,14 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     P.drop("er", "aC")
     P.end()
 
-    # below the smallest normal (tiny |x|, sin only): shift right by 1 - e with sticky
+    # below the smallest normal (tiny |x|, sin only): shift right by 1 - e with sticky; with
+    # E = 2 the smallest normal is 1, and cos r (>= 0.70) can be below it too
     NW = 2 * q + 1
     if not f.ftz:
         P.begin()
         _below_normals(P, NW)
+        if bias < 2:
+            _below_normals(P, q + 1, "nc", "ec")
         P.end()
 
     # round both, then the quadrant: sin |x| = (sin r, cos r, -sin r, -cos r)[k mod 4],
@@ -530,14 +534,28 @@ def emit_atan_core(f: FpFormat, banner: str) -> tuple[str, int]:
     if not f.ftz:
         _below_normals(P, NS)
     P.end()
+    if bias < 2 and not f.ftz:
+        # E = 2: the smallest normal is 1, and pi/4 -+ ... can be below it: normalize res, then
+        # shift it below the normals as the small path is
+        P.begin()
+        S("nr", q + 1, f"{v('res')} << {v('lzr')}")
+        S("er", SW, f"{_slit(SW, bias)} - $signed({{{SW - RLW}'d0, {v('lzr')}}})", signed=True)
+        P.drop("res", "lzr")
+        P.end()
+        P.begin()
+        _below_normals(P, q + 1, "nr", "er")
+        P.end()
+        nr, er = v("nr"), v("er")
 
     # round either form; sign and specials
     P.begin()
     W("/* verilator lint_off UNUSEDSIGNAL */  // positive: the sign is x's")
     _round_window(f, P, v("ns"), NS, v("es"), "s", "ys")
-    W(f"wire [{q}:0] {P.w('nr')} = {v('res')} << {v('lzr')};")
-    W(f"wire signed [{SW - 1}:0] {P.w('er')} = {_slit(SW, bias)} - $signed({{{SW - RLW}'d0, {v('lzr')}}});")
-    _round_window(f, P, P.w("nr"), q + 1, P.w("er"), "r", "yr")
+    if not (bias < 2 and not f.ftz):
+        W(f"wire [{q}:0] {P.w('nr')} = {v('res')} << {v('lzr')};")
+        W(f"wire signed [{SW - 1}:0] {P.w('er')} = {_slit(SW, bias)} - $signed({{{SW - RLW}'d0, {v('lzr')}}});")
+        nr, er = P.w("nr"), P.w("er")
+    _round_window(f, P, nr, q + 1, er, "r", "yr")
     W("/* verilator lint_on UNUSEDSIGNAL */")
     W(f"wire [{N - 2}:0] {P.w('yv')} = {v('small')} ? {P.w('ys')}[{N - 2}:0] : {P.w('yr')}[{N - 2}:0];")
     S("y", N, f"{v('spec')} ? {v('spec_v')} : {{{v('sx')}, {P.w('yv')}}}")
