@@ -39,6 +39,9 @@ ENTRY = {"p_x": "p0", "p_y": "p1", "p_z": "p2", "x_x": "r0", "y_x": "r1", "z_x":
 
 
 def sh(cmd):
+    if not os.path.exists(cmd[0]):
+        print(f"report_fp: {cmd[0]} is missing (make build first); its table stays empty", file=sys.stderr)
+        return subprocess.CompletedProcess(cmd, 127, "", "")
     return subprocess.run(cmd, capture_output=True, text=True)
 
 
