@@ -188,6 +188,53 @@ TEST(FpFk5, EightGuardBitsInsideBring6x17And11x31Within2xOfTheFloor)
     check_format(11, 31, 8, 20000, 2.0);
 }
 
+// The flush-to-zero binary32 kernel (the one that fits the ECP5, docs/fp.md) against the IEEE
+// one over the seed's ranges, drawn uniformly as the seed's Table 6 is, and the corners of the
+// box with 0 and one ulp inside them. Drawn so, no operand or result comes near the subnormals:
+// the smallest nonzero magnitudes are products of up to three cosines of angles near 90
+// degrees, above 1e-23. Only a joint angle below 2^-126 rad (a subnormal sine) would be
+// flushed, and the test does not claim those. A flush that touched normal numbers, or a
+// rounding that differed between the two, shows as a mismatch.
+TEST(FpFk5, FlushToZeroChangesNoBitOfTheBinary32PoseOverTheSeedsRanges)
+{
+    const kh::Robot robot = kh::load_robot("sanchez5");
+    const double d1 = robot.links[0].d, d2 = robot.links[1].d, l2 = robot.links[1].a;
+    const kh_fp_fmt f{8, 23, 0}, fz{8, 23, 1};
+    const kh_fp_fk5_cfg ieee{f, f, kh_fp_from_double(f, d1), kh_fp_from_double(f, d2), kh_fp_from_double(f, l2)};
+    const kh_fp_fk5_cfg ftz{fz, fz, ieee.d1, ieee.d2, ieee.l2};
+    const double deg = M_PI / 180;
+    const double lo[5] = {-90 * deg, -35 * deg, 160, -90 * deg, -90 * deg};
+    const double hi[5] = {90 * deg, 20 * deg, 760, 90 * deg, 90 * deg};
+    std::mt19937_64 rng(32);
+    std::uniform_real_distribution<double> u(0, 1);
+    long mismatches = 0, n = 0;
+    auto one = [&](const double raw[5]) {
+        uint64_t q[5], p[3], r[9], pz[3], rz[9];
+        for (int i = 0; i < 5; i++) q[i] = kh_fp_from_double(f, raw[i]);
+        const unsigned a = kh_fp_fk5(&ieee, q, p, r), b = kh_fp_fk5(&ftz, q, pz, rz);
+        bool same = a == b;
+        for (int i = 0; i < 3; i++) same = same && p[i] == pz[i];
+        for (int i = 0; i < 9; i++) same = same && r[i] == rz[i];
+        mismatches += !same;
+        n++;
+    };
+    // every corner of the box, with 0 and the range ends (and their neighbours one ulp in)
+    for (int c = 0; c < 243; c++) {
+        double raw[5];
+        for (int i = 0, k = c; i < 5; i++, k /= 3) raw[i] = k % 3 == 0 ? lo[i] : k % 3 == 1 ? hi[i] : (i == 2 ? 460.0 : 0.0);
+        one(raw);
+        for (double& x : raw) x = std::nextafter((float)x, 0.0f);
+        one(raw);
+    }
+    for (int s = 0; s < 200000; s++) {
+        double raw[5];
+        for (int i = 0; i < 5; i++) raw[i] = lo[i] + (hi[i] - lo[i]) * u(rng);
+        one(raw);
+    }
+    std::printf("[fk5] binary32, flush-to-zero against IEEE: %ld poses, %ld differ\n", n, mismatches);
+    EXPECT_EQ(mismatches, 0);
+}
+
 // The exact closed form itself against the Eigen DH chain of the robot file (so that the
 // reference above is the robot's kinematics and not a copy of the kernel's equations).
 TEST(FpFk5, TheExactClosedFormIsTheRobotFilesDhChain)
