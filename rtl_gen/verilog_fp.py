@@ -162,22 +162,28 @@ def _round_pack(f: FpFormat, U: _Unit, s: str, e: str, EW: int, kept: str, rnd: 
     bit) and significand kept (P bits; top bit 0 only for a subnormal with e = 1, or for zero)
     with round bit rnd and sticky stk to nearest even, and pack it into {out} (f.n bits).
     Overflow gives infinity; with ftz a result below the smallest normal after rounding (to
-    P bits, exponent unbounded) gives a zero of its sign."""
+    P bits, exponent unbounded) gives a zero of its sign.
+
+    For the clock, nothing waits on the increment but a choice: the exponent's tests are made
+    on e and on e + 1 beside it, and the carry out of the increment picks one. When it carries,
+    kept + 1 = 2^P, so the fraction bits are kept + 1's low bits either way."""
     E, M = f.e, f.m
     P = M + 1
     W = U.P.wire
+    top = (1 << E) - 1
     W(f"wire {out}_inc = {rnd} && ({stk} || {kept}[0]);")
     W(f"wire [{P}:0] {out}_k = {{1'b0, {kept}}} + {{{P}'d0, {out}_inc}};")
-    W(f"wire signed [{EW - 1}:0] {out}_e = {out}_k[{P}] ? {e} + {EW}'sd1 : {e};")
-    W(f"wire [{M - 1}:0] {out}_fr = {out}_k[{P}] ? {M}'d0 : {out}_k[{M - 1}:0];")
-    W(f"wire [{E - 1}:0] {out}_fe = ({out}_k[{P}] || {out}_k[{M}]) ? {out}_e[{E - 1}:0] : {E}'d0;")
-    W(f"wire {out}_ovf = {out}_e >= {EW}'sd{(1 << E) - 1};")
+    W(f"wire [{E - 1}:0] {out}_e1 = {e}[{E - 1}:0] + {E}'d1;  // the field: e + 1's low E bits")
+    W(f"wire {out}_c = {out}_k[{P}];  // kept + inc = 2^P")
+    W(f"wire [{E - 1}:0] {out}_fe = {out}_c ? {out}_e1 : {out}_k[{M}] ? {e}[{E - 1}:0] : {E}'d0;")
+    W(f"wire {out}_ovf = {out}_c ? {e} >= {EW}'sd{top - 1} : {e} >= {EW}'sd{top};")
     if f.ftz:
-        W(f"wire {out}_tiny = {out}_e < {EW}'sd1 || !({out}_k[{P}] || {out}_k[{M}]);")
+        W(f"wire {out}_tiny = {out}_c ? {e} < {EW}'sd0 : ({e} < {EW}'sd1 || !{out}_k[{M}]);")
         W(f"wire [{f.n - 1}:0] {out} = {out}_tiny ? {{{s}, {E + M}'d0}} : "
-          f"{out}_ovf ? {{{s}, {{{E}{{1'b1}}}}, {M}'d0}} : {{{s}, {out}_fe, {out}_fr}};")
+          f"{out}_ovf ? {{{s}, {{{E}{{1'b1}}}}, {M}'d0}} : {{{s}, {out}_fe, {out}_k[{M - 1}:0]}};")
     else:
-        W(f"wire [{f.n - 1}:0] {out} = {out}_ovf ? {{{s}, {{{E}{{1'b1}}}}, {M}'d0}} : {{{s}, {out}_fe, {out}_fr}};")
+        W(f"wire [{f.n - 1}:0] {out} = {out}_ovf ? {{{s}, {{{E}{{1'b1}}}}, {M}'d0}} : "
+          f"{{{s}, {out}_fe, {out}_k[{M - 1}:0]}};")
 
 
 def _specials(f: FpFormat, U: _Unit, out: str, mul: bool) -> None:

@@ -2,7 +2,7 @@
 the arithmetic of hls/primitives/kh_fp_trig.c, whose contract (and every constant) is
 rtl_gen/fp_trig.py's. The stages follow the model's steps:
 
-  unpack | 2/pi products | k | k C products | k C | X - k C, k C - X | |r| | leading zeros |
+  unpack | 2/pi products | 2/pi product | k | k C products | k C | X - k C, k C - X | |r| | leading zeros |
   normalize (q + 1 bits of |r|) | r at q bits | r^2 products | z | Horner, two stages a step,
   sin and cos side by side | r S products | r S, C normalized | below the normals | round |
   quadrant and specials
@@ -62,6 +62,18 @@ def _round_window(f: FpFormat, P: Stages, val: str, width: int, e: str, tag: str
     _round_pack(f, _Shim(P), "1'b0", e, SW, P.w("k" + tag), P.w("rb" + tag), P.w("sb" + tag), P.w(out))
 
 
+def _round_bits(f: FpFormat, P: Stages, val: str, width: int, tag: str) -> None:
+    """In an open stage: registers k<tag> (the kept bits of the positive width-bit significand
+    val, leading one at its top) and i<tag> (round up: round bit and sticky or odd), for a
+    _round_pack in the next stage; val's ride ends."""
+    Pb = f.m + 1
+    x = P.v(val)
+    P.wire(f"wire {P.w('sb' + tag)} = |{x}[{width - Pb - 2}:0];")
+    P.set("k" + tag, Pb, f"{x}[{width - 1}:{width - Pb}]")
+    P.set("i" + tag, 1, f"{x}[{width - Pb - 1}] && ({P.w('sb' + tag)} || {x}[{width - Pb}])")
+    P.drop(val)
+
+
 def sincos_params(f: FpFormat) -> dict:
     k = fp_trig.constants()
     m = f.m
@@ -104,19 +116,25 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     W(f"wire [{LZW - 1}:0] w1_lz = clz{Pb}(w1_sig);")
     W(f"wire signed [{SW - 1}:0] w1_ex = (w1_be == {E}'d0 ? {_slit(SW, 1)} : $signed({{{SW - E}'d0, w1_be}})) - "
       f"{_slit(SW, bias + M)};")
-    W(f"wire signed [{SW - 1}:0] w1_lead = w1_ex + {_slit(SW, M)} - $signed({{{SW - LZW}'d0, w1_lz}});")
-    W(f"wire w1_nan = (&w1_be) || w1_lead >= {_slit(SW, DL)};  // NaN, infinity, or |x| >= 2^{DL}")
+    # |x| >= 2^DL needs a normal x (a subnormal's leading one is below 2^(1 - bias) <= 1), whose
+    # leading one is at be - bias: a test on be alone, beside the leading-zero count
+    big = f"w1_be >= {_lit(E, bias + DL)}" if bias + DL < (1 << E) - 1 else "1'b0"
+    W(f"wire w1_nan = (&w1_be) || {big};  // NaN, infinity, or |x| >= 2^{DL}")
     zero = "w1_be == 0" if f.ftz else f"w1_be == {E}'d0 && w1_fr == {M}'d0"
     W(f"wire w1_zero = {zero};")
     S("sx", 1, f"{x}[{N - 1}]")
     S("sig", Pb, "w1_sig")
     S("lz", LZW, "w1_lz")
-    S("lead", SW, "w1_lead", signed=True)
+    S("ex", SW, "w1_ex", signed=True)      # |x|'s leading one, ex + M - lz, in stage 2
     W("/* verilator lint_off UNUSEDSIGNAL */  // 0..10 on the reduction path")
     W(f"wire [{SW - 1}:0] w1_o = w1_ex + {_slit(SW, M + 1)};")
     W("/* verilator lint_on UNUSEDSIGNAL */")
     S("o", 4, "w1_o[3:0]")                 # ex + M + 1 in 0..10 on the reduction path
-    S("small", 1, f"w1_lead < {_slit(SW, -1)}")
+    # small: the leading one below 2^-1. A normal x's is at be - bias; a subnormal's at
+    # 1 - bias - lz, below 2^-1 unless bias = 1 (E = 2) and lz <= 1
+    small_sub = "1'b1" if bias >= 3 else f"w1_lz > {_lit(LZW, 1)}"
+    small_nrm = f"w1_be < {_lit(E, bias - 1)}" if bias >= 2 else "1'b0"
+    S("small", 1, f"w1_be == {E}'d0 ? {small_sub} : {small_nrm}")
     S("spec", 1, "w1_nan || w1_zero")
     S("spec_s", N, f"w1_nan ? {nan} : {{{x}[{N - 1}], {N - 1}'d0}}")
     S("spec_c", N, f"w1_nan ? {nan} : {one}")
@@ -133,86 +151,99 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     S("X", XW, f"w2_xb << {v('o')}")
     W(f"wire [{q}:0] w2_rs = {{{q + 1 - Pb}'d0, {v('sig')}}} << ({q - M} + {v('lz')});")
     S("rs_small", q + 1, "w2_rs")
-    P.drop("sig", "lz")
+    S("lead", SW, f"{v('ex')} + {_slit(SW, M)} - $signed({{{SW - LZW}'d0, {v('lz')}}})", signed=True)
+    P.drop("sig", "lz", "ex")
     P.end()
 
-    # 3: k = round(sig 2/pi 2^(ex - K2)) = (floor(kp / 2^(t - 1)) + 1) >> 1, t - 1 = K2 + M - o
+    # 3: k = round(sig 2/pi 2^(ex - K2)) = (floor(kp / 2^(t - 1)) + 1) >> 1, t - 1 = K2 + M - o: kp
     P.begin()
     KPW = Pb + c2w
     W("/* verilator lint_off UNUSEDSIGNAL */  // the bits below k's rounding place")
     W(f"wire [{KPW - 1}:0] w3_kp = {mul_sum(P, parts, KPW)};")
     W("/* verilator lint_on UNUSEDSIGNAL */")
     lo = K2 + M - 10
-    W(f"wire [{KPW - lo - 1}:0] w3_kc = w3_kp[{KPW - 1}:{lo}];")
-    W("/* verilator lint_off UNUSEDSIGNAL */  // k < 2^KW on the reduction path")
-    W(f"wire [{KPW - lo - 1}:0] w3_u = w3_kc >> (4'd10 - {v('o')});")
-    W(f"wire [{KPW - lo}:0] w3_k = ({{1'b0, w3_u}} + 1) >> 1;")
-    W("/* verilator lint_on UNUSEDSIGNAL */")
-    S("k", KW, f"w3_k[{KW - 1}:0]")
-    P.drop("o")
+    S("kq", KPW - lo, f"w3_kp[{KPW - 1}:{lo}]")
     P.end()
 
-    # 4: k C in pieces; the quadrant
+    # 4: k from the product (a stage of its own for the clock: the product's carry chain and
+    # the rounding's are not in series)
     P.begin()
-    W(f"wire [{CW - 1}:0] w4_c = {CW}'d{k['cfr']};")
-    parts = mul_pieces(P, "kc", v("k"), KW, "w4_c", CW, lut=True)  # k < 2^KW times a constant
+    W("/* verilator lint_off UNUSEDSIGNAL */  // k < 2^KW on the reduction path")
+    W(f"wire [{KPW - lo - 1}:0] w4_u = {v('kq')} >> (4'd10 - {v('o')});")
+    W(f"wire [{KPW - lo}:0] w4_k = ({{1'b0, w4_u}} + 1) >> 1;")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    S("k", KW, f"w4_k[{KW - 1}:0]")
+    P.drop("o", "kq")
+    P.end()
+
+    # 5: k C in pieces; the quadrant
+    P.begin()
+    W(f"wire [{CW - 1}:0] w5_c = {CW}'d{k['cfr']};")
+    parts = mul_pieces(P, "kc", v("k"), KW, "w5_c", CW, lut=True)  # k < 2^KW times a constant
     S("quad", 2, f"{v('small')} ? 2'd0 : {v('k')}[1:0]")
     P.drop("k")
     P.end()
 
-    # 5: k C
+    # 6: k C
     P.begin()
     S("kC", KCW, mul_sum(P, parts, KCW))
     P.end()
 
-    # 6: X - k C and k C - X side by side
+    # 7: X - k C and k C - X side by side
     P.begin()
     S("d1", DW, f"{{{DW - XW}'d0, {v('X')}}} - {{{DW - KCW}'d0, {v('kC')}}}")
     S("d2", DW, f"{{{DW - KCW}'d0, {v('kC')}}} - {{{DW - XW}'d0, {v('X')}}}")
     P.drop("X", "kC")
     P.end()
 
-    # 7: |r| 2^fr (below 2^fr: |r| < 1) and r's sign
+    # 8: |r| 2^fr (below 2^fr: |r| < 1) and r's sign
     P.begin()
-    W(f"wire w7_neg = {v('d1')}[{DW - 1}];")
+    W(f"wire w8_neg = {v('d1')}[{DW - 1}];")
     W("/* verilator lint_off UNUSEDSIGNAL */  // |r| < 1")
-    W(f"wire [{DW - 1}:0] w7_a = w7_neg ? {v('d2')} : {v('d1')};")
+    W(f"wire [{DW - 1}:0] w8_a = w8_neg ? {v('d2')} : {v('d1')};")
     W("/* verilator lint_on UNUSEDSIGNAL */")
-    S("A", fr, f"w7_a[{fr - 1}:0]")
-    S("rneg", 1, f"!{v('small')} && w7_neg")
+    S("A", fr, f"w8_a[{fr - 1}:0]")
+    S("rneg", 1, f"!{v('small')} && w8_neg")
     P.drop("d1", "d2")
     P.end()
 
-    # 8: leading zeros of |r|
+    # 9: leading zeros of |r|
     P.begin()
     FRW = vpipe._clog2(fr + 1)
     P.funcs += vpipe.clz_function(f"clz{fr}", fr)
     S("lzA", FRW, f"clz{fr}({v('A')})")
     P.end()
 
-    # 9: q + 1 bits of |r| (truncated), its exponent er (|r| in [2^er, 2^(er + 1))); the small path
+    # 10: q + 1 bits of |r| (truncated), its exponent er (|r| in [2^er, 2^(er + 1))); the small path
     P.begin()
     W("/* verilator lint_off UNUSEDSIGNAL */  // truncated to q + 1 bits")
-    W(f"wire [{fr - 1}:0] w9_n = {v('A')} << {v('lzA')};")
+    W(f"wire [{fr - 1}:0] w10_n = {v('A')} << {v('lzA')};")
     W("/* verilator lint_on UNUSEDSIGNAL */")
-    W(f"wire signed [{SW - 1}:0] w9_er = {_slit(SW, -1)} - $signed({{{SW - FRW}'d0, {v('lzA')}}});")
-    S("rs", q + 1, f"{v('small')} ? {v('rs_small')} : w9_n[{fr - 1}:{fr - q - 1}]")
-    S("er", SW, f"{v('small')} ? {v('lead')} : w9_er", signed=True)
+    W(f"wire signed [{SW - 1}:0] w10_er = {_slit(SW, -1)} - $signed({{{SW - FRW}'d0, {v('lzA')}}});")
+    S("rs", q + 1, f"{v('small')} ? {v('rs_small')} : w10_n[{fr - 1}:{fr - q - 1}]")
+    S("er", SW, f"{v('small')} ? {v('lead')} : w10_er", signed=True)
+    # stage 10's shift, -er clamped to q + 1, from lead and lzA beside the normalization
+    RSW = vpipe._clog2(q + 2)
+    lead, lzA = v("lead"), v("lzA")
+    W("/* verilator lint_off UNUSEDSIGNAL */  // the low bits, once -lead <= q + 1")
+    W(f"wire signed [{SW - 1}:0] w10_nl = -{lead};")
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    W(f"wire [{RSW - 1}:0] w10_cs = {lead} < {_slit(SW, -(q + 1))} ? {RSW}'d{q + 1} : w10_nl[{RSW - 1}:0];")
+    W(f"wire [{RSW - 1}:0] w10_ca = {lzA} > {FRW}'d{q} ? {RSW}'d{q + 1} : {lzA}[{RSW - 1}:0] + {RSW}'d1;")
+    S("shc", RSW, f"{v('small')} ? w10_cs : w10_ca")
     P.drop("A", "lzA", "rs_small", "lead", "small")
     P.end()
 
-    # 10: r at q bits, rq = rs >> -er (er <= -1; 0 once the shift passes q)
+    # 11: r at q bits, rq = rs >> -er (er <= -1; 0 once the shift passes q)
     P.begin()
-    RSW = vpipe._clog2(q + 2)
-    W(f"wire signed [{SW - 1}:0] w10_sh = -{v('er')};")
-    W(f"wire [{RSW - 1}:0] w10_c = w10_sh > {_slit(SW, q + 1)} ? {RSW}'d{q + 1} : w10_sh[{RSW - 1}:0];")
     W("/* verilator lint_off UNUSEDSIGNAL */  // rs >> 1 or further: below 2^q")
-    W(f"wire [{q}:0] w10_rq = {v('rs')} >> w10_c;")
+    W(f"wire [{q}:0] w11_rq = {v('rs')} >> {v('shc')};")
     W("/* verilator lint_on UNUSEDSIGNAL */")
-    S("rq", q, f"w10_rq[{q - 1}:0]")
+    S("rq", q, f"w11_rq[{q - 1}:0]")
+    P.drop("shc")
     P.end()
 
-    # 11, 12: z = rq^2 >> q
+    # 12, 13: z = rq^2 >> q
     P.begin()
     parts = mul_pieces(P, "zz", v("rq"), q, v("rq"), q)
     P.drop("rq")
@@ -292,22 +323,30 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
             _below_normals(P, q + 1, "nc", "ec")
         P.end()
 
-    # round both, then the quadrant: sin |x| = (sin r, cos r, -sin r, -cos r)[k mod 4],
+    # round both in two stages (for the clock: the sticky's OR tree, then the increment's
+    # carry and the packing), then the quadrant: sin |x| = (sin r, cos r, -sin r, -cos r)[k mod 4],
     # cos |x| = (cos r, -sin r, -cos r, sin r)[k mod 4]; sin r has r's sign, sin x x's
     P.begin()
-    W("/* verilator lint_off UNUSEDSIGNAL */  // |sin r|: its sign is r's")
-    _round_window(f, P, v("ns"), NW, v("es"), "s", "sr")
-    W("/* verilator lint_on UNUSEDSIGNAL */")
-    _round_window(f, P, v("nc"), q + 1, v("ec"), "c", "cr")
+    _round_bits(f, P, "ns", NW, "s")
+    _round_bits(f, P, "nc", q + 1, "c")
     quad = v("quad")
+    S("fs", 1, f"{quad}[1] ^ {v('sx')}")
+    S("fc", 1, f"{quad}[1] ^ {quad}[0]")
+    S("q0", 1, f"{quad}[0]")
+    P.drop("quad", "sx")
+    P.end()
+    P.begin()
+    W("/* verilator lint_off UNUSEDSIGNAL */  // |sin r|: its sign is r's")
+    _round_pack(f, _Shim(P), "1'b0", v("es"), SW, v("ks"), v("is"), "1'b1", P.w("sr"))
+    W("/* verilator lint_on UNUSEDSIGNAL */")
+    _round_pack(f, _Shim(P), "1'b0", v("ec"), SW, v("kc"), v("ic"), "1'b1", P.w("cr"))
+    q0 = v("q0")
     sr = f"{{{v('rneg')}, {P.w('sr')}[{N - 2}:0]}}"
     cr = P.w("cr")
-    W(f"wire [{N - 1}:0] {P.w('vs')} = {quad}[0] ? {cr} : {sr};")
-    W(f"wire [{N - 1}:0] {P.w('vc')} = {quad}[0] ? {sr} : {cr};")
-    W(f"wire {P.w('fs')} = {quad}[1] ^ {v('sx')};")
-    W(f"wire {P.w('fc')} = {quad}[1] ^ {quad}[0];")
-    S("s", N, f"{v('spec')} ? {v('spec_s')} : {P.w('vs')} ^ {{{P.w('fs')}, {N - 1}'d0}}")
-    S("c", N, f"{v('spec')} ? {v('spec_c')} : {P.w('vc')} ^ {{{P.w('fc')}, {N - 1}'d0}}")
+    W(f"wire [{N - 1}:0] {P.w('vs')} = {q0} ? {cr} : {sr};")
+    W(f"wire [{N - 1}:0] {P.w('vc')} = {q0} ? {sr} : {cr};")
+    S("s", N, f"{v('spec')} ? {v('spec_s')} : {P.w('vs')} ^ {{{v('fs')}, {N - 1}'d0}}")
+    S("c", N, f"{v('spec')} ? {v('spec_c')} : {P.w('vc')} ^ {{{v('fc')}, {N - 1}'d0}}")
     P.keep_only("s", "c")
     P.end()
 
