@@ -155,7 +155,8 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     P.drop("sig", "lz", "ex")
     P.end()
 
-    # 3: k = round(sig 2/pi 2^(ex - K2)) = (floor(kp / 2^(t - 1)) + 1) >> 1, t - 1 = K2 + M - o: kp
+    # 3: the product kp = sig * 2/pi, of which stage 4 rounds k = round(sig 2/pi 2^(ex - K2))
+    # = (floor(kp / 2^(t - 1)) + 1) >> 1, t - 1 = K2 + M - o; kept from bit K2 + M - 10 up
     P.begin()
     KPW = Pb + c2w
     W("/* verilator lint_off UNUSEDSIGNAL */  // the bits below k's rounding place")
