@@ -25,7 +25,7 @@ target_link_libraries(test_fp_trig PRIVATE kh_hls GTest::gtest_main ${KH_MPFR_LI
 gtest_discover_tests(test_fp_trig PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 if(KH_WITH_RTL)
-  find_package(verilator REQUIRED HINTS /usr/share/verilator)
+  include(${CMAKE_SOURCE_DIR}/cmake/cosim.cmake)
   foreach(core ${KH_CORDIC_CORES})
     set(d ${KH_GEN_DIR}/cordic/${core})
     string(TOUPPER ${core} CORE)
@@ -58,10 +58,7 @@ if(KH_WITH_RTL)
         KH_TEST_NAME=${tname})
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      verilate(${t} SOURCES ${d}/${top}.v TOP_MODULE ${top} PREFIX V${top} TRACE
-               VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-      add_test(NAME ${t} COMMAND ${t})
-      set_tests_properties(${t} PROPERTIES LABELS "cosim")
+      kh_cosim(${t} TOP ${top} SOURCES ${d}/${top}.v)
     endforeach()
   endforeach()
   foreach(k ${KH_DH_KERNELS})
@@ -113,13 +110,17 @@ if(KH_WITH_RTL)
         "KH_DRIVE_JOINTS=${drive}")
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      verilate(${t} SOURCES ${vsrc} TOP_MODULE ${top} PREFIX V${top} TRACE
-               VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
+      set(args "")
+      if(variant STREQUAL "serial")
+        # 2,320 to 4,105 clocks a pose: 10^5 poses took 91 to 148 s per robot (2026-12-17),
+        # too much of `make test`'s 20 minutes; 2 x 10^4 (7 x 10^7 clocks for the PUMA 560)
+        # took 17 to 32 s. The 10^5 runs are in docs/dh_fk.md; `make test-long` runs more.
+        set(args --vectors 20000)
+      endif()
+      kh_cosim(${t} TOP ${top} SOURCES ${vsrc} ARGS ${args})
       # the DH cores are large: -O1 halves the compile time of their generated C++, and the
       # simulations are short (100k vectors in seconds either way)
       target_compile_options(${t} PRIVATE -O1)
-      add_test(NAME ${t} COMMAND ${t})
-      set_tests_properties(${t} PROPERTIES LABELS "cosim")
     endforeach()
   endforeach()
   foreach(k ${KH_BIPED_KERNELS})
@@ -146,10 +147,7 @@ if(KH_WITH_RTL)
         KH_PIPE=${pipe} KH_CYCLES=${cycles} KH_TEST_NAME=${tn})
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      verilate(${t} SOURCES ${vsrc} TOP_MODULE ${top} PREFIX V${top} TRACE
-               VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-      add_test(NAME ${t} COMMAND ${t})
-      set_tests_properties(${t} PROPERTIES LABELS "cosim")
+      kh_cosim(${t} TOP ${top} SOURCES ${vsrc})
     endforeach()
   endforeach()
   foreach(f ${KH_FP_FORMATS})
@@ -171,10 +169,7 @@ if(KH_WITH_RTL)
         KH_OP=${op_id} KH_CYCLES=KH_FP_${F}_${OP}_LATENCY KH_TEST_NAME=CosimFp${F}${OP})
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      verilate(${t} SOURCES ${d}/${top}.v ${d}/${core}.v TOP_MODULE ${top} PREFIX V${top} TRACE
-               VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-      add_test(NAME ${t} COMMAND ${t})
-      set_tests_properties(${t} PROPERTIES LABELS "cosim")
+      kh_cosim(${t} TOP ${top} SOURCES ${d}/${top}.v ${d}/${core}.v)
       math(EXPR op_id "${op_id} + 1")
     endforeach()
     # seed 002's kernel, when the format spec names its robot
@@ -187,14 +182,10 @@ if(KH_WITH_RTL)
         KH_CYCLES=KH_FP_${F}_FK5_PIPE_LATENCY KH_II=1 KH_TEST_NAME=CosimFp${F}Fk5Pipe)
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      verilate(${t} SOURCES ${d}/${top}.v ${d}/${top}_core.v ${d}/kh_fp_${f}_sincos_core.v
-               ${d}/kh_fp_${f}_mul_core.v ${d}/kh_fp_${f}_add_core.v ${d}/kh_fp_${f}_sub_core.v
-               TOP_MODULE ${top} PREFIX V${top} TRACE
-               VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
+      kh_cosim(${t} TOP ${top} SOURCES ${d}/${top}.v ${d}/${top}_core.v ${d}/kh_fp_${f}_sincos_core.v
+               ${d}/kh_fp_${f}_mul_core.v ${d}/kh_fp_${f}_add_core.v ${d}/kh_fp_${f}_sub_core.v)
       # a large model: -O1 halves the compile time of its generated C++
       target_compile_options(${t} PRIVATE -O1)
-      add_test(NAME ${t} COMMAND ${t})
-      set_tests_properties(${t} PROPERTIES LABELS "cosim")
       # the same closed form scheduled on 4 multipliers and 2 adders, one pose at a time
       set(t cosim_fp_${f}_fk5_sched)
       set(top kh_fp_${f}_fk5_sched)
@@ -204,11 +195,8 @@ if(KH_WITH_RTL)
         KH_CYCLES=KH_FP_${F}_FK5_SCHED_CYCLES KH_II=KH_FP_${F}_FK5_SCHED_CYCLES KH_TEST_NAME=CosimFp${F}Fk5Sched)
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      verilate(${t} SOURCES ${d}/${top}.v ${d}/kh_fp_${f}_sincos_core.v ${d}/kh_fp_${f}_mul_core.v
-               ${d}/kh_fp_${f}_add_core.v TOP_MODULE ${top} PREFIX V${top} TRACE
-               VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
-      add_test(NAME ${t} COMMAND ${t})
-      set_tests_properties(${t} PROPERTIES LABELS "cosim")
+      kh_cosim(${t} TOP ${top} SOURCES ${d}/${top}.v ${d}/kh_fp_${f}_sincos_core.v ${d}/kh_fp_${f}_mul_core.v
+               ${d}/kh_fp_${f}_add_core.v)
     endif()
   endforeach()
   # the floating-point DH chain's pipeline: two small robots with every kind of operation
@@ -244,12 +232,9 @@ if(KH_WITH_RTL)
       KH_FPDH_JSON="${d}/kh_fpdh_${tag}.json" KH_CYCLES=${lat} KH_TEST_NAME=CosimFpDh_${tag})
     target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim)
     target_link_libraries(${t} PRIVATE kh_hls kh_dh_host GTest::gtest)
-    verilate(${t} SOURCES ${srcs} TOP_MODULE ${top} PREFIX V${top} TRACE
-             VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
+    kh_cosim(${t} TOP ${top} SOURCES ${srcs})
     # a large model: -O1 halves the compile time of its generated C++
     target_compile_options(${t} PRIVATE -O1)
-    add_test(NAME ${t} COMMAND ${t})
-    set_tests_properties(${t} PROPERTIES LABELS "cosim")
   endforeach()
   # the synthesized add/subtract body (Yosys $alu) == the simulated one, every width, every core
   find_program(KH_YOSYS yosys REQUIRED)

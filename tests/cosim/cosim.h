@@ -14,7 +14,9 @@
 
 #include <gtest/gtest.h>
 #include <verilated.h>
+#if VM_TRACE
 #include <verilated_vcd_c.h>
+#endif
 
 #include <chrono>
 #include <cstdint>
@@ -59,6 +61,12 @@ inline std::string& trace_request()
     return f;
 }
 
+// Whether the model was verilated with tracing (CMake option KH_TRACE, off by default: the
+// trace code is a fifth of a model's C++ and only --trace uses it).
+constexpr bool trace_built = VM_TRACE != 0;
+constexpr const char* trace_hint = "this cosimulation was built without tracing; configure with "
+                                   "-DKH_TRACE=ON (cmake -S . -B build/release -DKH_TRACE=ON) and rebuild";
+
 template <class A>
 class Harness {
 public:
@@ -70,19 +78,28 @@ public:
 
     ~Harness()
     {
+#if VM_TRACE
         if (vcd_) vcd_->close();
+#endif
         top_->final();
     }
 
     Top& top() { return *top_; }
 
+    // A trace requested of a model built without tracing is refused before a cycle runs (by
+    // cosim_main.h for --trace); a test that asks for one here fails with the same hint.
     void open_trace(const std::string& file)
     {
-        if (file.empty() || vcd_) return;
+        if (file.empty()) return;
+#if VM_TRACE
+        if (vcd_) return;
         ctx_->traceEverOn(true);
         vcd_ = std::make_unique<VerilatedVcdC>();
         top_->trace(vcd_.get(), 99);
         vcd_->open(file.c_str());
+#else
+        ADD_FAILURE() << "cannot write " << file << ": " << trace_hint;
+#endif
     }
 
     void reset()
@@ -100,10 +117,10 @@ public:
     {
         top_->clk = 0;
         top_->eval();
-        if (vcd_) vcd_->dump(time_++);
+        dump();
         top_->clk = 1;
         top_->eval();
-        if (vcd_) vcd_->dump(time_++);
+        dump();
         cycles_++;
     }
 
@@ -184,9 +201,19 @@ public:
     }
 
 private:
+    void dump()
+    {
+#if VM_TRACE
+        if (vcd_) vcd_->dump(time_);
+#endif
+        time_++;
+    }
+
     std::unique_ptr<VerilatedContext> ctx_;
     std::unique_ptr<Top> top_;
+#if VM_TRACE
     std::unique_ptr<VerilatedVcdC> vcd_;
+#endif
     uint64_t cycles_ = 0;
     uint64_t time_ = 0;
 };

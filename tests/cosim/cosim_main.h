@@ -1,12 +1,13 @@
 // cosim_main.h - main() for cosimulation tests: gtest plus the harness's own options.
 //   --vectors N   random vectors per test (default 100000)
 //   --seed S      seed of the vector and handshake generators (default 1)
-//   --trace FILE  write a VCD of the simulation
+//   --trace FILE  write a VCD of the simulation (models verilated with -DKH_TRACE=ON)
 #pragma once
 
 #include <gtest/gtest.h>
 #include <verilated.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -40,6 +41,10 @@ int main(int argc, char** argv)
         } else if (const char* v = take("--seed")) {
             kh::cosim::seed_option() = std::strtoull(v, nullptr, 10);
         } else if (const char* v = take("--trace")) {
+            if (!kh::cosim::trace_built) {
+                std::fprintf(stderr, "--trace %s: %s\n", v, kh::cosim::trace_hint);
+                return 2;
+            }
             kh::cosim::trace_request() = v;
         } else {
             argv[out++] = argv[i];
