@@ -62,5 +62,5 @@ add_test(NAME cli_ik COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_ik.sh $
 set_tests_properties(cli_ik PROPERTIES LABELS "unit")
 add_test(NAME cli_fk COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fk.sh $<TARGET_FILE:kinhls> ${KH_CLI_TEST_RTL})
 set_tests_properties(cli_fk PROPERTIES LABELS "unit")
-add_test(NAME cli_fp COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fp.sh $<TARGET_FILE:kinhls>)
+add_test(NAME cli_fp COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fp.sh $<TARGET_FILE:kinhls> ${KH_CLI_TEST_RTL})
 set_tests_properties(cli_fp PROPERTIES LABELS "unit")

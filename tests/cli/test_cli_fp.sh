@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # test_cli_fp.sh - `kinhls fp` against its contract (SPEC 3.2): one line per check, stop at the
-# first failure. Usage: tests/cli/test_cli_fp.sh path/to/kinhls
+# first failure. Usage: tests/cli/test_cli_fp.sh path/to/kinhls [rtl|nortl]
 set -u
-K=${1:?usage: $0 path/to/kinhls}
+K=${1:?usage: $0 path/to/kinhls [rtl|nortl]}
+# rtl (default): also check --backend rtl, which generates and verilates each unit on first use;
+# nortl: the build without Verilator (the sanitizer build) checks the model only
+RTL=${2:-rtl}
 . "$(dirname "$0")/lib.sh"
 
 "$K" fp --help >"$T/out" 2>"$T/err" && grep -q -- '--fmt E,M' "$T/out" && pass "kinhls fp --help exits 0" || fail "fp --help"
@@ -69,30 +72,32 @@ run "" fp --op tan --fmt 8,23
 [ $rc -eq 2 ] && grep -q "expected add, sub, mul, sin, cos or atan" "$T/err" && pass "unknown --op: exit 2" || fail "unknown op"
 run "" fp --op add
 [ $rc -eq 2 ] && grep -q -- "--fmt E,M is required" "$T/err" && pass "missing --fmt: exit 2" || fail "missing fmt"
-# --backend rtl: the generated unit (built on first use into the build's cache) == the model
-awk 'BEGIN { srand(9); for (i = 0; i < 200; i++) printf "0x%06x 0x%06x\n", int(rand() * 16777216), int(rand() * 16777216) }' >"$T/in2"
-for op in add sin; do
-    [ $op = sin ] && f="$T/in" || f="$T/in2"
-    "$K" fp --op $op --fmt 6,17 --in "$f" >"$T/model" 2>"$T/err" && "$K" fp --op $op --fmt 6,17 --in "$f" --backend rtl >"$T/rtl" 2>"$T/err" \
-        && cmp -s "$T/model" "$T/rtl" && pass "$op (6,17): rtl == model on $(($(wc -l <"$T/rtl") - 1)) rows" || fail "$op rtl vs model"
-done
-awk 'BEGIN { srand(10); for (i = 0; i < 200; i++) printf "0x%04x 0x%04x\n", int(rand() * 65536), int(rand() * 65536) }' >"$T/in3"
-"$K" fp --op mul --fmt 5,10 --ftz --in "$T/in3" >"$T/model" 2>"$T/err" && "$K" fp --op mul --fmt 5,10 --ftz --in "$T/in3" --backend rtl >"$T/rtl" 2>"$T/err" \
-    && cmp -s "$T/model" "$T/rtl" && pass "mul (5,10) --ftz, a format generated on demand: rtl == model on 200 rows" || fail "mul 5,10 rtl"
-# a format with few exponent and many fraction bits (the exponent words of add and mul need more
-# than E + 3 bits there; they once came out too narrow): rtl == model, subnormals included
-awk 'BEGIN { srand(11); for (i = 0; i < 1000; i++) printf "0x%03x%04x%04x 0x%03x%04x%04x\n",
-    int(rand() * (rand() < 0.3 ? 1 : 4096)), int(rand() * 65536), int(rand() * 65536),
-    int(rand() * (rand() < 0.3 ? 1 : 4096)), int(rand() * 65536), int(rand() * 65536) }' >"$T/in4"
-for op in add mul; do
-    "$K" fp --op $op --fmt 3,40 --in "$T/in4" >"$T/model" 2>"$T/err" && "$K" fp --op $op --fmt 3,40 --in "$T/in4" --backend rtl >"$T/rtl" 2>"$T/err" \
-        && cmp -s "$T/model" "$T/rtl" && pass "$op (3,40): rtl == model on 1000 rows" || fail "$op 3,40 rtl"
-done
-# E = 2: the smallest normal is 1, so cos and atan results go below it (their units once assumed
-# they could not): rtl == model on every 128th pattern of (2,20)
-awk 'BEGIN { for (i = 0; i < 8388608; i += 128 * 16 + 7) printf "0x%06x\n", i }' >"$T/in5"
-for op in cos atan; do
-    "$K" fp --op $op --fmt 2,20 --in "$T/in5" >"$T/model" 2>"$T/err" && "$K" fp --op $op --fmt 2,20 --in "$T/in5" --backend rtl >"$T/rtl" 2>"$T/err" \
-        && cmp -s "$T/model" "$T/rtl" && pass "$op (2,20): rtl == model on $(($(wc -l <"$T/rtl") - 1)) rows" || fail "$op 2,20 rtl"
-done
+if [ "$RTL" = rtl ]; then
+    # --backend rtl: the generated unit (built on first use into the build's cache) == the model
+    awk 'BEGIN { srand(9); for (i = 0; i < 200; i++) printf "0x%06x 0x%06x\n", int(rand() * 16777216), int(rand() * 16777216) }' >"$T/in2"
+    for op in add sin; do
+        [ $op = sin ] && f="$T/in" || f="$T/in2"
+        "$K" fp --op $op --fmt 6,17 --in "$f" >"$T/model" 2>"$T/err" && "$K" fp --op $op --fmt 6,17 --in "$f" --backend rtl >"$T/rtl" 2>"$T/err" \
+            && cmp -s "$T/model" "$T/rtl" && pass "$op (6,17): rtl == model on $(($(wc -l <"$T/rtl") - 1)) rows" || fail "$op rtl vs model"
+    done
+    awk 'BEGIN { srand(10); for (i = 0; i < 200; i++) printf "0x%04x 0x%04x\n", int(rand() * 65536), int(rand() * 65536) }' >"$T/in3"
+    "$K" fp --op mul --fmt 5,10 --ftz --in "$T/in3" >"$T/model" 2>"$T/err" && "$K" fp --op mul --fmt 5,10 --ftz --in "$T/in3" --backend rtl >"$T/rtl" 2>"$T/err" \
+        && cmp -s "$T/model" "$T/rtl" && pass "mul (5,10) --ftz, a format generated on demand: rtl == model on 200 rows" || fail "mul 5,10 rtl"
+    # a format with few exponent and many fraction bits (the exponent words of add and mul need more
+    # than E + 3 bits there; they once came out too narrow): rtl == model, subnormals included
+    awk 'BEGIN { srand(11); for (i = 0; i < 1000; i++) printf "0x%03x%04x%04x 0x%03x%04x%04x\n",
+        int(rand() * (rand() < 0.3 ? 1 : 4096)), int(rand() * 65536), int(rand() * 65536),
+        int(rand() * (rand() < 0.3 ? 1 : 4096)), int(rand() * 65536), int(rand() * 65536) }' >"$T/in4"
+    for op in add mul; do
+        "$K" fp --op $op --fmt 3,40 --in "$T/in4" >"$T/model" 2>"$T/err" && "$K" fp --op $op --fmt 3,40 --in "$T/in4" --backend rtl >"$T/rtl" 2>"$T/err" \
+            && cmp -s "$T/model" "$T/rtl" && pass "$op (3,40): rtl == model on 1000 rows" || fail "$op 3,40 rtl"
+    done
+    # E = 2: the smallest normal is 1, so cos and atan results go below it (their units once assumed
+    # they could not): rtl == model on every 128th pattern of (2,20)
+    awk 'BEGIN { for (i = 0; i < 8388608; i += 128 * 16 + 7) printf "0x%06x\n", i }' >"$T/in5"
+    for op in cos atan; do
+        "$K" fp --op $op --fmt 2,20 --in "$T/in5" >"$T/model" 2>"$T/err" && "$K" fp --op $op --fmt 2,20 --in "$T/in5" --backend rtl >"$T/rtl" 2>"$T/err" \
+            && cmp -s "$T/model" "$T/rtl" && pass "$op (2,20): rtl == model on $(($(wc -l <"$T/rtl") - 1)) rows" || fail "$op 2,20 rtl"
+    done
+fi
 echo "1..$n"

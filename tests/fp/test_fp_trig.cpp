@@ -7,6 +7,8 @@
 // special classes. atan inputs: 1e6 random bit patterns, half over the whole format, half
 // with |x| in [2^-10, 2^11), and 2^12
 // neighbours of each boundary of its reductions (tan(pi/8), 1, tan(3 pi/8)).
+// Under the sanitizers the random counts are 1e5 (KH_TEST_SCALE); the sweeps and the values
+// next to the reductions' boundaries stay whole.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,6 +21,10 @@
 #include "kh_fp.h"
 #include "kh_fp_trig.h"
 #include "kh_ref_fp.hpp"
+
+#ifndef KH_TEST_SCALE
+#define KH_TEST_SCALE 1  // the sanitizer build divides the random counts (CMakeLists.txt)
+#endif
 
 namespace {
 
@@ -133,10 +139,10 @@ void check_atan_faithful(kh_fp_fmt f, size_t n, uint64_t seed)
 
 TEST(FpTrig, AtanFaithfulOverTheWholeRangeOfTheFourSeedFormats)
 {
-    check_atan_faithful(fmt(8, 23), 1000000, 5);
-    check_atan_faithful(fmt(11, 52), 1000000, 6);
-    check_atan_faithful(fmt(6, 17), 1000000, 7);
-    check_atan_faithful(fmt(11, 31), 1000000, 8);
+    check_atan_faithful(fmt(8, 23), 1000000 / KH_TEST_SCALE, 5);
+    check_atan_faithful(fmt(11, 52), 1000000 / KH_TEST_SCALE, 6);
+    check_atan_faithful(fmt(6, 17), 1000000 / KH_TEST_SCALE, 7);
+    check_atan_faithful(fmt(11, 31), 1000000 / KH_TEST_SCALE, 8);
 }
 
 TEST(FpTrig, AtanFaithfulForCornerFormats)
@@ -157,18 +163,18 @@ TEST(FpTrig, AtanOfZerosInfinitiesAndNaN)
 
 TEST(FpTrig, SinCosFaithfulForBinary32)
 {
-    check_faithful(fmt(8, 23), 1000000, 1);
+    check_faithful(fmt(8, 23), 1000000 / KH_TEST_SCALE, 1);
 }
 
 TEST(FpTrig, SinCosFaithfulForBinary64)
 {
-    check_faithful(fmt(11, 52), 1000000, 2);
+    check_faithful(fmt(11, 52), 1000000 / KH_TEST_SCALE, 2);
 }
 
 TEST(FpTrig, SinCosFaithfulForTheSeedFormats6x17And11x31)
 {
-    check_faithful(fmt(6, 17), 1000000, 3);
-    check_faithful(fmt(11, 31), 1000000, 4);
+    check_faithful(fmt(6, 17), 1000000 / KH_TEST_SCALE, 3);
+    check_faithful(fmt(11, 31), 1000000 / KH_TEST_SCALE, 4);
 }
 
 TEST(FpTrig, SinCosFaithfulForCornerFormats)
