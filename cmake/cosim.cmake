@@ -12,18 +12,15 @@ option(KH_TRACE "Verilate the cosimulations with VCD tracing (for --trace FILE)"
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 find_package(Threads REQUIRED)
 
-if(KH_TRACE)
-  set(KH_VM_TRACE 1)
-  set(KH_VERILATE_TRACE TRACE)
-else()
-  set(KH_VM_TRACE 0)
-  set(KH_VERILATE_TRACE "")
-endif()
-
 set(_kh_vl ${VERILATOR_ROOT}/include)
 set(_kh_vl_srcs ${_kh_vl}/verilated.cpp ${_kh_vl}/verilated_threads.cpp)
 if(KH_TRACE)
+  set(KH_VM_TRACE 1)
+  set(KH_VERILATE_TRACE TRACE)
   list(APPEND _kh_vl_srcs ${_kh_vl}/verilated_vcd_c.cpp)
+else()
+  set(KH_VM_TRACE 0)
+  set(KH_VERILATE_TRACE "")
 endif()
 add_library(kh_verilated STATIC ${_kh_vl_srcs})
 target_include_directories(kh_verilated PUBLIC ${_kh_vl} ${_kh_vl}/vltstd)
@@ -37,11 +34,12 @@ target_link_libraries(kh_verilated PUBLIC Threads::Threads PRIVATE GTest::gtest)
 # it beside their own -D and -O1 (it checks with -Winvalid-pch, which CMake passes).
 target_precompile_headers(kh_verilated PRIVATE <verilated.h> <gtest/gtest.h>)
 
-# kh_cosim(<test> TOP <module> SOURCES <verilog>... [ARGS <harness options>...]): verilates
-# <module> into the executable <test> (already added, with its harness source), links the shared
-# runtime and registers the test, run with ARGS, under the label "cosim".
+# kh_cosim(<test> TOP <module> SOURCES <verilog>... [ARGS <harness options>...] [COST <c>]):
+# verilates <module> into the executable <test> (already added, with its harness source), links
+# the shared runtime and registers the test, run with ARGS, under the label "cosim". COST orders
+# a parallel ctest run before it has timings of its own: a long test given one starts early.
 function(kh_cosim target)
-  cmake_parse_arguments(V "" "TOP" "SOURCES;ARGS" ${ARGN})
+  cmake_parse_arguments(V "" "TOP;COST" "SOURCES;ARGS" ${ARGN})
   verilate(${target} SOURCES ${V_SOURCES} TOP_MODULE ${V_TOP} PREFIX V${V_TOP} ${KH_VERILATE_TRACE}
            VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
   get_target_property(srcs ${target} SOURCES)
@@ -51,9 +49,7 @@ function(kh_cosim target)
   target_precompile_headers(${target} REUSE_FROM kh_verilated)
   add_test(NAME ${target} COMMAND ${target} ${V_ARGS})
   set_tests_properties(${target} PROPERTIES LABELS "cosim")
-  if(target MATCHES "_serial$")
-    # the bit-serial cores' cosims are the longest (17 to 32 s): started early in a parallel
-    # run (COST orders ctest -j before it has timings of its own)
-    set_tests_properties(${target} PROPERTIES COST 500)
+  if(V_COST)
+    set_tests_properties(${target} PROPERTIES COST ${V_COST})
   endif()
 endfunction()

@@ -111,13 +111,16 @@ if(KH_WITH_RTL)
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       set(args "")
+      set(cost 0)
       if(variant STREQUAL "serial")
         # 2,320 to 4,105 clocks a pose: 10^5 poses took 91 to 148 s per robot (2026-12-17),
         # too much of `make test`'s 20 minutes; 2 x 10^4 (7 x 10^7 clocks for the PUMA 560)
         # took 17 to 32 s. The 10^5 runs are in docs/dh_fk.md; `make test-long` runs more.
+        # Still the longest cosims, so they start first.
         set(args --vectors 20000)
+        set(cost 500)
       endif()
-      kh_cosim(${t} TOP ${top} SOURCES ${vsrc} ARGS ${args})
+      kh_cosim(${t} TOP ${top} SOURCES ${vsrc} ARGS ${args} COST ${cost})
       # the DH cores are large: -O1 halves the compile time of their generated C++, and the
       # simulations are short (100k vectors in seconds either way)
       target_compile_options(${t} PRIVATE -O1)
