@@ -14,6 +14,8 @@ Datapaths (P = M + 1 significand bits):
   mul: unpack | partial products (rtl_gen/vmul.py, registered) | their sum |
        count leading zeros and the exponent | normalize | shift a subnormal result right with
        sticky | round and pack.
+  Rounding and packing take one stage, or two with round_stages = 2 (the increment and the
+  exponent's tests, then the choice and the packing; _round_split).
 """
 from __future__ import annotations
 
@@ -30,6 +32,7 @@ class FpFormat:
     m: int
     ftz: bool
     fk5_robot: str | None = None   # the seed 002 kernels for this robot (kh_fp_fk5.h), if any
+    round_stages: int = 1          # add/sub/mul: round and pack in 1 stage, or 2 (for the clock)
 
     @property
     def n(self) -> int:
@@ -45,16 +48,18 @@ class SpecError(ValueError):
 
 
 def from_file(path: str) -> FpFormat:
-    """A format spec: {"name": ..., "e": 2..11, "m": 4..52, "ftz": bool, "fk5_robot": name}
-    (the bounds of kh_fp_fmt_ok, so that every value is exactly a double; fk5_robot, optional:
-    generate seed 002's kernels for that robot in this format)."""
+    """A format spec: {"name": ..., "e": 2..11, "m": 4..52, "ftz": bool, "fk5_robot": name,
+    "round_stages": 1 | 2} (the bounds of kh_fp_fmt_ok, so that every value is exactly a double;
+    fk5_robot, optional: generate seed 002's kernels for that robot in this format;
+    round_stages, optional, default 1: add/sub/mul round and pack in one stage, or in two, one
+    cycle more each for a shorter path to the clock)."""
     import json
     with open(path) as fh:
         try:
             d = json.load(fh)
         except json.JSONDecodeError as ex:
             raise SpecError(f"{path}: not JSON: {ex}") from ex
-    extra = set(d) - {"name", "e", "m", "ftz", "fk5_robot"}
+    extra = set(d) - {"name", "e", "m", "ftz", "fk5_robot", "round_stages"}
     if extra:
         raise SpecError(f"{path}: unknown keys {sorted(extra)}")
     name, e, m, ftz = d.get("name"), d.get("e"), d.get("m"), d.get("ftz", False)
@@ -69,7 +74,10 @@ def from_file(path: str) -> FpFormat:
     rb = d.get("fk5_robot")
     if rb is not None and not isinstance(rb, str):
         raise SpecError(f"{path}: 'fk5_robot' must be a robot file or built-in name")
-    return FpFormat(name, e, m, ftz, rb)
+    rs = d.get("round_stages", 1)
+    if rs not in (1, 2) or isinstance(rs, bool):
+        raise SpecError(f"{path}: 'round_stages' must be 1 or 2, not {rs!r}")
+    return FpFormat(name, e, m, ftz, rb, rs)
 
 
 def header(f: FpFormat, banner: str, latencies: dict, extra: list | None = None) -> str:
@@ -174,16 +182,53 @@ def _round_pack(f: FpFormat, U: _Unit, s: str, e: str, EW: int, kept: str, rnd: 
     W(f"wire {out}_inc = {rnd} && ({stk} || {kept}[0]);")
     W(f"wire [{P}:0] {out}_k = {{1'b0, {kept}}} + {{{P}'d0, {out}_inc}};")
     W(f"wire [{E - 1}:0] {out}_e1 = {e}[{E - 1}:0] + {E}'d1;  // the field: e + 1's low E bits")
-    W(f"wire {out}_c = {out}_k[{P}];  // kept + inc = 2^P")
-    W(f"wire [{E - 1}:0] {out}_fe = {out}_c ? {out}_e1 : {out}_k[{M}] ? {e}[{E - 1}:0] : {E}'d0;")
-    W(f"wire {out}_ovf = {out}_c ? {e} >= {EW}'sd{top - 1} : {e} >= {EW}'sd{top};")
+    _pack(f, U, s, out, f"{out}_k", f"{e}[{E - 1}:0]", f"{out}_e1",
+          f"{e} >= {EW}'sd{top - 1}", f"{e} >= {EW}'sd{top}", f"{e} < {EW}'sd0", f"{e} < {EW}'sd1")
+
+
+def _round_split(f: FpFormat, U: _Unit, s: str, e: str, EW: int, kept: str, rnd: str, stk: str, out: str) -> None:
+    """_round_pack over two stages, for the clock (a format's round_stages = 2): in the open
+    stage the round-up, the increment and the exponent's tests on e and on e + 1, registered as
+    {out}_r*; then U.next_stage(), and in the new stage only the choice among them and the
+    packing into wire {out}. The caller registers what else the result needs (the specials) in
+    the first stage, beside these."""
+    E, M = f.e, f.m
+    P = M + 1
+    W, R = U.P.wire, U.P.reg
+    top = (1 << E) - 1
+    W(f"wire {out}_inc = {rnd} && ({stk} || {kept}[0]);")
+    R(f"{out}_rk", P + 1, f"{{1'b0, {kept}}} + {{{P}'d0, {out}_inc}}")
+    R(f"{out}_re", E, f"{e}[{E - 1}:0]")
+    R(f"{out}_re1", E, f"{e}[{E - 1}:0] + {E}'d1")
+    R(f"{out}_rs", 1, s)
+    tests = [("ovc", f"{e} >= {EW}'sd{top - 1}"), ("ovn", f"{e} >= {EW}'sd{top}")]
     if f.ftz:
-        W(f"wire {out}_tiny = {out}_c ? {e} < {EW}'sd0 : ({e} < {EW}'sd1 || !{out}_k[{M}]);")
+        tests += [("tyc", f"{e} < {EW}'sd0"), ("tyn", f"{e} < {EW}'sd1")]
+    for n, expr in tests:
+        R(f"{out}_r{n}", 1, expr)
+    U.next_stage()
+    _pack(f, U, f"{out}_rs", out, f"{out}_rk", f"{out}_re", f"{out}_re1", f"{out}_rovc", f"{out}_rovn",
+          f"{out}_rtyc" if f.ftz else "", f"{out}_rtyn" if f.ftz else "")
+
+
+def _pack(f: FpFormat, U: _Unit, s: str, out: str, k: str, fe0: str, fe1: str,
+          ovc: str, ovn: str, tyc: str, tyn: str) -> None:
+    """Wire {out}: sign s and the rounded significand k (P + 1 bits, k[P] the increment's carry)
+    packed with the exponent field fe0 (no carry) or fe1 (carry); ovc/ovn: overflow with and
+    without the carry, tyc/tyn (ftz only): below the smallest normal with and without it."""
+    E, M = f.e, f.m
+    P = M + 1
+    W = U.P.wire
+    W(f"wire {out}_c = {k}[{P}];  // kept + inc = 2^P")
+    W(f"wire [{E - 1}:0] {out}_fe = {out}_c ? {fe1} : {k}[{M}] ? {fe0} : {E}'d0;")
+    W(f"wire {out}_ovf = {out}_c ? {ovc} : {ovn};")
+    if f.ftz:
+        W(f"wire {out}_tiny = {out}_c ? {tyc} : ({tyn} || !{k}[{M}]);")
         W(f"wire [{f.n - 1}:0] {out} = {out}_tiny ? {{{s}, {E + M}'d0}} : "
-          f"{out}_ovf ? {{{s}, {{{E}{{1'b1}}}}, {M}'d0}} : {{{s}, {out}_fe, {out}_k[{M - 1}:0]}};")
+          f"{out}_ovf ? {{{s}, {{{E}{{1'b1}}}}, {M}'d0}} : {{{s}, {out}_fe, {k}[{M - 1}:0]}};")
     else:
         W(f"wire [{f.n - 1}:0] {out} = {out}_ovf ? {{{s}, {{{E}{{1'b1}}}}, {M}'d0}} : "
-          f"{{{s}, {out}_fe, {out}_k[{M - 1}:0]}};")
+          f"{{{s}, {out}_fe, {k}[{M - 1}:0]}};")
 
 
 def _specials(f: FpFormat, U: _Unit, out: str, mul: bool) -> None:
@@ -279,10 +324,17 @@ def _add_core(f: FpFormat, U: _Unit, sub: bool) -> str:
     W(f"wire [{P - 1}:0] kept = r5_n[{WA - 1}:{WA - P}];")
     W(f"wire rbit = r5_n[{WA - P - 1}];")
     W(f"wire sbit = |r5_n[{WA - P - 2}:0];")
-    _round_pack(f, U, "r5_sx", "r5_e", EW, "kept", "rbit", "sbit", "rp")
-    R("r6_y", N, f"r5_sp ? r5_sv : r5_zero ? {N}'d0 : rp")
+    if f.round_stages == 2:
+        for n, w in (("sp", 1), ("sv", N), ("zero", 1)):
+            R(f"r6_{n}", w, f"r5_{n}")
+        _round_split(f, U, "r5_sx", "r5_e", EW, "kept", "rbit", "sbit", "rp")
+        src, st = "r6", 7
+    else:
+        _round_pack(f, U, "r5_sx", "r5_e", EW, "kept", "rbit", "sbit", "rp")
+        src, st = "r5", 6
+    R(f"r{st}_y", N, f"{src}_sp ? {src}_sv : {src}_zero ? {N}'d0 : rp")
     U.next_stage()
-    return "r6_y"
+    return f"r{st}_y"
 
 
 def _mul_core(f: FpFormat, U: _Unit) -> str:
@@ -360,7 +412,13 @@ def _mul_core(f: FpFormat, U: _Unit) -> str:
     W(f"wire [{P - 1}:0] kept = {src}_n[{PW - 1}:{PW - P}];")
     W(f"wire rbit = {src}_n[{PW - P - 1}];")
     W(f"wire sbit = |{src}_n[{PW - P - 2}:0];")
-    _round_pack(f, U, f"{src}_s", f"{src}_e", EW, "kept", "rbit", "sbit", "rp")
+    if f.round_stages == 2:
+        R(f"r{st}_sp", 1, f"{src}_sp")
+        R(f"r{st}_sv", N, f"{src}_sv")
+        _round_split(f, U, f"{src}_s", f"{src}_e", EW, "kept", "rbit", "sbit", "rp")
+        src, st = f"r{st}", st + 1
+    else:
+        _round_pack(f, U, f"{src}_s", f"{src}_e", EW, "kept", "rbit", "sbit", "rp")
     R(f"r{st}_y", N, f"{src}_sp ? {src}_sv : rp")
     U.next_stage()
     return f"r{st}_y"

@@ -10,7 +10,8 @@
    Table 1 counts them. Logic depth per clock: Yosys ltp -noff, the longest path in NAND/NOT
    gates between registers (a full adder's carry is two NAND levels, seed 001's Delta).
 2. Yosys synth_ecp5 of the bare core: LUT4, CCU2C (carry cells, 2 LUT4 each), FF, MULT18X18D.
-3. nextpnr-ecp5 (the build venv's yowasp package) for an LFE5U-85F, CABGA381, fixed placer seed,
+3. nextpnr-ecp5 (the build venv's yowasp package) for an LFE5U-85F, CABGA381, fixed placer seed
+   (router1 unless --router router2),
    on the core inside an out-of-context wrapper: every core input comes from a register of a
    shift chain fed by one pin, every core output goes into a register and the registers are
    XOR-reduced into one registered pin. A core sits between other logic, not between package
@@ -129,7 +130,7 @@ def netlist_current(verilog, d, meta, top):
     return (True, "") if same else (False, "the wrapper has changed")
 
 
-def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False):
+def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="router1"):
     js = os.path.join(d, "ecp5.json")
     stat = os.path.join(d, "ecp5_stat.txt")
     wrap = os.path.join(d, "kh_ooc_wrap.v")
@@ -153,7 +154,8 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False):
         sys.exit(f"synth: {npr} missing; run scripts/deps.sh")
     rep = os.path.join(d, "nextpnr_report.json")
     s2 = run([npr, "--85k", "--package", "CABGA381", "--json", js, "--freq", str(freq),
-              "--speed", str(speed), "--seed", str(seed), "--timing-allow-fail", "--report", rep],
+              "--speed", str(speed), "--seed", str(seed), "--router", router, "--timing-allow-fail",
+              "--report", rep],
              os.path.join(d, "nextpnr.log"), d)
     r = json.load(open(rep))
     fmax = min(v["achieved"] for v in r["fmax"].values()) if r.get("fmax") else None
@@ -162,7 +164,7 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False):
             "lut4_total": c.get("LUT4", 0) + 2 * c.get("CCU2C", 0),
             "ff": c.get("TRELLIS_FF", 0), "mult18": c.get("MULT18X18D", 0),
             "placed_comb": util.get("TRELLIS_COMB", {}).get("used"),
-            "fmax_mhz": round(fmax, 2) if fmax else None, "target_mhz": freq, "seed": seed,
+            "fmax_mhz": round(fmax, 2) if fmax else None, "target_mhz": freq, "seed": seed, "router": router,
             "device": f"LFE5U-85F-{speed} CABGA381", "speed_grade": speed, "ooc_wrapper": True, "seconds": round(s0 + s1 + s2, 1)}
 
 
@@ -201,7 +203,7 @@ def one(core, variant, args):
         res["generic"] = generic(verilog, top, d)
     if not args.no_ecp5:
         res["ecp5"] = ecp5(verilog, top, d, os.path.abspath(args.build), args.freq, args.seed, meta,
-                           args.speed, args.reuse_netlist)
+                           args.speed, args.reuse_netlist, args.router)
         if args.reuse_netlist:
             res["ecp5"]["netlist_reused"] = True  # its "seconds" are then place and route only
     out = os.path.join(args.build, "synth", f"{core}_{variant}{args.tag}.json")
@@ -224,6 +226,9 @@ def main():
     ap.add_argument("--freq", type=float, default=150.0, help="nextpnr target in MHz")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--speed", type=int, choices=(6, 7, 8), default=8, help="ECP5 speed grade")
+    ap.add_argument("--router", choices=("router1", "router2"), default="router1",
+                    help="nextpnr's router (router2: the newer one, which routes all nets at once and then "
+                         "resolves the overuse)")
     ap.add_argument("--tag", default="", help="suffix of the result name (e.g. _s6)")
     ap.add_argument("--no-generic", action="store_true")
     ap.add_argument("--no-ecp5", action="store_true")

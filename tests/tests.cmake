@@ -244,6 +244,9 @@ if(KH_WITH_RTL)
   add_test(NAME rtl_addsub_equiv COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/addsub_equiv.sh ${KH_GEN_DIR}/dh)
   set_tests_properties(rtl_addsub_equiv PROPERTIES LABELS "cosim")
 endif()
+# the generator's floating-point spec: bad values refused; round_stages' cycle per operator
+add_test(NAME rtl_gen_fp_spec COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/fp_spec.sh ${Python3_EXECUTABLE}
+         ${CMAKE_SOURCE_DIR})
 include(${CMAKE_SOURCE_DIR}/tests/robots/robots.cmake)
 
 # seed 002's closed form in floating point against the exact pose (MPFR) and the DH chain
