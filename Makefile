@@ -3,7 +3,8 @@
 #   make run      set-up, build, then the main job (report of every core)
 #   make test     set-up, build, then the whole test suite (incl. ASan+UBSan unit tests)
 #   make rtl      generate the RTL and constant headers only (build/gen)
-#   make lint     verilator --lint-only -Wall on all generated RTL; hls/ as C99 and C++17, -Werror
+#   make lint     verilator --lint-only -Wall on all generated RTL; hls/ as C99 and C++17, -Werror;
+#                 hls/ held to the HLS subset (scripts/hls_check.py)
 #   make synth    CORE=<core> [VARIANT=pipe|fold]: Yosys gate count and ECP5 P&R -> build/synth
 #   make test-long  the cosimulations with 10x the vectors
 #   make bench    poses/s of the DH references (Eigen, KDL) and C models on this CPU -> build/bench
@@ -92,6 +93,7 @@ lint: rtl
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \
 	  echo "lint: hls/ clean as C99 and C++17 ($(STRICT))"
+	$(PY) scripts/hls_check.py hls/
 
 synth: rtl
 	$(PY) scripts/synth.py --core $(CORE) --variant $(VARIANT) --speed $(SPEED) --build $(BUILD)

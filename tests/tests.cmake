@@ -244,6 +244,10 @@ if(KH_WITH_RTL)
   add_test(NAME rtl_addsub_equiv COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/addsub_equiv.sh ${KH_GEN_DIR}/dh)
   set_tests_properties(rtl_addsub_equiv PROPERTIES LABELS "cosim")
 endif()
+# the HLS-subset checker of make lint: each planted violation found, hls/ clean
+add_test(NAME lint_hls_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/test_hls_check.py
+         ${CMAKE_SOURCE_DIR} ${CMAKE_C_COMPILER})
+set_tests_properties(lint_hls_check PROPERTIES LABELS "unit")
 # the generator's floating-point spec: bad values refused; round_stages' cycle per operator
 add_test(NAME rtl_gen_fp_spec COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/fp_spec.sh ${Python3_EXECUTABLE}
          ${CMAKE_SOURCE_DIR})

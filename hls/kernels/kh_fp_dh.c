@@ -39,7 +39,11 @@ unsigned kh_fp_dh(const kh_fp_dh_cfg *c, const uint64_t *q, uint64_t p[3], uint6
 init:
     for (unsigned i = 0; i < 3; i++) {
 #pragma HLS unroll
-        for (unsigned j = 0; j < 3; j++) col[j][i] = c->base[3 * i + j];
+    init_cols:
+        for (unsigned j = 0; j < 3; j++) {
+#pragma HLS unroll
+            col[j][i] = c->base[3 * i + j];
+        }
         pos[i] = c->base[9 + i];
     }
 program:
@@ -75,7 +79,9 @@ program:
     tool_rows:
         for (unsigned i = 0; i < 3; i++) {
 #pragma HLS unroll
+        tool_cols:
             for (unsigned j = 0; j < 3; j++) {
+#pragma HLS unroll
                 uint64_t acc = kh_fp_mul(f, col[0][i], c->tool[j]);
                 acc = kh_fp_add(f, acc, kh_fp_mul(f, col[1][i], c->tool[3 + j]));
                 nc[j][i] = kh_fp_add(f, acc, kh_fp_mul(f, col[2][i], c->tool[6 + j]));
@@ -87,7 +93,11 @@ program:
     tool_copy:
         for (unsigned i = 0; i < 3; i++) {
 #pragma HLS unroll
-            for (unsigned j = 0; j < 3; j++) col[j][i] = nc[j][i];
+        tool_copy_cols:
+            for (unsigned j = 0; j < 3; j++) {
+#pragma HLS unroll
+                col[j][i] = nc[j][i];
+            }
             pos[i] = np[i];
         }
     }
@@ -95,7 +105,11 @@ out:
     for (unsigned i = 0; i < 3; i++) {
 #pragma HLS unroll
         p[i] = dom ? kh_fp_nan(f) : pos[i];
-        for (unsigned j = 0; j < 3; j++) r[3 * i + j] = dom ? kh_fp_nan(f) : col[j][i];
+    out_cols:
+        for (unsigned j = 0; j < 3; j++) {
+#pragma HLS unroll
+            r[3 * i + j] = dom ? kh_fp_nan(f) : col[j][i];
+        }
     }
     return dom ? KH_FP_DH_DOMAIN : KH_FP_DH_OK;
 }
