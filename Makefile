@@ -45,6 +45,8 @@ rtl: $(DEPS_STAMP)
 	$(PY) -m rtl_gen dh --arith specs/dh/*.json --robot specs/robots/*.yaml --out $(BUILD)/gen/dh
 	$(PY) -m rtl_gen fp specs/fp/*.json --out $(BUILD)/gen/fp
 	$(PY) -m rtl_gen fpdh --rtl --fmt specs/fp/fp32.json --robot specs/robots/*.yaml --out $(BUILD)/gen/fpdh
+	$(PY) -m rtl_gen axi $(BUILD)/gen/cordic/*/kh_*.json $(BUILD)/gen/biped/*/kh_*.json \
+	  $(BUILD)/gen/dh/*/kh_*.json $(BUILD)/gen/fp/*/kh_*.json $(BUILD)/gen/fpdh/*/kh_*.json --out $(BUILD)/gen/axi
 
 test: build test-sanitize
 	cd $(BUILD)/release && ctest --output-on-failure -j $(JOBS)
@@ -89,6 +91,10 @@ lint: rtl
 	@set -e; n=0; for d in $(BUILD)/gen/fpdh/*/; do k=$$(basename $$d); \
 	  verilator --lint-only -Wall -y $$d --top-module kh_fpdh_$${k}_pipe $$d/kh_fpdh_$${k}_pipe.v; n=$$((n+1)); \
 	  done; echo "lint: $$n floating-point DH chains (fp32, the built-in robots, pipelined) clean"
+	@set -e; n=0; for j in $(BUILD)/gen/axi/*/kh_axi_*.json; do d=$$(dirname $$j); \
+	  y=$$d/$$($(PY) -c 'import json,sys; print(json.load(open(sys.argv[1]))["core_dir"])' $$j); \
+	  for v in $$d/kh_axi_*.v $$d/kh_flat_*.v; do verilator --lint-only -Wall -y $$y $$v; n=$$((n+1)); done; \
+	  done; echo "lint: $$n bus wrappers (AXI4-Lite/AXI4-Stream, every core and variant) and their flat references clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \

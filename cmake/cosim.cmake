@@ -34,14 +34,18 @@ target_link_libraries(kh_verilated PUBLIC Threads::Threads PRIVATE GTest::gtest)
 # it beside their own -D and -O1 (it checks with -Winvalid-pch, which CMake passes).
 target_precompile_headers(kh_verilated PRIVATE <verilated.h> <gtest/gtest.h>)
 
-# kh_cosim(<test> TOP <module> SOURCES <verilog>... [ARGS <harness options>...] [COST <c>]):
-# verilates <module> into the executable <test> (already added, with its harness source), links
+# kh_cosim(<test> TOP <module>... SOURCES <verilog>... [VARGS <verilator options>...]
+#          [ARGS <harness options>...] [COST <c>]):
+# verilates each <module> (as V<module>) into the executable <test> (already added, with its
+# harness source), links
 # the shared runtime and registers the test, run with ARGS, under the label "cosim". COST orders
 # a parallel ctest run before it has timings of its own: a long test given one starts early.
 function(kh_cosim target)
-  cmake_parse_arguments(V "" "TOP;COST" "SOURCES;ARGS" ${ARGN})
-  verilate(${target} SOURCES ${V_SOURCES} TOP_MODULE ${V_TOP} PREFIX V${V_TOP} ${KH_VERILATE_TRACE}
-           VERILATOR_ARGS -Wall --x-assign unique --x-initial unique)
+  cmake_parse_arguments(V "" "COST" "TOP;SOURCES;ARGS;VARGS" ${ARGN})
+  foreach(top ${V_TOP})  # one model per top module, each with its own prefix
+    verilate(${target} SOURCES ${V_SOURCES} TOP_MODULE ${top} PREFIX V${top} ${KH_VERILATE_TRACE}
+             VERILATOR_ARGS -Wall --x-assign unique --x-initial unique ${V_VARGS})
+  endforeach()
   get_target_property(srcs ${target} SOURCES)
   list(FILTER srcs EXCLUDE REGEX "/include/verilated[a-z_]*\\.cpp$")
   set_target_properties(${target} PROPERTIES SOURCES "${srcs}")

@@ -7,6 +7,10 @@
                         the floating-point DH chain: DIR/<robot>_<fmt>/kh_fpdh_<robot>_<fmt>.h
                         and .json (hls/kernels/kh_fp_dh.h); --rtl: also its pipeline
                         kh_fpdh_<robot>_<fmt>_pipe[_core].v and the unit cores it uses
+    python3 -m rtl_gen axi CORE.json [...] --out DIR
+                        per variant of each generated core kh_<x>: DIR/kh_<x>/kh_axi_<x>.v (the
+                        core behind AXI4-Lite control and AXI4-Stream data), .h and .md (its
+                        registers), kh_flat_<x>.v (the core with packed ports, for tests)
     python3 -m rtl_gen fp [SPEC.json ...] --out DIR
                         DIR/kh_fp_trig_consts.h (the trig units' constants) and, per format
                         spec, DIR/<name>/: kh_fp_<name>.h, kh_fp_<name>_<op>[_core].v, .json
@@ -26,7 +30,7 @@ import os
 import sys
 
 from . import (biped, cordic, dh, emit_c, fp_trig, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
-               verilog_dh_fold, verilog_dh_serial, verilog_fp,
+               verilog_axi, verilog_dh_fold, verilog_dh_serial, verilog_fp,
                verilog_fp_trig, verilog_fp_fk5, verilog_fp_flow, fp_dh)
 
 
@@ -334,6 +338,50 @@ def cmd_fpdh(args) -> int:
     return 0
 
 
+def cmd_axi(args) -> int:
+    """Bus interfaces (rtl_gen/verilog_axi.py) for every variant of the cores whose generator
+    descriptions (.json) are given: DIR/<top>/kh_axi_<top>.v, .h (the register map and item
+    layout for C) and .md (the same for the docs)."""
+    os.makedirs(args.out, exist_ok=True)
+    common = _banner("rtl_gen/verilog_axi.py", {"registers": "REGS"})
+    _write(os.path.join(args.out, "kh_axi_regs.h"), verilog_axi.emit_regs_header(common))
+    _write(os.path.join(args.out, "kh_axi_regs.md"), verilog_axi.emit_regs_markdown(common))
+    for mp in args.metas:
+        try:
+            with open(mp) as fh:
+                meta = json.load(fh)
+            modules = meta["modules"]
+        except (OSError, ValueError, KeyError) as e:
+            print(f"rtl_gen: {mp}: not a generated core's description ({e})", file=sys.stderr)
+            return 2
+        for v, top in modules.items():
+            ports = meta.get("ports", {}).get(v) or {"inputs": meta.get("inputs"), "outputs": meta.get("outputs")}
+            lat = meta.get(f"{v}_latency", meta.get(f"{v}_cycles"))
+            if not ports["inputs"] or not ports["outputs"] or lat is None:
+                print(f"rtl_gen: {mp}: variant {v} has no ports or latency", file=sys.stderr)
+                return 2
+            spec = (meta.get("generated_by") or "").splitlines()
+            banner = _banner(os.path.relpath(mp), {"core": top, "variant": v,
+                                                   "core spec": next((x for x in spec if x.startswith("spec")), "")})
+            d = os.path.join(args.out, top)
+            os.makedirs(d, exist_ok=True)
+            ins, outs = ports["inputs"], ports["outputs"]
+            n = verilog_axi.axi_name(top)
+            _write(os.path.join(d, f"{n}.v"), verilog_axi.emit_wrapper(top, ins, outs, lat, banner))
+            _write(os.path.join(d, f"{n}.h"), verilog_axi.emit_header(top, ins, outs, lat, banner))
+            _write(os.path.join(d, f"{n}.md"), verilog_axi.emit_markdown(top, ins, outs, lat, banner))
+            flat = "kh_flat_" + n[len("kh_axi_"):]
+            _write(os.path.join(d, f"{flat}.v"), verilog_axi.emit_flat(top, ins, outs, banner))
+            # for tools: the core's own directory (its modules, for verilator -y), relative to d
+            _write(os.path.join(d, f"{n}.json"), json.dumps(
+                {"module": n, "flat": flat, "core": top, "variant": v,
+                 "core_dir": os.path.relpath(os.path.dirname(os.path.abspath(mp)), os.path.abspath(d)),
+                 "in_words": sum(verilog_axi.words(w) for _, w in ins),
+                 "out_words": sum(verilog_axi.words(w) for _, w in outs), "latency": lat,
+                 "id": verilog_axi.core_id(top), "generated_by": banner}, indent=1) + "\n")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python3 -m rtl_gen", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -362,6 +410,10 @@ def main(argv=None) -> int:
     p.add_argument("specs", nargs="*")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_fp)
+    p = sub.add_parser("axi", help="AXI4-Lite/AXI4-Stream wrappers and register maps of generated cores")
+    p.add_argument("metas", nargs="+", help="generated cores' descriptions (build/gen/*/*/kh_*.json)")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_axi)
     args = ap.parse_args(argv)
     return args.func(args)
 

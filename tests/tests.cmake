@@ -239,6 +239,34 @@ if(KH_WITH_RTL)
     # a large model: -O1 halves the compile time of its generated C++
     target_compile_options(${t} PRIVATE -O1)
   endforeach()
+  # the bus wrappers (rtl_gen/verilog_axi.py) of every generated core; four of them, with the
+  # port widths the wrapper has to handle (one word, two, four, fourteen per item), in the test
+  set(KH_AXI_DIR ${KH_GEN_DIR}/axi)
+  file(GLOB metas ${KH_GEN_DIR}/cordic/*/kh_*.json ${KH_GEN_DIR}/biped/*/kh_*.json ${KH_GEN_DIR}/dh/*/kh_*.json
+       ${KH_GEN_DIR}/fp/*/kh_*.json)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -m rtl_gen axi ${metas} --out ${KH_AXI_DIR}
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "rtl_gen axi failed (${rc})")
+  endif()
+  foreach(pair "cordic_cv16_pipe;cordic/cv16;3000" "cordic_cv16_fold;cordic/cv16;500"
+               "fp_fp64_mul;fp/fp64;3000" "dh_sanchez5_d12_pipe;dh/sanchez5_d12;2000")
+    list(GET pair 0 x)
+    list(GET pair 1 core_dir)
+    list(GET pair 2 items)
+    string(TOUPPER ${x} X)
+    set(t cosim_axi_${x})
+    set(d ${KH_AXI_DIR}/kh_${x})
+    add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_axi.cpp)
+    target_compile_definitions(${t} PRIVATE KH_VAXI=Vkh_axi_${x} KH_VAXI_H="Vkh_axi_${x}.h"
+      KH_VFLAT=Vkh_flat_${x} KH_VFLAT_H="Vkh_flat_${x}.h" KH_AXI_H="kh_axi_${x}.h"
+      KH_SYM_PREFIX=KH_AXI_${X}_ KH_ITEMS=${items} KH_TEST_NAME=CosimAxi_${x})
+    target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d} ${KH_AXI_DIR})
+    target_link_libraries(${t} PRIVATE GTest::gtest)
+    kh_cosim(${t} TOP kh_axi_${x} kh_flat_${x} SOURCES ${d}/kh_axi_${x}.v ${d}/kh_flat_${x}.v
+             VARGS -y ${KH_GEN_DIR}/${core_dir})
+    target_compile_options(${t} PRIVATE -O1)
+  endforeach()
   # the synthesized add/subtract body (Yosys $alu) == the simulated one, every width, every core
   find_program(KH_YOSYS yosys REQUIRED)
   add_test(NAME rtl_addsub_equiv COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/addsub_equiv.sh ${KH_GEN_DIR}/dh)
