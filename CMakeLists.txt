@@ -33,6 +33,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 include(cmake/rtl_gen.cmake)
 include(cmake/hls.cmake)
+include(host/driver/driver.cmake)
 include(cmake/host_libs.cmake)
 include(tests/tests.cmake)
 include(host/host.cmake OPTIONAL)

@@ -93,8 +93,8 @@ lint: rtl
 	  done; echo "lint: $$n floating-point DH chains (fp32, the built-in robots, pipelined) clean"
 	@set -e; n=0; for j in $(BUILD)/gen/axi/*/kh_axi_*.json; do d=$$(dirname $$j); \
 	  y=$$d/$$($(PY) -c 'import json,sys; print(json.load(open(sys.argv[1]))["core_dir"])' $$j); \
-	  for v in $$d/kh_axi_*.v $$d/kh_flat_*.v; do verilator --lint-only -Wall -y $$y $$v; n=$$((n+1)); done; \
-	  done; echo "lint: $$n bus wrappers (AXI4-Lite/AXI4-Stream, every core and variant) and their flat references clean"
+	  verilator --lint-only -Wall -y $$y $$d/kh_axi_*.v; n=$$((n+1)); \
+	  done; echo "lint: $$n bus wrappers (AXI4-Lite/AXI4-Stream, every core and variant) clean"
 	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
 	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
 	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \

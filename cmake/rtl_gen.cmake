@@ -81,3 +81,16 @@ execute_process(
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "rtl_gen fp failed (${rc})")
 endif()
+
+# Bus wrappers and register maps of every core above (rtl_gen/verilog_axi.py):
+# ${KH_AXI_DIR}/kh_axi_regs.h for the driver, and per core and variant kh_<x>/kh_axi_<x>.v/.h/.md.
+set(KH_AXI_DIR ${KH_GEN_DIR}/axi)
+file(GLOB _kh_metas ${KH_GEN_DIR}/cordic/*/kh_*.json ${KH_GEN_DIR}/biped/*/kh_*.json
+     ${KH_GEN_DIR}/dh/*/kh_*.json ${KH_GEN_DIR}/fp/*/kh_*.json)
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -m rtl_gen axi ${_kh_metas} --out ${KH_AXI_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "rtl_gen axi failed (${rc})")
+endif()

@@ -10,7 +10,7 @@
     python3 -m rtl_gen axi CORE.json [...] --out DIR
                         per variant of each generated core kh_<x>: DIR/kh_<x>/kh_axi_<x>.v (the
                         core behind AXI4-Lite control and AXI4-Stream data), .h and .md (its
-                        registers), kh_flat_<x>.v (the core with packed ports, for tests)
+                        registers)
     python3 -m rtl_gen fp [SPEC.json ...] --out DIR
                         DIR/kh_fp_trig_consts.h (the trig units' constants) and, per format
                         spec, DIR/<name>/: kh_fp_<name>.h, kh_fp_<name>_<op>[_core].v, .json
@@ -370,11 +370,9 @@ def cmd_axi(args) -> int:
             _write(os.path.join(d, f"{n}.v"), verilog_axi.emit_wrapper(top, ins, outs, lat, banner))
             _write(os.path.join(d, f"{n}.h"), verilog_axi.emit_header(top, ins, outs, lat, banner))
             _write(os.path.join(d, f"{n}.md"), verilog_axi.emit_markdown(top, ins, outs, lat, banner))
-            flat = "kh_flat_" + n[len("kh_axi_"):]
-            _write(os.path.join(d, f"{flat}.v"), verilog_axi.emit_flat(top, ins, outs, banner))
             # for tools: the core's own directory (its modules, for verilator -y), relative to d
             _write(os.path.join(d, f"{n}.json"), json.dumps(
-                {"module": n, "flat": flat, "core": top, "variant": v,
+                {"module": n, "core": top, "variant": v,
                  "core_dir": os.path.relpath(os.path.dirname(os.path.abspath(mp)), os.path.abspath(d)),
                  "in_words": sum(verilog_axi.words(w) for _, w in ins),
                  "out_words": sum(verilog_axi.words(w) for _, w in outs), "latency": lat,

@@ -25,7 +25,10 @@ AW = 8  # AXI4-Lite address bits: 64 registers of 32 bits
 REGS = [
     ("CTRL", 0x00, "RW", "bit 0 ap_start (write 1 to start a batch; reads 1 while a batch "
                          "runs), bit 1 ap_done (clear on read), bit 2 ap_idle, bit 3 ap_ready (all "
-                         "inputs of the batch taken; clear on read), bit 7 auto_restart"),
+                         "inputs of the batch taken; clear on read), bit 7 auto_restart, bit 8 "
+                         "soft_reset (write 1: end any batch, reset the core, empty the data "
+                         "buffers, clear the counters, errors and ISR; GIE, IER, BATCH and MODE "
+                         "stay)"),
     ("GIE", 0x04, "RW", "bit 0: global interrupt enable"),
     ("IER", 0x08, "RW", "bit 0: interrupt on ap_done, bit 1: on ap_ready"),
     ("ISR", 0x0C, "RW", "bit 0 ap_done, bit 1 ap_ready happened; write 1 to toggle (clear)"),
@@ -48,7 +51,7 @@ REGS = [
     ("TXDATA", 0x34, "WO", "the next 32-bit word of an input item (MODE.mm_in)"),
     ("RXDATA", 0x38, "RO", "the next 32-bit word of a result (MODE.mm_out); reading takes it"),
 ]
-CTRL_BITS = {"AP_START": 0, "AP_DONE": 1, "AP_IDLE": 2, "AP_READY": 3, "AUTO_RESTART": 7}
+CTRL_BITS = {"AP_START": 0, "AP_DONE": 1, "AP_IDLE": 2, "AP_READY": 3, "AUTO_RESTART": 7, "SOFT_RESET": 8}
 IRQ_BITS = {"DONE": 0, "READY": 1}
 MODE_BITS = {"MM_IN": 0, "MM_OUT": 1}
 STATUS_BITS = {"TX_SPACE": 0, "RX_AVAIL": 1, "TLAST_ERR": 8, "TX_OVERFLOW": 9, "RX_UNDERFLOW": 10,
@@ -106,6 +109,7 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
     L.append(f"    // {top} behind AXI4-Lite control (rtl_gen/verilog_axi.py REGS) and AXI4-Stream data;")
     L.append(f"    // an item is {IW} words in, {OW} words out")
     L += ["    wire rst = !aresetn;",
+          "    reg core_rst;  // reset, or a soft reset: the core's registers clear the cycle after",
           "    // registers",
           "    reg busy, ap_done, ap_ready, auto_restart, gie;",
           "    reg [1:0] ier, isr, mode;",
@@ -125,14 +129,15 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
           "    /* verilator lint_off UNUSEDSIGNAL */  // an input field's high bits are ignored",
           f"    wire [{32 * IW - 1}:0] src_data = mode[0] ? tx_item : s_axis_tdata;",
           "    /* verilator lint_on UNUSEDSIGNAL */",
-          "    wire c_s_valid = take && src_valid;",
+          "    // no handshake with the core while it resets: what it still shows is the old batch's",
+          "    wire c_s_valid = take && src_valid && !core_rst;",
           "    wire c_s_ready, c_m_valid;",
           "    wire in_fire = c_s_valid && c_s_ready;",
-          "    assign s_axis_tready = take && !mode[0] && c_s_ready;",
+          "    assign s_axis_tready = take && !mode[0] && c_s_ready && !core_rst;",
           "    wire sink_ready = mode[1] ? !rx_full : m_axis_tready;",
-          "    wire c_m_ready = sink_ready;",
+          "    wire c_m_ready = sink_ready && !core_rst;",
           "    wire out_fire = c_m_valid && c_m_ready;",
-          "    assign m_axis_tvalid = c_m_valid && !mode[1];",
+          "    assign m_axis_tvalid = c_m_valid && !mode[1] && !core_rst;",
           "    assign m_axis_tlast = out_left == 32'd1;"]
     conns = []
     for name, width, w in layout(inputs):
@@ -146,7 +151,7 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
         ocat.append(f"{{{pad}'d0, o_{name}}}" if pad else f"o_{name}")
     L.append(f"    wire [{32 * OW - 1}:0] c_y = {{{', '.join(ocat)}}};")
     L.append("    assign m_axis_tdata = c_y;")
-    L.append(f"    {top} core (.clk(aclk), .rst(rst), .s_valid(c_s_valid), .s_ready(c_s_ready), "
+    L.append(f"    {top} core (.clk(aclk), .rst(core_rst), .s_valid(c_s_valid), .s_ready(c_s_ready), "
              ".m_valid(c_m_valid), .m_ready(c_m_ready), " + ", ".join(conns) + ");")
     # AXI4-Lite: a write takes address and data together; a read answers the cycle after
     L += ["    wire wr = s_axi_awvalid && s_axi_wvalid && !s_axi_bvalid;",
@@ -167,7 +172,8 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
           f"    wire rd_ctrl = rd && ra == {a('CTRL')};",
           f"    wire wr_tx = wr && wa == {a('TXDATA')};",
           f"    wire rd_rx = rd && ra == {a('RXDATA')};",
-          "    wire start_req = wr_ctrl && wd[0];",
+          "    wire srst = wr_ctrl && wd[8];  // soft reset",
+          "    wire start_req = wr_ctrl && wd[0] && !srst;",
           "    wire last_out = out_fire && out_left == 32'd1;",
           "    wire finish = busy && (batch_empty || last_out);",
           "    wire restart = finish && auto_restart;",
@@ -194,7 +200,8 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
     L.append(f"            {a('RXDATA')}: rmux = rx_full ? ({rx_words}) : 32'd0;")
     L += ["            default: rmux = 32'd0;", "        endcase", "    end"]
     # sequential logic
-    L += ["    always @(posedge aclk) begin",
+    L += ["    always @(posedge aclk) core_rst <= rst || srst;",
+          "    always @(posedge aclk) begin",
           "        if (rst) begin",
           "            busy <= 1'b0; ap_done <= 1'b0; ap_ready <= 1'b0; auto_restart <= 1'b0; gie <= 1'b0;",
           "            ier <= 2'd0; isr <= 2'd0; mode <= 2'd0; batch <= 32'd0; in_left <= 32'd0;",
@@ -240,7 +247,7 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
           "                    results <= results + 32'd1;",
           "                end",
           "                if (take && src_valid && !c_s_ready) in_stalls <= in_stalls + 32'd1;",
-          "                if (c_m_valid && !c_m_ready) out_stalls <= out_stalls + 32'd1;",
+          "                if (c_m_valid && !c_m_ready && !core_rst) out_stalls <= out_stalls + 32'd1;",
           "            end",
           "            // ap_done and ap_ready: set by the batch, cleared by reading CTRL",
           "            if (finish) ap_done <= 1'b1;",
@@ -280,34 +287,17 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
           "                    if (rx_last_word) rx_full <= 1'b0;",
           "                end",
           "            end",
+          "            // soft reset: over everything above (the last assignment wins)",
+          "            if (srst) begin",
+          "                busy <= 1'b0; ap_done <= 1'b0; ap_ready <= 1'b0; isr <= 2'd0; in_left <= 32'd0;",
+          "                out_left <= 32'd0; results <= 32'd0; in_stalls <= 32'd0; out_stalls <= 32'd0;",
+          "                cycles <= 32'd0; tlast_err <= 1'b0; tx_overflow <= 1'b0; rx_underflow <= 1'b0;",
+          f"                start_busy <= 1'b0; tx_full <= 1'b0; tx_idx <= {IB}'d0; rx_full <= 1'b0;",
+          f"                rx_idx <= {OB}'d0; batch_empty <= 1'b0;",
+          "            end",
           "        end",
           "    end",
           "    assign irq = gie && |(ier & isr);"]
-    L += vpipe.end_module()
-    return "\n".join(L) + "\n"
-
-
-def emit_flat(top: str, inputs: list, outputs: list, banner: str) -> str:
-    """kh_flat_<top>: the bare core with its ports packed in the item layout (s_data, m_data),
-    and nothing else; the reference the wrapper's tests compare it with."""
-    IW = sum(words(w) for _, w in inputs)
-    OW = sum(words(w) for _, w in outputs)
-    mod = "kh_flat_" + (top[3:] if top.startswith("kh_") else top)
-    ports = ["input  wire clk", "input  wire rst", "input  wire s_valid", "output wire s_ready",
-             f"input  wire [{32 * IW - 1}:0] s_data", "output wire m_valid", "input  wire m_ready",
-             f"output wire [{32 * OW - 1}:0] m_data"]
-    L = vpipe.module(mod, banner, ports)
-    L.insert(len(L) - len(ports) - 1, "/* verilator lint_off UNUSEDSIGNAL */  // an input field's high bits")
-    L.append("/* verilator lint_on UNUSEDSIGNAL */")
-    conns = [f".{n}(s_data[{32 * w + width - 1}:{32 * w}])" for n, width, w in layout(inputs)]
-    for n, width, w in layout(outputs):
-        L.append(f"    wire [{width - 1}:0] o_{n};")
-        conns.append(f".{n}(o_{n})")
-        pad = 32 * words(width) - width
-        L.append(f"    assign m_data[{32 * (w + words(width)) - 1}:{32 * w}] = "
-                 + (f"{{{pad}'d0, o_{n}}};" if pad else f"o_{n};"))
-    L.append(f"    {top} core (.clk(clk), .rst(rst), .s_valid(s_valid), .s_ready(s_ready), "
-             ".m_valid(m_valid), .m_ready(m_ready), " + ", ".join(conns) + ");")
     L += vpipe.end_module()
     return "\n".join(L) + "\n"
 
@@ -337,6 +327,13 @@ def emit_header(top: str, inputs: list, outputs: list, latency: int, banner: str
     L.append(f"#define {sym}_IN_WORDS {IW}u")
     L.append(f"#define {sym}_OUT_WORDS {OW}u")
     L.append(f"#define {sym}_LATENCY {latency}u")
+    L.append(f"#define {sym}_N_IN {len(inputs)}u")
+    L.append(f"#define {sym}_N_OUT {len(outputs)}u")
+    L.append(f"#define {sym}_IN_BITS {{{', '.join(str(w) for _, w in inputs)}}}")
+    L.append(f"#define {sym}_OUT_BITS {{{', '.join(str(w) for _, w in outputs)}}}")
+    L.append(f"/* a kh_core (host/driver/kinhls.h) initializer, given the item's C model and its context */")
+    L.append(f"#define {sym}_CORE(model, ctx) {{\"{top}\", {sym}_ID_VALUE, {sym}_N_IN, {sym}_N_OUT, "
+             f"{sym}_IN_BITS, {sym}_OUT_BITS, model, ctx}}")
     L.append("/* item layout: each field's first 32-bit word and its width in bits */")
     for side, ports in (("IN", inputs), ("OUT", outputs)):
         for name, width, w in layout(ports):

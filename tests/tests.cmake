@@ -241,30 +241,31 @@ if(KH_WITH_RTL)
   endforeach()
   # the bus wrappers (rtl_gen/verilog_axi.py) of every generated core; four of them, with the
   # port widths the wrapper has to handle (one word, two, four, fourteen per item), in the test
-  set(KH_AXI_DIR ${KH_GEN_DIR}/axi)
-  file(GLOB metas ${KH_GEN_DIR}/cordic/*/kh_*.json ${KH_GEN_DIR}/biped/*/kh_*.json ${KH_GEN_DIR}/dh/*/kh_*.json
-       ${KH_GEN_DIR}/fp/*/kh_*.json)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -m rtl_gen axi ${metas} --out ${KH_AXI_DIR}
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} RESULT_VARIABLE rc OUTPUT_QUIET)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "rtl_gen axi failed (${rc})")
-  endif()
-  foreach(pair "cordic_cv16_pipe;cordic/cv16;3000" "cordic_cv16_fold;cordic/cv16;500"
-               "fp_fp64_mul;fp/fp64;3000" "dh_sanchez5_d12_pipe;dh/sanchez5_d12;2000")
+  foreach(pair "cordic_cv16_pipe;cordic/cv16;3000;kh_cordic_cv16.h;kh_model_cordic;&KH_CORDIC_CV16"
+               "cordic_cv16_fold;cordic/cv16;500;kh_cordic_cv16.h;kh_model_cordic;&KH_CORDIC_CV16"
+               "fp_fp64_mul;fp/fp64;3000;kh_fp_fp64.h;kh_model_fp;FP:KH_FP_FP64_FMT:2"
+               "dh_sanchez5_d12_pipe;dh/sanchez5_d12;2000;kh_dh_sanchez5_d12.h;kh_model_dh;&KH_DH_SANCHEZ5_D12")
     list(GET pair 0 x)
     list(GET pair 1 core_dir)
     list(GET pair 2 items)
+    list(GET pair 3 cfg_h)
+    list(GET pair 4 model)
+    list(GET pair 5 ctx)
     string(TOUPPER ${x} X)
     set(t cosim_axi_${x})
     set(d ${KH_AXI_DIR}/kh_${x})
+    if(ctx MATCHES "^FP:([A-Z0-9_]+):([0-9])$")
+      set(ctx_defs KH_FP_FMT=${CMAKE_MATCH_1} KH_FP_OP=${CMAKE_MATCH_2})
+    else()
+      set(ctx_defs "KH_MODEL_CTX=${ctx}")
+    endif()
     add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_axi.cpp)
     target_compile_definitions(${t} PRIVATE KH_VAXI=Vkh_axi_${x} KH_VAXI_H="Vkh_axi_${x}.h"
-      KH_VFLAT=Vkh_flat_${x} KH_VFLAT_H="Vkh_flat_${x}.h" KH_AXI_H="kh_axi_${x}.h"
-      KH_SYM_PREFIX=KH_AXI_${X}_ KH_ITEMS=${items} KH_TEST_NAME=CosimAxi_${x})
-    target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d} ${KH_AXI_DIR})
-    target_link_libraries(${t} PRIVATE GTest::gtest)
-    kh_cosim(${t} TOP kh_axi_${x} kh_flat_${x} SOURCES ${d}/kh_axi_${x}.v ${d}/kh_flat_${x}.v
-             VARGS -y ${KH_GEN_DIR}/${core_dir})
+      KH_AXI_H="kh_axi_${x}.h" KH_SYM_PREFIX=KH_AXI_${X}_ KH_CFG_H="${cfg_h}" KH_MODEL=${model} ${ctx_defs}
+      KH_ITEMS=${items} KH_TEST_NAME=CosimAxi_${x})
+    target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d} ${KH_GEN_DIR}/${core_dir})
+    target_link_libraries(${t} PRIVATE kh_driver_sim GTest::gtest)
+    kh_cosim(${t} TOP kh_axi_${x} SOURCES ${d}/kh_axi_${x}.v VARGS -y ${KH_GEN_DIR}/${core_dir})
     target_compile_options(${t} PRIVATE -O1)
   endforeach()
   # the synthesized add/subtract body (Yosys $alu) == the simulated one, every width, every core

@@ -1,22 +1,30 @@
-// test_axi.cpp - one core's bus wrapper kh_axi_<x> (rtl_gen/verilog_axi.py), driven through its
-// AXI4-Lite registers and AXI4-Stream ports with random stalls on every channel, returns what the
-// bare core returns for the same items (kh_flat_<x>: the same core with its ports packed in the
-// item layout; each core is checked against the C model in its own cosimulation), in order, one
-// result per item, TLAST on each batch's last; and its registers do what kh_axi_regs.md says.
-// Built per core with KH_VAXI / KH_VAXI_H, KH_VFLAT / KH_VFLAT_H, KH_AXI_H (the generated header),
-// KH_SYM_PREFIX (its macro prefix), KH_ITEMS (the stream batch) and KH_TEST_NAME.
+// test_axi.cpp - one core behind its bus wrapper kh_axi_<x> (rtl_gen/verilog_axi.py), as the
+// simulated device (host/driver/sim/kh_sim_axi.hpp) with random stalls on every channel:
+//  - at the bus: items in through the input stream or TXDATA come back, through the output stream
+//    or RXDATA, as the core's C model computes them (host/driver/kh_models.c; each core is checked
+//    against the same model in its own cosimulation), in order, one result per item, TLAST on each
+//    batch's last; the registers do what kh_axi_regs.md says;
+//  - through the driver (host/driver/kinhls.h): the bus backend gives the model backend's results
+//    word for word, a device that stops answering ends in KH_E_TIMEOUT and never a hang, and bad
+//    input is refused before anything reaches the device.
+// Built per core with KH_VAXI / KH_VAXI_H (the Verilated wrapper), KH_AXI_H and KH_SYM_PREFIX (its
+// generated header and macro prefix), KH_CFG_H (the core's configuration header), KH_MODEL and
+// KH_MODEL_CTX (its item model and context; for a floating-point operator KH_FP_FMT and KH_FP_OP
+// instead of the context), KH_ITEMS (the stream batch) and KH_TEST_NAME.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
-#include <deque>
-#include <functional>
 #include <random>
 #include <vector>
 
 #include KH_AXI_H
+#include KH_CFG_H
 #include KH_VAXI_H
-#include KH_VFLAT_H
 #include "cosim_main.h"
+#include "kh_models.h"
+#include "kh_sim_axi.hpp"
+#include "kinhls.h"
 
 #define KH_CAT2(a, b) a##b
 #define KH_CAT(a, b) KH_CAT2(a, b)
@@ -24,228 +32,111 @@
 
 namespace {
 
+using kh::sim::Words;
+using Device = kh::sim::AxiDevice<KH_VAXI>;
+
+#ifdef KH_FP_FMT
+const kh_model_fp_ctx kFpCtx = {KH_FP_FMT, KH_FP_OP};
+#define KH_MODEL_CTX (&kFpCtx)
+#endif
+const kh_core CORE = KH_SYM(CORE)(KH_MODEL, KH_MODEL_CTX);
 const unsigned IW = KH_SYM(IN_WORDS), OW = KH_SYM(OUT_WORDS);
-using Words = std::vector<uint32_t>;
 
-// Verilator's port types: up to 32 bits IData, up to 64 QData, wider VlWide (32-bit words)
-void put(uint32_t& p, const Words& w) { p = w[0]; }
-void put(uint64_t& p, const Words& w) { p = (uint64_t)w[0] | (uint64_t)w[1] << 32; }
-template <std::size_t N> void put(VlWide<N>& p, const Words& w)
-{
-    for (std::size_t i = 0; i < N; i++) p[i] = w[i];
-}
-Words get(uint32_t p) { return {p}; }
-Words get(uint64_t p) { return {(uint32_t)p, (uint32_t)(p >> 32)}; }
-template <std::size_t N> Words get(const VlWide<N>& p)
-{
-    Words w(N);
-    for (std::size_t i = 0; i < N; i++) w[i] = p[i];
-    return w;
-}
-
+// random fields, each within its width
 std::vector<Words> random_items(std::mt19937& rng, unsigned n)
 {
     std::vector<Words> v(n, Words(IW));
-    for (auto& it : v)
-        for (auto& w : it) w = rng();
+    for (auto& it : v) {
+        uint64_t f[KH_MAX_FIELDS];
+        for (unsigned i = 0; i < CORE.n_in; i++) {
+            const uint64_t r = (uint64_t)rng() << 32 | rng();
+            f[i] = CORE.in_bits[i] >= 64 ? r : r & ((1ull << CORE.in_bits[i]) - 1);
+        }
+        EXPECT_EQ(kh_pack(CORE.in_bits, CORE.n_in, f, it.data()), KH_OK);
+    }
     return v;
 }
 
-// the bare core, no stalls: the reference results
-std::vector<Words> flat_results(const std::vector<Words>& items)
+// what the C model gives for them, in the same words
+std::vector<Words> model_results(const std::vector<Words>& items)
 {
-    KH_VFLAT t;
-    t.clk = 0;
-    t.rst = 1;
-    t.s_valid = 0;
-    t.m_ready = 1;
-    for (int i = 0; i < 4; i++) {
-        t.clk = 1, t.eval(), t.clk = 0, t.eval();
-    }
-    t.rst = 0;
-    std::vector<Words> out;
-    std::size_t next = 0;
-    for (uint64_t cyc = 0; out.size() < items.size(); cyc++) {
-        if (cyc > 1000000u + 1000u * items.size()) break;
-        t.s_valid = next < items.size();
-        if (t.s_valid) put(t.s_data, items[next]);
-        t.eval();
-        const bool in_hs = t.s_valid && t.s_ready, out_hs = t.m_valid && t.m_ready;
-        if (out_hs) out.push_back(get(t.m_data));
-        t.clk = 1, t.eval(), t.clk = 0, t.eval();
-        if (in_hs) next++;
+    std::vector<Words> out(items.size(), Words(OW));
+    for (std::size_t i = 0; i < items.size(); i++) {
+        uint64_t fi[KH_MAX_FIELDS], fo[KH_MAX_FIELDS];
+        EXPECT_EQ(kh_unpack(CORE.in_bits, CORE.n_in, items[i].data(), fi), KH_OK);
+        CORE.model(CORE.model_ctx, fi, fo);
+        EXPECT_EQ(kh_pack(CORE.out_bits, CORE.n_out, fo, out[i].data()), KH_OK);
     }
     return out;
 }
 
-// The wrapper and a bench around it: an AXI4-Lite master and the two streams, all advancing in
-// cycle(); every handshake is sampled before the clock edge that completes it.
-struct Bench {
-    KH_VAXI t;
-    std::mt19937 rng{0x5eed};
-    double p_gap = 0, p_stall = 0, p_bus = 0;  // probabilities of a cycle without valid / ready
-    std::deque<std::pair<Words, bool>> src;    // stream items still to send, with TLAST
-    std::vector<Words> sunk;                   // stream results received
-    std::vector<bool> sunk_last;
-    uint64_t cycles = 0, seen_in_stalls = 0, seen_out_stalls = 0;
-    bool src_on = false;
+// ap_done within limit cycles (reading CTRL clears it)
+bool wait_done(Device& b, uint64_t limit)
+{
+    const uint64_t end = b.cycles + limit;
+    while (b.cycles < end)
+        if (b.reg(KH_AXI_CTRL) & KH_AXI_CTRL_AP_DONE) return true;
+    return false;
+}
 
-    bool coin(double p) { return std::uniform_real_distribution<double>(0, 1)(rng) < p; }
-
-    Bench()
-    {
-        t.aclk = 0;
-        t.aresetn = 0;
-        t.s_axi_awvalid = t.s_axi_wvalid = t.s_axi_arvalid = 0;
-        t.s_axi_bready = t.s_axi_rready = 0;
-        t.s_axi_wstrb = 0xf;
-        t.s_axis_tvalid = 0;
-        t.m_axis_tready = 0;
-        for (int i = 0; i < 4; i++) step();
-        t.aresetn = 1;
-    }
-    void step() { t.aclk = 1, t.eval(), t.aclk = 0, t.eval(), cycles++; }
-    // one cycle of both streams, then the edge
-    void cycle()
-    {
-        if (!src_on && !src.empty() && !coin(p_gap)) {  // once valid, held until taken
-            src_on = true;
-            put(t.s_axis_tdata, src.front().first);
-            t.s_axis_tlast = src.front().second;
-        }
-        t.s_axis_tvalid = src_on;
-        t.m_axis_tready = !coin(p_stall);
-        t.eval();
-        const bool in_hs = t.s_axis_tvalid && t.s_axis_tready;
-        if (t.s_axis_tvalid && !t.s_axis_tready) seen_in_stalls++;
-        if (t.m_axis_tvalid && !t.m_axis_tready) seen_out_stalls++;
-        if (t.m_axis_tvalid && t.m_axis_tready) {
-            sunk.push_back(get(t.m_axis_tdata));
-            sunk_last.push_back(t.m_axis_tlast);
-        }
-        step();
-        if (in_hs) {
-            src.pop_front();
-            src_on = false;
-        }
-    }
-    void wait_bus()
-    {
-        while (coin(p_bus)) cycle();
-    }
-    void write(uint32_t addr, uint32_t data)
-    {
-        wait_bus();
-        t.s_axi_awaddr = addr;
-        t.s_axi_wdata = data;
-        t.s_axi_awvalid = t.s_axi_wvalid = 1;
-        for (;;) {
-            t.eval();
-            const bool taken = t.s_axi_awready && t.s_axi_wready;
-            cycle();
-            if (taken) break;
-        }
-        t.s_axi_awvalid = t.s_axi_wvalid = 0;
-        for (;;) {
-            t.s_axi_bready = !coin(p_bus);
-            t.eval();
-            const bool done = t.s_axi_bvalid && t.s_axi_bready;
-            cycle();
-            if (done) break;
-        }
-        t.s_axi_bready = 0;
-    }
-    uint32_t read(uint32_t addr)
-    {
-        wait_bus();
-        t.s_axi_araddr = addr;
-        t.s_axi_arvalid = 1;
-        for (;;) {
-            t.eval();
-            const bool taken = t.s_axi_arready;
-            cycle();
-            if (taken) break;
-        }
-        t.s_axi_arvalid = 0;
-        uint32_t v = 0;
-        for (;;) {
-            t.s_axi_rready = !coin(p_bus);
-            t.eval();
-            const bool done = t.s_axi_rvalid && t.s_axi_rready;
-            v = t.s_axi_rdata;
-            cycle();
-            if (done) break;
-        }
-        t.s_axi_rready = 0;
-        return v;
-    }
-    // ap_done within limit cycles (reading CTRL clears it); false on timeout
-    bool wait_done(uint64_t limit)
-    {
-        const uint64_t end = cycles + limit;
-        while (cycles < end)
-            if (read(KH_AXI_CTRL) & KH_AXI_CTRL_AP_DONE) return true;
-        return false;
-    }
-    void send(const std::vector<Words>& items, std::size_t last_at)
-    {
-        for (std::size_t i = 0; i < items.size(); i++) src.push_back({items[i], i + 1 == last_at});
-    }
-};
+void send(Device& b, const std::vector<Words>& items, std::size_t last_at)
+{
+    for (std::size_t i = 0; i < items.size(); i++) b.src.push_back({items[i], i + 1 == last_at});
+}
 
 uint64_t limit(std::size_t n) { return 200000u + (uint64_t)n * (KH_SYM(LATENCY) + 50u) * 4u; }
 
 TEST(KH_TEST_NAME, IdentityAndItemSizeAsTheHeaderSays)
 {
-    Bench b;
-    EXPECT_EQ(b.read(KH_AXI_ID), KH_SYM(ID_VALUE));
-    const uint32_t info = b.read(KH_AXI_INFO);
+    Device b;
+    EXPECT_EQ(b.reg(KH_AXI_ID), KH_SYM(ID_VALUE));
+    const uint32_t info = b.reg(KH_AXI_INFO);
     EXPECT_EQ(info & 0xff, IW);
     EXPECT_EQ((info >> 8) & 0xff, OW);
     EXPECT_EQ(info >> 16, KH_SYM(LATENCY) > 0xffffu ? 0xffffu : KH_SYM(LATENCY));
-    EXPECT_EQ(b.read(KH_AXI_CTRL), KH_AXI_CTRL_AP_IDLE);
-    EXPECT_EQ(b.read(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);
+    EXPECT_EQ(b.reg(KH_AXI_CTRL), KH_AXI_CTRL_AP_IDLE);
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);
 }
 
-TEST(KH_TEST_NAME, StreamBatchWithStallsOnEveryChannelEqualsTheBareCore)
+TEST(KH_TEST_NAME, StreamBatchWithStallsOnEveryChannelEqualsTheModel)
 {
-    Bench b;
+    Device b;
     const auto items = random_items(b.rng, KH_ITEMS);
-    const auto ref = flat_results(items);
+    const auto ref = model_results(items);
     ASSERT_EQ(ref.size(), items.size());
     b.p_gap = b.p_stall = b.p_bus = 0.3;
     b.write(KH_AXI_BATCH, (uint32_t)items.size());
     b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
     const uint64_t in0 = b.seen_in_stalls, out0 = b.seen_out_stalls, c0 = b.cycles;
-    b.send(items, items.size());
-    ASSERT_TRUE(b.wait_done(limit(items.size())));
+    send(b, items, items.size());
+    ASSERT_TRUE(wait_done(b, limit(items.size())));
     for (int i = 0; i < 50; i++) b.cycle();  // nothing more may come
     ASSERT_EQ(b.sunk.size(), items.size());
     std::size_t bad = 0;
     for (std::size_t i = 0; i < ref.size(); i++) bad += b.sunk[i] != ref[i];
-    EXPECT_EQ(bad, 0u) << "results differing from the bare core's";
+    EXPECT_EQ(bad, 0u) << "results differing from the model's";
     for (std::size_t i = 0; i < b.sunk_last.size(); i++) EXPECT_EQ(b.sunk_last[i], i + 1 == items.size()) << i;
-    EXPECT_EQ(b.read(KH_AXI_RESULTS), items.size());
-    EXPECT_EQ(b.read(KH_AXI_IN_STALLS), b.seen_in_stalls - in0);
-    EXPECT_EQ(b.read(KH_AXI_OUT_STALLS), b.seen_out_stalls - out0);
+    EXPECT_EQ(b.reg(KH_AXI_RESULTS), items.size());
+    EXPECT_EQ(b.reg(KH_AXI_IN_STALLS), b.seen_in_stalls - in0);
+    EXPECT_EQ(b.reg(KH_AXI_OUT_STALLS), b.seen_out_stalls - out0);
     EXPECT_GT(b.seen_out_stalls - out0, 0u);  // 30% of ready cycles dropped: some result waited
-    const uint32_t cyc = b.read(KH_AXI_CYCLES);
+    const uint32_t cyc = b.reg(KH_AXI_CYCLES);
     EXPECT_GE(cyc, items.size());
     EXPECT_LE(cyc, b.cycles - c0);
-    EXPECT_EQ(b.read(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);  // no error
-    EXPECT_EQ(b.read(KH_AXI_CTRL), KH_AXI_CTRL_AP_IDLE);       // ap_done was cleared by its read
-    std::printf("[axi] stream batch of %zu items: %zu results equal the bare core's, %llu cycles, "
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);  // no error
+    EXPECT_EQ(b.reg(KH_AXI_CTRL), KH_AXI_CTRL_AP_IDLE);       // ap_done was cleared by its read
+    std::printf("[axi] stream batch of %zu items: %zu results equal the model's, %llu cycles, "
                 "%u input and %u output stall cycles\n",
-                items.size(), ref.size() - bad, (unsigned long long)cyc, b.read(KH_AXI_IN_STALLS),
-                b.read(KH_AXI_OUT_STALLS));
+                items.size(), ref.size() - bad, (unsigned long long)cyc, b.reg(KH_AXI_IN_STALLS),
+                b.reg(KH_AXI_OUT_STALLS));
 }
 
-TEST(KH_TEST_NAME, RegisterOnlyBatchEqualsTheBareCore)
+TEST(KH_TEST_NAME, RegisterOnlyBatchEqualsTheModel)
 {
-    Bench b;
+    Device b;
     const unsigned n = 200;
     const auto items = random_items(b.rng, n);
-    const auto ref = flat_results(items);
+    const auto ref = model_results(items);
     b.p_bus = 0.3;
     b.write(KH_AXI_MODE, KH_AXI_MODE_MM_IN | KH_AXI_MODE_MM_OUT);
     b.write(KH_AXI_BATCH, n);
@@ -254,46 +145,46 @@ TEST(KH_TEST_NAME, RegisterOnlyBatchEqualsTheBareCore)
     std::size_t sent = 0;
     const uint64_t end = b.cycles + limit(n) * 10;
     while (got.size() < n && b.cycles < end) {
-        const uint32_t st = b.read(KH_AXI_STATUS);
+        const uint32_t st = b.reg(KH_AXI_STATUS);
         if (sent < n && (st & KH_AXI_STATUS_TX_SPACE)) {
             for (unsigned w = 0; w < IW; w++) b.write(KH_AXI_TXDATA, items[sent][w]);
             sent++;
         }
         if (st & KH_AXI_STATUS_RX_AVAIL) {
             Words r(OW);
-            for (unsigned w = 0; w < OW; w++) r[w] = b.read(KH_AXI_RXDATA);
+            for (unsigned w = 0; w < OW; w++) r[w] = b.reg(KH_AXI_RXDATA);
             got.push_back(r);
         }
     }
     ASSERT_EQ(got.size(), n);
-    EXPECT_TRUE(b.wait_done(1000));
-    EXPECT_TRUE(got == ref) << "results differing from the bare core's";
+    EXPECT_TRUE(wait_done(b, 1000));
+    EXPECT_TRUE(got == ref) << "results differing from the model's";
     EXPECT_TRUE(b.sunk.empty()) << "the output stream must stay silent with MODE.mm_out";
-    EXPECT_EQ(b.read(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);
-    EXPECT_EQ(b.read(KH_AXI_RESULTS), n);
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);
+    EXPECT_EQ(b.reg(KH_AXI_RESULTS), n);
 }
 
 TEST(KH_TEST_NAME, EmptyBatchEndsAtOnceWithoutResults)
 {
-    Bench b;
+    Device b;
     b.write(KH_AXI_BATCH, 0);
     b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
-    EXPECT_TRUE(b.wait_done(100));
-    EXPECT_EQ(b.read(KH_AXI_RESULTS), 0u);
+    EXPECT_TRUE(wait_done(b, 100));
+    EXPECT_EQ(b.reg(KH_AXI_RESULTS), 0u);
     EXPECT_TRUE(b.sunk.empty());
 }
 
 TEST(KH_TEST_NAME, BackToBackBatchesWithAutoRestartKeepOrderAndTlast)
 {
-    Bench b;
+    Device b;
     const unsigned n = 40;
     const auto items = random_items(b.rng, 2 * n);
-    const auto ref = flat_results(items);
+    const auto ref = model_results(items);
     b.p_gap = b.p_stall = 0.3;
     b.write(KH_AXI_BATCH, n);
     b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START | KH_AXI_CTRL_AUTO_RESTART);
     for (unsigned i = 0; i < 2 * n; i++) b.src.push_back({items[i], i + 1 == n || i + 1 == 2 * n});
-    ASSERT_TRUE(b.wait_done(limit(n)));
+    ASSERT_TRUE(wait_done(b, limit(n)));
     b.write(KH_AXI_CTRL, 0);  // no restart after the second batch
     const uint64_t end = b.cycles + limit(n);
     while (b.sunk.size() < 2 * n && b.cycles < end) b.cycle();
@@ -301,15 +192,15 @@ TEST(KH_TEST_NAME, BackToBackBatchesWithAutoRestartKeepOrderAndTlast)
     ASSERT_EQ(b.sunk.size(), 2 * n);
     EXPECT_TRUE(b.sunk == ref);
     for (unsigned i = 0; i < 2 * n; i++) EXPECT_EQ(b.sunk_last[i], i + 1 == n || i + 1 == 2 * n) << i;
-    EXPECT_EQ(b.read(KH_AXI_CTRL) & (KH_AXI_CTRL_AP_IDLE | KH_AXI_CTRL_AP_START), KH_AXI_CTRL_AP_IDLE);
-    EXPECT_EQ(b.read(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);
+    EXPECT_EQ(b.reg(KH_AXI_CTRL) & (KH_AXI_CTRL_AP_IDLE | KH_AXI_CTRL_AP_START), KH_AXI_CTRL_AP_IDLE);
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);
 }
 
 TEST(KH_TEST_NAME, ProtocolErrorsAreFlaggedAndLoseNothing)
 {
-    Bench b;
+    Device b;
     const auto items = random_items(b.rng, 4);
-    const auto ref = flat_results(items);
+    const auto ref = model_results(items);
     // an early TLAST: flagged, and all 3 items still computed
     b.write(KH_AXI_BATCH, 3);
     b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
@@ -318,52 +209,210 @@ TEST(KH_TEST_NAME, ProtocolErrorsAreFlaggedAndLoseNothing)
     b.src.push_back({items[2], false});  // TLAST missing here too
     // ap_start again while it runs: ignored and flagged, the batch keeps its length
     b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
-    ASSERT_TRUE(b.wait_done(limit(3)));
+    ASSERT_TRUE(wait_done(b, limit(3)));
     ASSERT_EQ(b.sunk.size(), 3u);
     for (unsigned i = 0; i < 3; i++) EXPECT_TRUE(b.sunk[i] == ref[i]) << i;
-    EXPECT_EQ(b.read(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE | KH_AXI_STATUS_TLAST_ERR | KH_AXI_STATUS_START_BUSY);
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE | KH_AXI_STATUS_TLAST_ERR | KH_AXI_STATUS_START_BUSY);
     b.write(KH_AXI_STATUS, KH_AXI_STATUS_TLAST_ERR | KH_AXI_STATUS_START_BUSY);  // write 1 to clear
-    EXPECT_EQ(b.read(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);
     // TXDATA without space: the extra word is dropped and flagged, the buffered item is intact
     b.write(KH_AXI_MODE, KH_AXI_MODE_MM_IN | KH_AXI_MODE_MM_OUT);
     for (unsigned w = 0; w < IW; w++) b.write(KH_AXI_TXDATA, items[3][w]);
-    EXPECT_EQ(b.read(KH_AXI_STATUS), 0u);  // full, nothing to read
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), 0u);  // full, nothing to read
     b.write(KH_AXI_TXDATA, 0xdeadbeefu);
-    EXPECT_EQ(b.read(KH_AXI_STATUS), KH_AXI_STATUS_TX_OVERFLOW);
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), KH_AXI_STATUS_TX_OVERFLOW);
     // RXDATA when empty: 0, flagged
-    EXPECT_EQ(b.read(KH_AXI_RXDATA), 0u);
-    EXPECT_EQ(b.read(KH_AXI_STATUS), KH_AXI_STATUS_TX_OVERFLOW | KH_AXI_STATUS_RX_UNDERFLOW);
+    EXPECT_EQ(b.reg(KH_AXI_RXDATA), 0u);
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), KH_AXI_STATUS_TX_OVERFLOW | KH_AXI_STATUS_RX_UNDERFLOW);
     b.write(KH_AXI_BATCH, 1);
     b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
-    ASSERT_TRUE(b.wait_done(limit(1)));
+    ASSERT_TRUE(wait_done(b, limit(1)));
     Words r(OW);
-    for (unsigned w = 0; w < OW; w++) r[w] = b.read(KH_AXI_RXDATA);
+    for (unsigned w = 0; w < OW; w++) r[w] = b.reg(KH_AXI_RXDATA);
     EXPECT_TRUE(r == ref[3]);
 }
 
 TEST(KH_TEST_NAME, InterruptFollowsDoneAndEnablesAndIsrClearsIt)
 {
-    Bench b;
+    Device b;
     const auto items = random_items(b.rng, 2);
     b.write(KH_AXI_GIE, 1);
     b.write(KH_AXI_IER, KH_AXI_IRQ_DONE);
     b.write(KH_AXI_BATCH, 2);
     b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
     EXPECT_FALSE(b.t.irq);
-    b.send(items, 2);
+    send(b, items, 2);
     const uint64_t end = b.cycles + limit(2);
     while (!b.t.irq && b.cycles < end) b.cycle();
     ASSERT_TRUE(b.t.irq);
     EXPECT_EQ(b.sunk.size(), 2u);
-    EXPECT_EQ(b.read(KH_AXI_ISR), KH_AXI_IRQ_DONE | KH_AXI_IRQ_READY);
+    EXPECT_EQ(b.reg(KH_AXI_ISR), KH_AXI_IRQ_DONE | KH_AXI_IRQ_READY);
     b.write(KH_AXI_ISR, KH_AXI_IRQ_DONE);  // toggle: clears
     b.cycle();
     EXPECT_FALSE(b.t.irq);
-    EXPECT_EQ(b.read(KH_AXI_ISR), KH_AXI_IRQ_READY);  // not enabled, so no interrupt
+    EXPECT_EQ(b.reg(KH_AXI_ISR), KH_AXI_IRQ_READY);  // not enabled, so no interrupt
     b.write(KH_AXI_GIE, 0);
     b.write(KH_AXI_ISR, KH_AXI_IRQ_DONE);  // set it again: no interrupt with GIE off
     b.cycle();
     EXPECT_FALSE(b.t.irq);
+}
+
+TEST(KH_TEST_NAME, SoftResetEndsABatchAndTheCoreStartsAfresh)
+{
+    Device b;
+    const auto items = random_items(b.rng, 8);
+    const auto ref = model_results(items);
+    b.write(KH_AXI_MODE, KH_AXI_MODE_MM_IN | KH_AXI_MODE_MM_OUT);
+    b.write(KH_AXI_BATCH, 5);
+    b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
+    for (unsigned i = 0; i < 2; i++)  // two items into the core, then abandon the batch
+        for (unsigned w = 0; w < IW; w++) b.write(KH_AXI_TXDATA, items[i][w]);
+    b.write(KH_AXI_TXDATA, 0x12345678u);  // and a partial item in the buffer
+    for (int i = 0; i < 300; i++) b.cycle();
+    b.write(KH_AXI_CTRL, KH_AXI_CTRL_SOFT_RESET);
+    EXPECT_EQ(b.reg(KH_AXI_CTRL), KH_AXI_CTRL_AP_IDLE);
+    EXPECT_EQ(b.reg(KH_AXI_STATUS), KH_AXI_STATUS_TX_SPACE);
+    EXPECT_EQ(b.reg(KH_AXI_RESULTS), 0u);
+    EXPECT_EQ(b.reg(KH_AXI_MODE), KH_AXI_MODE_MM_IN | KH_AXI_MODE_MM_OUT);  // configuration stays
+    // nothing of the old batch comes out of the new one
+    b.write(KH_AXI_BATCH, 3);
+    b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
+    std::vector<Words> got;
+    std::size_t sent = 2;
+    const uint64_t end = b.cycles + limit(3) * 10;
+    while (got.size() < 3 && b.cycles < end) {
+        const uint32_t st = b.reg(KH_AXI_STATUS);
+        if (sent < 5 && (st & KH_AXI_STATUS_TX_SPACE)) {
+            for (unsigned w = 0; w < IW; w++) b.write(KH_AXI_TXDATA, items[sent][w]);
+            sent++;
+        }
+        if (st & KH_AXI_STATUS_RX_AVAIL) {
+            Words r(OW);
+            for (unsigned w = 0; w < OW; w++) r[w] = b.reg(KH_AXI_RXDATA);
+            got.push_back(r);
+        }
+    }
+    ASSERT_EQ(got.size(), 3u);
+    for (unsigned i = 0; i < 3; i++) EXPECT_TRUE(got[i] == ref[2 + i]) << i;
+    EXPECT_TRUE(wait_done(b, 1000));
+}
+
+// the driver's two backends on one batch of random items, with stalls on every bus channel
+TEST(KH_TEST_NAME, DriverOnTheSimulatedDeviceGivesTheModelBackendsResults)
+{
+    Device b(7);
+    b.p_bus = 0.3;
+    const unsigned n = 300;
+    const auto items = random_items(b.rng, n);
+    std::vector<uint32_t> in, out_bus(n * OW, 0xa5a5a5a5u), out_model(n * OW, 0x5a5a5a5au);
+    for (const auto& it : items) in.insert(in.end(), it.begin(), it.end());
+    kh_bus bus = b.bus();
+    kh_dev dev, mod;
+    ASSERT_EQ(kh_open_bus(&dev, &CORE, &bus), KH_OK);
+    ASSERT_EQ(kh_open_model(&mod, &CORE), KH_OK);
+    ASSERT_EQ(kh_run(&mod, in.data(), n, out_model.data(), 0), KH_OK);
+    const int e = kh_run(&dev, in.data(), n, out_bus.data(), 1000000u);
+    ASSERT_EQ(e, KH_OK) << kh_strerror(e);
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < out_bus.size(); i++) bad += out_bus[i] != out_model[i];
+    EXPECT_EQ(bad, 0u) << "words differing between the backends";
+    kh_counters k;
+    ASSERT_EQ(kh_read_counters(&dev, &k), KH_OK);
+    EXPECT_EQ(k.results, n);
+    // a second batch on the same device, and an empty one
+    ASSERT_EQ(kh_run(&dev, in.data(), 10, out_bus.data(), 1000000u), KH_OK);
+    EXPECT_TRUE(std::equal(out_bus.begin(), out_bus.begin() + 10 * OW, out_model.begin()));
+    EXPECT_EQ(kh_run(&dev, in.data(), 0, out_bus.data(), 1000000u), KH_OK);
+    std::printf("[axi] driver: %u items through the simulated device in %llu cycles, %zu words equal "
+                "the model backend's\n", n, (unsigned long long)b.cycles, out_bus.size() - bad);
+}
+
+// a bus that loses the TXDATA writes after the first k words: the core never gets the rest
+struct LossyBus {
+    Device* d;
+    unsigned words_left;
+    static int rd(void* c, uint32_t o, uint32_t* v) { return static_cast<LossyBus*>(c)->d->read(o, v); }
+    static int wr(void* c, uint32_t o, uint32_t v)
+    {
+        auto* l = static_cast<LossyBus*>(c);
+        if (o == KH_AXI_TXDATA) {
+            if (l->words_left == 0) return KH_OK;  // lost on the way
+            l->words_left--;
+        }
+        return l->d->write(o, v);
+    }
+    static uint64_t now(void* c) { return Device::bus_now(static_cast<LossyBus*>(c)->d); }
+};
+
+TEST(KH_TEST_NAME, ACoreThatNeverAnswersEndsInTimeoutAndTheDeviceRecovers)
+{
+    Device b(3);
+    const unsigned n = 6;
+    const auto items = random_items(b.rng, n);
+    const auto ref = model_results(items);
+    std::vector<uint32_t> in, out(n * OW);
+    for (const auto& it : items) in.insert(in.end(), it.begin(), it.end());
+    LossyBus lossy{&b, 2 * IW};
+    kh_bus bus{&lossy, &LossyBus::rd, &LossyBus::wr, &LossyBus::now};
+    kh_dev dev;
+    ASSERT_EQ(kh_open_bus(&dev, &CORE, &bus), KH_OK);
+    const uint64_t c0 = b.cycles;
+    const int e = kh_run(&dev, in.data(), n, out.data(), 2000u);  // 2 ms of simulated time
+    EXPECT_EQ(e, KH_E_TIMEOUT) << kh_strerror(e);
+    // it gives up after the timeout, within one poll (a few bus accesses, well under 100 us)
+    const double us = (double)(b.cycles - c0) / b.clock_mhz;
+    EXPECT_GT(us, 2000.0);
+    EXPECT_LT(us, 2000.0 + 100.0);
+    EXPECT_EQ(kh_poll(&dev), KH_E_IDLE);
+    // without a clock the timeout counts polls
+    bus.now_us = nullptr;
+    lossy.words_left = 0;
+    ASSERT_EQ(kh_open_bus(&dev, &CORE, &bus), KH_OK);
+    EXPECT_EQ(kh_run(&dev, in.data(), n, out.data(), 500u), KH_E_TIMEOUT);
+    // reset, a working bus: the full batch, exactly the model's results
+    kh_bus good = b.bus();
+    ASSERT_EQ(kh_open_bus(&dev, &CORE, &good), KH_OK);
+    ASSERT_EQ(kh_run(&dev, in.data(), n, out.data(), 1000000u), KH_OK);
+    for (unsigned i = 0; i < n; i++)
+        EXPECT_TRUE(std::equal(out.begin() + i * OW, out.begin() + (i + 1) * OW, ref[i].begin())) << i;
+}
+
+// a device whose bus stops answering altogether (no AWREADY, no ARREADY): the access gives up
+TEST(KH_TEST_NAME, ABusThatStopsAnsweringEndsInTimeoutNotAHang)
+{
+    Device b;
+    kh_bus bus = b.bus();
+    kh_dev dev;
+    ASSERT_EQ(kh_open_bus(&dev, &CORE, &bus), KH_OK);
+    b.t.aresetn = 0;  // held in reset: the slave never takes an address
+    b.access_limit = 500;
+    uint32_t v = 0;
+    EXPECT_EQ(b.read(KH_AXI_ID, &v), KH_E_TIMEOUT);
+    std::vector<uint32_t> in(IW, 0), out(OW);
+    EXPECT_EQ(kh_run(&dev, in.data(), 1, out.data(), 1000000u), KH_E_TIMEOUT);
+}
+
+TEST(KH_TEST_NAME, DriverRefusesTheWrongCoreAndFieldsWiderThanTheirPorts)
+{
+    Device b;
+    kh_bus bus = b.bus();
+    kh_core other = CORE;
+    other.id ^= 1u;
+    kh_dev dev;
+    EXPECT_EQ(kh_open_bus(&dev, &other, &bus), KH_E_NODEV);
+    ASSERT_EQ(kh_open_bus(&dev, &CORE, &bus), KH_OK);
+    unsigned narrow = 0;  // a field narrower than its words: a bit above it must be refused
+    while (narrow < CORE.n_in && CORE.in_bits[narrow] % 32 == 0) narrow++;
+    std::vector<uint32_t> in(IW, 0), out(OW);
+    if (narrow < CORE.n_in) {
+        unsigned w = 0;
+        for (unsigned i = 0; i < narrow; i++) w += (CORE.in_bits[i] + 31) / 32;
+        in[w + CORE.in_bits[narrow] / 32] = 1u << (CORE.in_bits[narrow] % 32);
+        EXPECT_EQ(kh_submit(&dev, in.data(), 1, out.data()), KH_E_RANGE);
+        EXPECT_EQ(b.reg(KH_AXI_CTRL), KH_AXI_CTRL_AP_IDLE);  // nothing started
+    }
+    EXPECT_EQ(kh_submit(&dev, nullptr, 1, out.data()), KH_E_ARG);
+    EXPECT_EQ(kh_wait(&dev, 10), KH_E_IDLE);
 }
 
 }  // namespace
