@@ -239,12 +239,19 @@ if(KH_WITH_RTL)
     # a large model: -O1 halves the compile time of its generated C++
     target_compile_options(${t} PRIVATE -O1)
   endforeach()
-  # the bus wrappers (rtl_gen/verilog_axi.py) of every generated core; four of them, with the
-  # port widths the wrapper has to handle (one word, two, four, fourteen per item), in the test
+  # the bus wrappers (rtl_gen/verilog_axi.py) and the driver on the simulated device: one core of
+  # every kind (CORDIC cv/cr/hv, floating-point binary and unary operators, seed 002's kernel, the
+  # biped IK, the DH chain in CORDIC and CFR-CORDIC), pipelined and folded, items of 1 to 14 words
   foreach(pair "cordic_cv16_pipe;cordic/cv16;3000;kh_cordic_cv16.h;kh_model_cordic;&KH_CORDIC_CV16"
                "cordic_cv16_fold;cordic/cv16;500;kh_cordic_cv16.h;kh_model_cordic;&KH_CORDIC_CV16"
                "fp_fp64_mul;fp/fp64;3000;kh_fp_fp64.h;kh_model_fp;FP:KH_FP_FP64_FMT:2"
-               "dh_sanchez5_d12_pipe;dh/sanchez5_d12;2000;kh_dh_sanchez5_d12.h;kh_model_dh;&KH_DH_SANCHEZ5_D12")
+               "dh_sanchez5_d12_pipe;dh/sanchez5_d12;2000;kh_dh_sanchez5_d12.h;kh_model_dh;&KH_DH_SANCHEZ5_D12"
+               "cordic_cr32_fold;cordic/cr32;300;kh_cordic_cr32.h;kh_model_cordic;&KH_CORDIC_CR32"
+               "cordic_hv8_pipe;cordic/hv8;3000;kh_cordic_hv8.h;kh_model_cordic;&KH_CORDIC_HV8"
+               "fp_fp24_sin;fp/fp24;2000;kh_fp_fp24.h;kh_model_fp;FP:KH_FP_FP24_FMT:3"
+               "fp_fp24_fk5_sched;fp/fp24;200;kh_fp_fp24.h;kh_model_fk5;FK5:KH_FP_FP24"
+               "biped_ik8_fold;biped/ik8;100;kh_biped_ik8.h;kh_model_biped;&KH_BIPED_IK8"
+               "dh_ur5_d12_cfr;dh/ur5_d12;2000;kh_dh_ur5_d12.h;kh_model_dh_cfr;CFR:KH_DH_UR5_D12")
     list(GET pair 0 x)
     list(GET pair 1 core_dir)
     list(GET pair 2 items)
@@ -256,6 +263,8 @@ if(KH_WITH_RTL)
     set(d ${KH_AXI_DIR}/kh_${x})
     if(ctx MATCHES "^FP:([A-Z0-9_]+):([0-9])$")
       set(ctx_defs KH_FP_FMT=${CMAKE_MATCH_1} KH_FP_OP=${CMAKE_MATCH_2})
+    elseif(ctx MATCHES "^(FK5|CFR):([A-Z0-9_]+)$")
+      set(ctx_defs KH_${CMAKE_MATCH_1}_SYM=${CMAKE_MATCH_2})
     else()
       set(ctx_defs "KH_MODEL_CTX=${ctx}")
     endif()

@@ -9,8 +9,9 @@
 //    input is refused before anything reaches the device.
 // Built per core with KH_VAXI / KH_VAXI_H (the Verilated wrapper), KH_AXI_H and KH_SYM_PREFIX (its
 // generated header and macro prefix), KH_CFG_H (the core's configuration header), KH_MODEL and
-// KH_MODEL_CTX (its item model and context; for a floating-point operator KH_FP_FMT and KH_FP_OP
-// instead of the context), KH_ITEMS (the stream batch) and KH_TEST_NAME.
+// KH_MODEL_CTX (its item model and context; instead of the context: KH_FP_FMT and KH_FP_OP for a
+// floating-point operator, KH_FK5_SYM for seed 002's kernel, KH_CFR_SYM for a CFR-CORDIC DH core),
+// KH_ITEMS (the stream batch) and KH_TEST_NAME.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,6 +39,15 @@ using Device = kh::sim::AxiDevice<KH_VAXI>;
 #ifdef KH_FP_FMT
 const kh_model_fp_ctx kFpCtx = {KH_FP_FMT, KH_FP_OP};
 #define KH_MODEL_CTX (&kFpCtx)
+#endif
+#ifdef KH_FK5_SYM  // seed 002's kernel: the format's header gives the robot's constants
+const kh_fp_fk5_cfg kFk5 = {KH_CAT(KH_FK5_SYM, _FMT), KH_CAT(KH_FK5_SYM, _FMT), KH_CAT(KH_FK5_SYM, _FK5_D1),
+                            KH_CAT(KH_FK5_SYM, _FK5_D2), KH_CAT(KH_FK5_SYM, _FK5_L2)};
+#define KH_MODEL_CTX (&kFk5)
+#endif
+#ifdef KH_CFR_SYM  // the CFR-CORDIC DH core: the kernel's configuration and its own
+const kh_model_dh_cfr_ctx kCfr = {&KH_CFR_SYM, &KH_CAT(KH_CFR_SYM, _CFR)};
+#define KH_MODEL_CTX (&kCfr)
 #endif
 const kh_core CORE = KH_SYM(CORE)(KH_MODEL, KH_MODEL_CTX);
 const unsigned IW = KH_SYM(IN_WORDS), OW = KH_SYM(OUT_WORDS);
