@@ -242,6 +242,13 @@ if(KH_WITH_RTL)
   # the bus wrappers (rtl_gen/verilog_axi.py) and the driver on the simulated device: one core of
   # every kind (CORDIC cv/cr/hv, floating-point binary and unary operators, seed 002's kernel, the
   # biped IK, the DH chain in CORDIC and CFR-CORDIC), pipelined and folded, items of 1 to 14 words
+  # the floating-point DH chain's wrapper: from the chain generated above (its own directory, so
+  # that each generator run keeps its own kh_axi_regs.h banner)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -m rtl_gen axi ${KH_FPDH_RTL_DIR}/fpdh_mod_fp24/kh_fpdh_fpdh_mod_fp24.json
+                  --out ${KH_GEN_DIR}/axi_fpdh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "rtl_gen axi (fpdh) failed (${rc})")
+  endif()
   foreach(pair "cordic_cv16_pipe;cordic/cv16;3000;kh_cordic_cv16.h;kh_model_cordic;&KH_CORDIC_CV16"
                "cordic_cv16_fold;cordic/cv16;500;kh_cordic_cv16.h;kh_model_cordic;&KH_CORDIC_CV16"
                "fp_fp64_mul;fp/fp64;3000;kh_fp_fp64.h;kh_model_fp;FP:KH_FP_FP64_FMT:2"
@@ -251,7 +258,8 @@ if(KH_WITH_RTL)
                "fp_fp24_sin;fp/fp24;2000;kh_fp_fp24.h;kh_model_fp;FP:KH_FP_FP24_FMT:3"
                "fp_fp24_fk5_sched;fp/fp24;200;kh_fp_fp24.h;kh_model_fk5;FK5:KH_FP_FP24"
                "biped_ik8_fold;biped/ik8;100;kh_biped_ik8.h;kh_model_biped;&KH_BIPED_IK8"
-               "dh_ur5_d12_cfr;dh/ur5_d12;2000;kh_dh_ur5_d12.h;kh_model_dh_cfr;CFR:KH_DH_UR5_D12")
+               "dh_ur5_d12_cfr;dh/ur5_d12;2000;kh_dh_ur5_d12.h;kh_model_dh_cfr;CFR:KH_DH_UR5_D12"
+               "fpdh_fpdh_mod_fp24_pipe;fpdh_rtl/fpdh_mod_fp24;2000;kh_fpdh_fpdh_mod_fp24.h;kh_model_fpdh;FPDH")
     list(GET pair 0 x)
     list(GET pair 1 core_dir)
     list(GET pair 2 items)
@@ -261,10 +269,17 @@ if(KH_WITH_RTL)
     string(TOUPPER ${x} X)
     set(t cosim_axi_${x})
     set(d ${KH_AXI_DIR}/kh_${x})
+    if(x MATCHES "^fpdh_")
+      set(d ${KH_GEN_DIR}/axi_fpdh/kh_${x})
+    endif()
     if(ctx MATCHES "^FP:([A-Z0-9_]+):([0-9])$")
       set(ctx_defs KH_FP_FMT=${CMAKE_MATCH_1} KH_FP_OP=${CMAKE_MATCH_2})
     elseif(ctx MATCHES "^(FK5|CFR):([A-Z0-9_]+)$")
       set(ctx_defs KH_${CMAKE_MATCH_1}_SYM=${CMAKE_MATCH_2})
+    elseif(ctx STREQUAL "FPDH")
+      string(REGEX REPLACE "_pipe$" "" tag ${x})
+      string(SUBSTRING ${tag} 5 -1 tag)  # after "fpdh_" (REGEX REPLACE's ^ matches again after a match)
+      set(ctx_defs "KH_FPDH_JSON=\"${KH_GEN_DIR}/${core_dir}/kh_fpdh_${tag}.json\"")
     else()
       set(ctx_defs "KH_MODEL_CTX=${ctx}")
     endif()
@@ -273,7 +288,7 @@ if(KH_WITH_RTL)
       KH_AXI_H="kh_axi_${x}.h" KH_SYM_PREFIX=KH_AXI_${X}_ KH_CFG_H="${cfg_h}" KH_MODEL=${model} ${ctx_defs}
       KH_ITEMS=${items} KH_TEST_NAME=CosimAxi_${x})
     target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d} ${KH_GEN_DIR}/${core_dir})
-    target_link_libraries(${t} PRIVATE kh_driver_sim GTest::gtest)
+    target_link_libraries(${t} PRIVATE kh_driver_sim kh_dh_host GTest::gtest)
     kh_cosim(${t} TOP kh_axi_${x} SOURCES ${d}/kh_axi_${x}.v VARGS -y ${KH_GEN_DIR}/${core_dir})
     target_compile_options(${t} PRIVATE -O1)
   endforeach()

@@ -10,7 +10,8 @@
 // Built per core with KH_VAXI / KH_VAXI_H (the Verilated wrapper), KH_AXI_H and KH_SYM_PREFIX (its
 // generated header and macro prefix), KH_CFG_H (the core's configuration header), KH_MODEL and
 // KH_MODEL_CTX (its item model and context; instead of the context: KH_FP_FMT and KH_FP_OP for a
-// floating-point operator, KH_FK5_SYM for seed 002's kernel, KH_CFR_SYM for a CFR-CORDIC DH core),
+// floating-point operator, KH_FK5_SYM for seed 002's kernel, KH_CFR_SYM for a CFR-CORDIC DH core,
+// KH_FPDH_JSON for the floating-point DH chain),
 // KH_ITEMS (the stream batch) and KH_TEST_NAME.
 #include <gtest/gtest.h>
 
@@ -26,6 +27,13 @@
 #include "kh_models.h"
 #include "kh_sim_axi.hpp"
 #include "kinhls.h"
+#ifdef KH_FPDH_JSON
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "kh_fp_dh_config.hpp"
+#endif
 
 #define KH_CAT2(a, b) a##b
 #define KH_CAT(a, b) KH_CAT2(a, b)
@@ -44,6 +52,22 @@ const kh_model_fp_ctx kFpCtx = {KH_FP_FMT, KH_FP_OP};
 const kh_fp_fk5_cfg kFk5 = {KH_CAT(KH_FK5_SYM, _FMT), KH_CAT(KH_FK5_SYM, _FMT), KH_CAT(KH_FK5_SYM, _FK5_D1),
                             KH_CAT(KH_FK5_SYM, _FK5_D2), KH_CAT(KH_FK5_SYM, _FK5_L2)};
 #define KH_MODEL_CTX (&kFk5)
+#endif
+#ifdef KH_FPDH_JSON  // the floating-point DH chain: its configuration file, as the CLI reads it
+const kh_fp_dh_cfg& fpdh_cfg()
+{
+    static const kh::FpDhConfig c = [] {
+        kh::FpDhConfig out;
+        std::string error;
+        if (!kh::fp_dh_config_from_file(KH_FPDH_JSON, out, error)) {
+            std::fprintf(stderr, "%s: %s\n", KH_FPDH_JSON, error.c_str());
+            std::abort();
+        }
+        return out;
+    }();
+    return c.cfg;
+}
+#define KH_MODEL_CTX (&fpdh_cfg())
 #endif
 #ifdef KH_CFR_SYM  // the CFR-CORDIC DH core: the kernel's configuration and its own
 const kh_model_dh_cfr_ctx kCfr = {&KH_CFR_SYM, &KH_CAT(KH_CFR_SYM, _CFR)};
