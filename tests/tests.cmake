@@ -14,6 +14,11 @@ target_include_directories(test_biped_ik PRIVATE ${CMAKE_SOURCE_DIR}/host/ref)
 target_link_libraries(test_biped_ik PRIVATE kh_hls GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(test_biped_ik PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+# libkinhls without RTL: layout, model backend, memory-mapped bus, the bus backend's error paths
+add_executable(test_driver ${CMAKE_SOURCE_DIR}/tests/driver/test_driver.cpp)
+target_link_libraries(test_driver PRIVATE kh_driver GTest::gtest_main)
+gtest_discover_tests(test_driver PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 # Floating point: bit for bit against the CPU (binary32/64) and MPFR set to the format.
 add_executable(test_fp_ops ${CMAKE_SOURCE_DIR}/tests/fp/test_fp_ops.cpp)
 target_include_directories(test_fp_ops PRIVATE ${CMAKE_SOURCE_DIR}/host/ref)

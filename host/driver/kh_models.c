@@ -1,10 +1,9 @@
 /*
- * kh_models.c - one item of each kind of core through its C model (kh_models.h), fields in and
- * out as the generated RTL's ports carry them.
+ * kh_models.c - one item of each fixed-point core through its C model (kh_models.h), fields in
+ * and out as the generated RTL's ports carry them; the floating-point cores are kh_models_fp.c's.
  */
 #include "kh_models.h"
 
-#include "kh_fp_trig.h"
 #include "kinhls.h"
 
 static uint64_t enc(int64_t v, unsigned bits) { return kh_field_of(v, bits, 0); }
@@ -90,35 +89,4 @@ void kh_model_dh_cfr(const void *ctx, const uint64_t *in, uint64_t *out)
     for (j = 0; j < x->dh->n_joints; j++) q[j] = dec(in[j], x->dh->in_width);
     st = kh_dh_fk_cfr(x->dh, x->cfr, q, p, r, &oor);
     dh_out(x->dh, st, p, r, oor, out);
-}
-
-void kh_model_fp(const void *ctx, const uint64_t *in, uint64_t *out)
-{
-    const kh_model_fp_ctx *x = (const kh_model_fp_ctx *)ctx;
-    switch (x->op) {
-    case 0: out[0] = kh_fp_add(x->f, in[0], in[1]); break;
-    case 1: out[0] = kh_fp_sub(x->f, in[0], in[1]); break;
-    case 2: out[0] = kh_fp_mul(x->f, in[0], in[1]); break;
-    case 3: out[0] = kh_fp_sin(x->f, in[0]); break;
-    case 4: out[0] = kh_fp_cos(x->f, in[0]); break;
-    default: out[0] = kh_fp_atan(x->f, in[0]); break;
-    }
-}
-
-void kh_model_fk5(const void *ctx, const uint64_t *in, uint64_t *out)
-{
-    uint64_t p[3], r[9];
-    unsigned i;
-    out[12] = kh_fp_fk5((const kh_fp_fk5_cfg *)ctx, in, p, r);
-    for (i = 0; i < 3; i++) out[i] = p[i];
-    for (i = 0; i < 9; i++) out[3 + i] = r[i];
-}
-
-void kh_model_fpdh(const void *ctx, const uint64_t *in, uint64_t *out)
-{
-    uint64_t p[3], r[9];
-    unsigned i;
-    out[12] = kh_fp_dh((const kh_fp_dh_cfg *)ctx, in, p, r) == KH_FP_DH_OK ? 0u : 1u;
-    for (i = 0; i < 3; i++) out[i] = p[i];
-    for (i = 0; i < 9; i++) out[3 + i] = r[i];
 }
