@@ -7,6 +7,8 @@
 #                 hls/ held to the HLS subset (scripts/hls_check.py)
 #   make synth    CORE=<core> [VARIANT=pipe|fold]: Yosys gate count and ECP5 P&R -> build/synth
 #   make test-long  the cosimulations with 10x the vectors
+#   make test-cross the C models and the driver for arm, aarch64, riscv64 (under qemu) and a
+#                 Cortex-M4 archive without libm (scripts/test_cross.sh; not part of make test)
 #   make bench    poses/s of the DH references (Eigen, KDL) and C models on this CPU -> build/bench
 SHELL := /bin/bash
 BUILD ?= build
@@ -20,7 +22,7 @@ DEPS_STAMP := $(BUILD)/.deps-ok
 GEN_INC = $(addprefix -I,$(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/ $(BUILD)/gen/fp/))
 STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 
-.PHONY: all build run test test-unit test-cosim test-sanitize test-long rtl lint synth synth-all bench deps clean
+.PHONY: all build run test test-unit test-cosim test-sanitize test-long test-cross rtl lint synth synth-all bench deps clean
 
 all: build
 
@@ -54,6 +56,9 @@ test: build test-sanitize
 test-sanitize: $(BUILD)/asan/CMakeCache.txt
 	cmake --build $(BUILD)/asan -j $(JOBS)
 	cd $(BUILD)/asan && ctest --output-on-failure -j $(JOBS) -L unit
+
+test-cross: $(DEPS_STAMP)
+	scripts/test_cross.sh $(BUILD) $(JOBS)
 
 test-long: build
 	for t in $(BUILD)/release/bin/cosim_*; do $$t --vectors 10000000 || exit 1; done
@@ -112,4 +117,4 @@ synth-all: rtl
 	$(PY) scripts/synth.py --all --build $(BUILD)
 
 clean:
-	rm -rf $(BUILD)/release $(BUILD)/asan $(BUILD)/gen $(BUILD)/bin $(BUILD)/synth
+	rm -rf $(BUILD)/release $(BUILD)/asan $(BUILD)/gen $(BUILD)/bin $(BUILD)/synth $(BUILD)/cross
