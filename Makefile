@@ -100,9 +100,9 @@ lint: rtl
 	  y=$$d/$$($(PY) -c 'import json,sys; print(json.load(open(sys.argv[1]))["core_dir"])' $$j); \
 	  verilator --lint-only -Wall -y $$y $$d/kh_axi_*.v; n=$$((n+1)); \
 	  done; echo "lint: $$n bus wrappers (AXI4-Lite/AXI4-Stream, every core and variant) clean"
-	@set -e; for f in hls/primitives/*.c hls/kernels/*.c; do \
-	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; \
-	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels $(GEN_INC) -c $$f -o /dev/null; done; \
+	@set -e; for f in hls/primitives/*.c hls/kernels/*.c hls/top/*.c; do \
+	  gcc -std=c99 $(STRICT) -Ihls/primitives -Ihls/kernels -Ihls/top $(GEN_INC) -c $$f -o /dev/null; \
+	  g++ -x c++ -std=c++17 $(STRICT) -Ihls/primitives -Ihls/kernels -Ihls/top $(GEN_INC) -c $$f -o /dev/null; done; \
 	  echo "lint: hls/ clean as C99 and C++17 ($(STRICT))"
 	$(PY) scripts/hls_check.py hls/
 

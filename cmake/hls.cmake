@@ -10,8 +10,11 @@ add_library(kh_hls STATIC
   ${CMAKE_SOURCE_DIR}/hls/kernels/kh_dh_fk.c
   ${CMAKE_SOURCE_DIR}/hls/kernels/kh_dh_fk_cfr.c
   ${CMAKE_SOURCE_DIR}/hls/kernels/kh_fp_fk5.c
-  ${CMAKE_SOURCE_DIR}/hls/kernels/kh_fp_dh.c)
+  ${CMAKE_SOURCE_DIR}/hls/kernels/kh_fp_dh.c
+  ${CMAKE_SOURCE_DIR}/hls/top/kh_items.c
+  ${CMAKE_SOURCE_DIR}/hls/top/kh_items_fp.c)
 target_include_directories(kh_hls PUBLIC ${CMAKE_SOURCE_DIR}/hls/primitives ${CMAKE_SOURCE_DIR}/hls/kernels
+                           ${CMAKE_SOURCE_DIR}/hls/top
                            ${KH_GEN_DIR}/fp)
 target_compile_options(kh_hls PRIVATE ${KH_STRICT_FLAGS})
 foreach(core ${KH_CORDIC_CORES})

@@ -9,7 +9,7 @@
 # usage: scripts/test_cross.sh [BUILD_DIR] [JOBS]   (BUILD_DIR default build)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$top/build}
+build=$(realpath -m "${1:-$top/build}")
 jobs=${2:-$(nproc)}
 cd "$top"
 fails=0

@@ -5,6 +5,7 @@
 #include "kinhls.h"
 
 #include "kh_axi_regs.h"
+#include "kh_items.h"
 
 const char *kh_strerror(int code)
 {
@@ -66,16 +67,10 @@ uint64_t kh_field_of(int64_t v, unsigned bits, int *fits)
     const int64_t lo = bits >= 64 ? INT64_MIN : -((int64_t)1 << (bits - 1));
     const int64_t hi = bits >= 64 ? INT64_MAX : ((int64_t)1 << (bits - 1)) - 1;
     if (fits) *fits = v >= lo && v <= hi;
-    return (uint64_t)v & mask_of(bits);
+    return kh_item_field(v, bits);
 }
 
-int64_t kh_signed_of(uint64_t field, unsigned bits)
-{
-    const uint64_t sign = (uint64_t)1 << (bits - 1);
-    field &= mask_of(bits);
-    /* (field ^ sign) - sign, without a shift of a negative number */
-    return (int64_t)(field ^ sign) - (int64_t)sign;
-}
+int64_t kh_signed_of(uint64_t field, unsigned bits) { return kh_item_signed(field, bits); }
 
 static int core_ok(const kh_core *c)
 {
