@@ -10,7 +10,7 @@
     python3 -m rtl_gen axi CORE.json [...] --out DIR
                         per variant of each generated core kh_<x>: DIR/kh_<x>/kh_axi_<x>.v (the
                         core behind AXI4-Lite control and AXI4-Stream data), .h and .md (its
-                        registers)
+                        registers); kh_top_<x>.c/.h and run_hls.tcl (its HLS top and flow)
     python3 -m rtl_gen fp [SPEC.json ...] --out DIR
                         DIR/kh_fp_trig_consts.h (the trig units' constants) and, per format
                         spec, DIR/<name>/: kh_fp_<name>.h, kh_fp_<name>_<op>[_core].v, .json
@@ -29,7 +29,7 @@ import json
 import os
 import sys
 
-from . import (biped, cordic, dh, emit_c, fp_trig, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
+from . import (biped, cordic, dh, emit_c, fp_trig, hls_top, robot, verilog_biped, verilog_cordic, verilog_dh, verilog_dh_cfr,
                verilog_axi, verilog_dh_fold, verilog_dh_serial, verilog_fp,
                verilog_fp_trig, verilog_fp_fk5, verilog_fp_flow, fp_dh)
 
@@ -370,6 +370,11 @@ def cmd_axi(args) -> int:
             _write(os.path.join(d, f"{n}.v"), verilog_axi.emit_wrapper(top, ins, outs, lat, banner))
             _write(os.path.join(d, f"{n}.h"), verilog_axi.emit_header(top, ins, outs, lat, banner))
             _write(os.path.join(d, f"{n}.md"), verilog_axi.emit_markdown(top, ins, outs, lat, banner))
+            # the HLS flow: the core's top for an HLS tool, its testbench header and run_hls.tcl
+            hls = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "hls")
+            for fn, text in hls_top.emit({**meta, "_dir": os.path.dirname(os.path.abspath(mp))}, v, top, n,
+                                         banner, hls, os.path.dirname(os.path.abspath(mp))).items():
+                _write(os.path.join(d, fn), text)
             # for tools: the core's own directory (its modules, for verilator -y), relative to d
             _write(os.path.join(d, f"{n}.json"), json.dumps(
                 {"module": n, "core": top, "variant": v,

@@ -14,6 +14,8 @@ target_include_directories(test_biped_ik PRIVATE ${CMAKE_SOURCE_DIR}/host/ref)
 target_link_libraries(test_biped_ik PRIVATE kh_hls GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(test_biped_ik PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+include(${CMAKE_SOURCE_DIR}/tests/hls/hls_tops.cmake)
+
 # libkinhls without RTL: layout, model backend, memory-mapped bus, the bus backend's error paths
 add_executable(test_driver ${CMAKE_SOURCE_DIR}/tests/driver/test_driver.cpp)
 target_link_libraries(test_driver PRIVATE kh_driver GTest::gtest_main)

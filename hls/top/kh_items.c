@@ -98,3 +98,32 @@ void kh_item_dh_cfr(const kh_dh_cfg *c, const kh_dh_cfr_cfg *x, const uint64_t *
     st = kh_dh_fk_cfr(c, x, q, p, r, &oor);
     dh_out(c, st, p, r, oor, out);
 }
+
+void kh_item_from_words(const uint8_t *bits, unsigned n, const uint32_t *w, uint64_t *f)
+{
+    unsigned k, wi = 0;
+fields_in:
+    for (k = 0; k < KH_ITEM_MAX_FIELDS; k++) {
+#pragma HLS UNROLL
+        if (k < n) {
+            f[k] = bits[k] > 32u ? (uint64_t)w[wi] | (uint64_t)w[wi + 1u] << 32 : (uint64_t)w[wi];
+            /* the ports take a field's low bits: the high bits of its last word are dropped */
+            f[k] = kh_item_field((int64_t)f[k], bits[k]);
+            wi += bits[k] > 32u ? 2u : 1u;
+        }
+    }
+}
+
+void kh_item_to_words(const uint8_t *bits, unsigned n, const uint64_t *f, uint32_t *w)
+{
+    unsigned k, wi = 0;
+fields_out:
+    for (k = 0; k < KH_ITEM_MAX_FIELDS; k++) {
+#pragma HLS UNROLL
+        if (k < n) {
+            w[wi] = (uint32_t)f[k];
+            if (bits[k] > 32u) w[wi + 1u] = (uint32_t)(f[k] >> 32);
+            wi += bits[k] > 32u ? 2u : 1u;
+        }
+    }
+}

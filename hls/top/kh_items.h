@@ -41,6 +41,11 @@ static inline int64_t kh_item_signed(uint64_t f, unsigned bits)
     return (int64_t)(kh_item_field((int64_t)f, bits) ^ sign) - (int64_t)sign;
 }
 
+/* an item's words (the layout of the bus wrapper, rtl_gen/verilog_axi.py: each field in
+   ceil(bits / 32) words, least significant first) to its n fields of the given widths, and back */
+void kh_item_from_words(const uint8_t *bits, unsigned n, const uint32_t *w, uint64_t *f);
+void kh_item_to_words(const uint8_t *bits, unsigned n, const uint64_t *f, uint32_t *w);
+
 void kh_item_cordic(const kh_cordic_cfg *c, const uint64_t *in, uint64_t *out);
 void kh_item_biped(const kh_biped_cfg *c, const uint64_t *in, uint64_t *out);
 void kh_item_dh(const kh_dh_cfg *c, const uint64_t *in, uint64_t *out);
