@@ -51,6 +51,9 @@ function(kh_cosim target)
   set_target_properties(${target} PROPERTIES SOURCES "${srcs}")
   target_link_libraries(${target} PRIVATE kh_verilated)
   target_precompile_headers(${target} REUSE_FROM kh_verilated)
+  # every model at -O1: its generated C++ compiles in about half the time of -O3, and the
+  # cosimulations' vector counts run in seconds either way
+  target_compile_options(${target} PRIVATE -O1)
   add_test(NAME ${target} COMMAND ${target} ${V_ARGS})
   set_tests_properties(${target} PROPERTIES LABELS "cosim")
   if(V_COST)

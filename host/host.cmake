@@ -50,6 +50,13 @@ if(KH_WITH_RTL)
              ${d}/kh_cordic_${k}_cv_core.v ${d}/kh_isqrt_${k}_c5_core.v ${d}/kh_isqrt_${k}_c6_core.v
              TOP_MODULE kh_biped_${k}_pipe PREFIX Vkh_biped_${k}_pipe VERILATOR_ARGS -O3)
   endforeach()
+  # the Verilator runtime is the cosimulations' one (cmake/cosim.cmake), compiled once
+  get_target_property(srcs kh_cli_rtl SOURCES)
+  list(FILTER srcs EXCLUDE REGEX "/include/verilated[a-z_]*\\.cpp$")
+  set_target_properties(kh_cli_rtl PROPERTIES SOURCES "${srcs}")
+  target_link_libraries(kh_cli_rtl PRIVATE kh_verilated)
+  # -O1: the generated model's C++ compiles in about half the time of -O3
+  target_compile_options(kh_cli_rtl PRIVATE -O1)
 endif()
 target_link_libraries(kinhls PRIVATE kh_cli_rtl)
 

@@ -128,9 +128,6 @@ if(KH_WITH_RTL)
         set(cost 500)
       endif()
       kh_cosim(${t} TOP ${top} SOURCES ${vsrc} ARGS ${args} COST ${cost})
-      # the DH cores are large: -O1 halves the compile time of their generated C++, and the
-      # simulations are short (100k vectors in seconds either way)
-      target_compile_options(${t} PRIVATE -O1)
     endforeach()
   endforeach()
   foreach(k ${KH_BIPED_KERNELS})
@@ -194,8 +191,6 @@ if(KH_WITH_RTL)
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       kh_cosim(${t} TOP ${top} SOURCES ${d}/${top}.v ${d}/${top}_core.v ${d}/kh_fp_${f}_sincos_core.v
                ${d}/kh_fp_${f}_mul_core.v ${d}/kh_fp_${f}_add_core.v ${d}/kh_fp_${f}_sub_core.v)
-      # a large model: -O1 halves the compile time of its generated C++
-      target_compile_options(${t} PRIVATE -O1)
       # the same closed form scheduled on 4 multipliers and 2 adders, one pose at a time
       set(t cosim_fp_${f}_fk5_sched)
       set(top kh_fp_${f}_fk5_sched)
@@ -243,8 +238,6 @@ if(KH_WITH_RTL)
     target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim)
     target_link_libraries(${t} PRIVATE kh_hls kh_dh_host GTest::gtest)
     kh_cosim(${t} TOP ${top} SOURCES ${srcs})
-    # a large model: -O1 halves the compile time of its generated C++
-    target_compile_options(${t} PRIVATE -O1)
   endforeach()
   # the bus wrappers (rtl_gen/verilog_axi.py) and the driver on the simulated device: one core of
   # every kind (CORDIC cv/cr/hv, floating-point binary and unary operators, seed 002's kernel, the
@@ -297,7 +290,6 @@ if(KH_WITH_RTL)
     target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d} ${KH_GEN_DIR}/${core_dir})
     target_link_libraries(${t} PRIVATE kh_driver_sim kh_dh_host GTest::gtest)
     kh_cosim(${t} TOP kh_axi_${x} SOURCES ${d}/kh_axi_${x}.v VARGS -y ${KH_GEN_DIR}/${core_dir})
-    target_compile_options(${t} PRIVATE -O1)
   endforeach()
   # the synthesized add/subtract body (Yosys $alu) == the simulated one, every width, every core
   find_program(KH_YOSYS yosys REQUIRED)
