@@ -67,7 +67,7 @@ def emit(meta: dict, variant: str, top: str, axi: str, banner: str, hls_dir: str
             "# C simulation and C/RTL cosimulation run tests/hls/kh_top_tb.c. kinhls's own tests compile",
             "# the top and run that testbench natively; they do not run this script or any HLS tool.",
             f"open_project -reset {name}_prj", f"set_top {name}",
-            f'set cflags "{inc} -I{gen_dir}"',
+            f'set cflags "{inc}"',
             f"add_files {name}.c -cflags $cflags"]
     tcl += [f"add_files {hls_dir}/{p} -cflags $cflags" for p in prims]
     tcl += [f'add_files -tb {os.path.dirname(hls_dir)}/tests/hls/kh_top_tb.c -cflags "$cflags -DKH_TOP_H=\\\\\\"{name}.h\\\\\\""',

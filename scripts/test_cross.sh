@@ -13,6 +13,7 @@ build=$(realpath -m "${1:-$top/build}")
 jobs=${2:-$(nproc)}
 cd "$top"
 fails=0
+mkdir -p "$build/cross"
 pass() { echo "PASS $1"; }
 fail() { echo "FAIL $1"; fails=$((fails + 1)); }
 
