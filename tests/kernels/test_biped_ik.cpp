@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -89,6 +90,12 @@ void check_leg(const kh_biped_cfg& c, int64_t x, int64_t y, int64_t z, int64_t l
 
 TEST(BipedReference, SideAnglesReproduceTheFootThroughForwardKinematics)
 {
+    // The 1e-13 below is the reference's round trip in long double with a 64-bit significand
+    // (x86) or more (aarch64, riscv64: 113 bits). Where long double is double (32-bit ARM), the
+    // reference itself is coarser and the bound does not apply; the cross build's model digests
+    // still check the C model there.
+    if (std::numeric_limits<ld>::digits < 64)
+        GTEST_SKIP() << "long double has " << std::numeric_limits<ld>::digits << "-bit significands here";
     std::mt19937_64 g(1);
     std::uniform_real_distribution<double> L(1, 500), U(0, 1);
     ld worst = 0;
