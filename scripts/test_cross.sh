@@ -40,7 +40,7 @@ for spec in "arm-linux-gnueabihf arm" "aarch64-linux-gnu aarch64" "riscv64-linux
     file "$d/bin/test_driver" | grep -q "$(case $2 in arm) echo ARM,;; aarch64) echo aarch64;; riscv64) echo RISC-V;; esac)" &&
         pass "$t: the test programs are $t executables" || fail "$t: not a $t executable"
     if (cd "$d" && ctest --output-on-failure -j "$jobs" > "$d.ctest.log" 2>&1); then
-        pass "$t: $(grep -o '[0-9]* tests passed.*' "$d.ctest.log" | head -1 || echo 'tests passed') under $q"
+        pass "$t: $(grep -o '[0-9]*% tests passed.*' "$d.ctest.log" | head -1) under $q"
     else
         tail -40 "$d.ctest.log"
         fail "$t: unit tests under $q"
