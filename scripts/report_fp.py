@@ -137,11 +137,14 @@ def main():
         print(f"| seed: {f} | Virtex5 XC5VLX110T | {luts} | {mult} DSP48E | {fm} | 67 cycles |")
     for core, var in (("fp32", "fk5_sched"), ("fp32", "fk5_pipe"), ("fp32ftz", "fk5_pipe")):
         found = False
-        for tag in ("_ecp5", ""):
+        for tag in ("_ecp5_rs2", "_ecp5", ""):  # the newest run first (two-stage rounding: _rs2)
             path = os.path.join(b, "synth", f"{core}_{var}{tag}.json")
             if os.path.exists(path):
-                e = json.load(open(path)).get("ecp5", {})
-                rate = "II = 1" if var == "fk5_pipe" else f"{fmt.get(core, {}).get('fk5_sched_cycles', '?')} cycles"
+                res = json.load(open(path))
+                e = res.get("ecp5", {})
+                # the placed design's own latency: an older run may predate the RTL generated now
+                rate = (f"II = 1, latency {res.get('latency_cycles', '?')} cycles" if var == "fk5_pipe"
+                        else f"{fmt.get(core, {}).get('fk5_sched_cycles', '?')} cycles")
                 print(f"| **kinhls {core} {var}** | ECP5 LFE5U-85F-{e.get('speed_grade', '?')} | {e.get('lut4_total')} LUT4 "
                       f"| {e.get('mult18')} MULT18 | {e.get('fmax_mhz')} | {rate} |")
                 found = True
