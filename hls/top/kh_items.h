@@ -36,9 +36,11 @@ static inline uint64_t kh_item_field(int64_t v, unsigned bits)
 }
 static inline int64_t kh_item_signed(uint64_t f, unsigned bits)
 {
-    const uint64_t sign = (uint64_t)1 << (bits - 1u);
-    /* (f ^ sign) - sign, without a shift of a negative number */
-    return (int64_t)(kh_item_field((int64_t)f, bits) ^ sign) - (int64_t)sign;
+    const uint64_t m = bits >= 64 ? ~(uint64_t)0 : ((uint64_t)1 << bits) - 1u;
+    const uint64_t v = f & m;
+    /* a negative value as -(its complement) - 1: no shift of a negative number, and no overflow
+       at 64 bits (the complement is below 2^63) */
+    return (v >> (bits - 1u)) & 1u ? -(int64_t)(~v & m) - 1 : (int64_t)v;
 }
 
 /* an item's words (the layout of the bus wrapper, rtl_gen/verilog_axi.py: each field in
