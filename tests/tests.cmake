@@ -155,6 +155,10 @@ if(KH_WITH_RTL)
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       kh_cosim(${t} TOP ${top} SOURCES ${vsrc})
+      if(variant STREQUAL "fold")
+        # -O3, not kh_cosim's -O1: 800 clocks a pose; ik16's took 33 s at -O1, 21 s at -O3
+        target_compile_options(${t} PRIVATE -O3)
+      endif()
     endforeach()
   endforeach()
   foreach(f ${KH_FP_FORMATS})
@@ -202,6 +206,9 @@ if(KH_WITH_RTL)
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       kh_cosim(${t} TOP ${top} SOURCES ${d}/${top}.v ${d}/kh_fp_${f}_sincos_core.v ${d}/kh_fp_${f}_mul_core.v
                ${d}/kh_fp_${f}_add_core.v)
+      # -O3, not kh_cosim's -O1: 10^5 poses of 62 to 72 cycles each; at -O1 fp64's took 126 s,
+      # at -O3 30 s (fresh-clone runs, 2026-12-17)
+      target_compile_options(${t} PRIVATE -O3)
     endif()
   endforeach()
   # the floating-point DH chain's pipeline: two small robots with every kind of operation
