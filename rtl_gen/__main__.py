@@ -379,8 +379,8 @@ def cmd_axi(args) -> int:
             _write(os.path.join(d, f"{n}.json"), json.dumps(
                 {"module": n, "core": top, "variant": v,
                  "core_dir": os.path.relpath(os.path.dirname(os.path.abspath(mp)), os.path.abspath(d)),
-                 "in_words": sum(verilog_axi.words(w) for _, w in ins),
-                 "out_words": sum(verilog_axi.words(w) for _, w in outs), "latency": lat,
+                 "in_words": verilog_axi.item_words(ins), "out_words": verilog_axi.item_words(outs),
+                 "latency": lat,
                  "id": verilog_axi.core_id(top), "generated_by": banner}, indent=1) + "\n")
     return 0
 

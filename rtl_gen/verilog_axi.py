@@ -58,8 +58,34 @@ STATUS_BITS = {"TX_SPACE": 0, "RX_AVAIL": 1, "TLAST_ERR": 8, "TX_OVERFLOW": 9, "
                "START_BUSY": 11}
 
 
+# IER/ISR and MODE are 2-bit registers read and written as a whole (wd[1:0])
+assert sorted(IRQ_BITS.values()) == [0, 1] and sorted(MODE_BITS.values()) == [0, 1]
+
+
 def words(width: int) -> int:
     return (width + 31) // 32
+
+
+def item_words(ports: list) -> int:
+    """32-bit words of an item of these ports."""
+    return sum(words(w) for _, w in ports)
+
+
+def _reg_word(bits: dict, signals: dict) -> str:
+    """A 32-bit register's read value: signals[name] at bit bits[name], zeros elsewhere."""
+    at = {bits[n]: sig for n, sig in signals.items()}
+    parts, zeros = [], 0
+    for b in range(31, -1, -1):
+        if b in at:
+            if zeros:
+                parts.append(f"{zeros}'d0")
+                zeros = 0
+            parts.append(at[b])
+        else:
+            zeros += 1
+    if zeros:
+        parts.append(f"{zeros}'d0")
+    return "{" + ", ".join(parts) + "}"
 
 
 def layout(ports: list) -> list[tuple[str, int, int]]:
@@ -86,8 +112,7 @@ def off(name: str) -> int:
 
 def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: str) -> str:
     """The core, an AXI4-Lite slave (REGS) and the AXI4-Stream ports."""
-    IW = sum(words(w) for _, w in inputs)
-    OW = sum(words(w) for _, w in outputs)
+    IW, OW = item_words(inputs), item_words(outputs)
     IB, OB = max(1, IW.bit_length()), max(1, OW.bit_length())  # word index bits
     ports = ["input  wire aclk", "input  wire aresetn",
              f"input  wire [{AW - 1}:0] s_axi_awaddr", "input  wire s_axi_awvalid", "output wire s_axi_awready",
@@ -172,8 +197,8 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
           f"    wire rd_ctrl = rd && ra == {a('CTRL')};",
           f"    wire wr_tx = wr && wa == {a('TXDATA')};",
           f"    wire rd_rx = rd && ra == {a('RXDATA')};",
-          "    wire srst = wr_ctrl && wd[8];  // soft reset",
-          "    wire start_req = wr_ctrl && wd[0] && !srst;",
+          f"    wire srst = wr_ctrl && wd[{CTRL_BITS['SOFT_RESET']}];  // soft reset",
+          f"    wire start_req = wr_ctrl && wd[{CTRL_BITS['AP_START']}] && !srst;",
           "    wire last_out = out_fire && out_left == 32'd1;",
           "    wire finish = busy && (batch_empty || last_out);",
           "    wire restart = finish && auto_restart;",
@@ -186,12 +211,15 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
     L.append("        case (ra)")
     info = IW | (OW << 8) | (min(latency, 0xFFFF) << 16)
     rsrc = {
-        "CTRL": "{24'd0, auto_restart, 3'd0, ap_ready, !busy, ap_done, busy}",
+        "CTRL": _reg_word(CTRL_BITS, {"AP_START": "busy", "AP_DONE": "ap_done", "AP_IDLE": "!busy",
+                                      "AP_READY": "ap_ready", "AUTO_RESTART": "auto_restart"}),
         "GIE": "{31'd0, gie}", "IER": "{30'd0, ier}", "ISR": "{30'd0, isr}",
         "ID": f"32'h{core_id(top):08x}", "INFO": f"32'h{info:08x}", "BATCH": "batch",
         "MODE": "{30'd0, mode}", "RESULTS": "results", "IN_STALLS": "in_stalls",
         "OUT_STALLS": "out_stalls", "CYCLES": "cycles",
-        "STATUS": "{20'd0, start_busy, rx_underflow, tx_overflow, tlast_err, 6'd0, rx_full, !tx_full}",
+        "STATUS": _reg_word(STATUS_BITS, {"TX_SPACE": "!tx_full", "RX_AVAIL": "rx_full", "TLAST_ERR": "tlast_err",
+                                          "TX_OVERFLOW": "tx_overflow", "RX_UNDERFLOW": "rx_underflow",
+                                          "START_BUSY": "start_busy"}),
     }
     for name, src in rsrc.items():
         L.append(f"            {a(name)}: rmux = {src};")
@@ -219,16 +247,15 @@ def emit_wrapper(top: str, inputs: list, outputs: list, latency: int, banner: st
           "                s_axi_rdata <= rmux;",
           "            end else if (s_axi_rready) s_axi_rvalid <= 1'b0;",
           "            // register writes",
-          "            if (wr_ctrl) auto_restart <= wd[7];",
+          f"            if (wr_ctrl) auto_restart <= wd[{CTRL_BITS['AUTO_RESTART']}];",
           f"            if (wr && wa == {a('GIE')}) gie <= wd[0];",
           f"            if (wr && wa == {a('IER')}) ier <= wd[1:0];",
           f"            if (wr && wa == {a('BATCH')}) batch <= wd;",
           f"            if (wr && wa == {a('MODE')} && !busy) mode <= wd[1:0];",
           f"            if (wr && wa == {a('STATUS')}) begin",
-          "                if (wd[8]) tlast_err <= 1'b0;",
-          "                if (wd[9]) tx_overflow <= 1'b0;",
-          "                if (wd[10]) rx_underflow <= 1'b0;",
-          "                if (wd[11]) start_busy <= 1'b0;",
+          *[f"                if (wd[{STATUS_BITS[n]}]) {sig} <= 1'b0;" for n, sig in
+            (("TLAST_ERR", "tlast_err"), ("TX_OVERFLOW", "tx_overflow"), ("RX_UNDERFLOW", "rx_underflow"),
+             ("START_BUSY", "start_busy"))],
           "            end",
           "            if (start_req && busy && !restart) start_busy <= 1'b1;",
           "            // a batch",
@@ -319,8 +346,7 @@ def emit_regs_header(banner: str) -> str:
 def emit_header(top: str, inputs: list, outputs: list, latency: int, banner: str) -> str:
     """One wrapper's identity, item size and layout for C; the registers are kh_axi_regs.h's."""
     sym = axi_name(top).upper()
-    IW = sum(words(w) for _, w in inputs)
-    OW = sum(words(w) for _, w in outputs)
+    IW, OW = item_words(inputs), item_words(outputs)
     L = [f"/* {line} */" if line else "/* */" for line in banner.splitlines()]
     L += [f"#ifndef {sym}_H", f"#define {sym}_H", "", '#include "kh_axi_regs.h"', ""]
     L.append(f"#define {sym}_ID_VALUE 0x{core_id(top):08x}u")
@@ -355,8 +381,7 @@ def emit_regs_markdown(banner: str) -> str:
 
 
 def emit_markdown(top: str, inputs: list, outputs: list, latency: int, banner: str) -> str:
-    IW = sum(words(w) for _, w in inputs)
-    OW = sum(words(w) for _, w in outputs)
+    IW, OW = item_words(inputs), item_words(outputs)
     L = [f"<!-- {line} -->" for line in banner.splitlines()]
     L += ["", f"# {axi_name(top)}", "",
           f"The registers are kh_axi_regs.md's. ID = 0x{core_id(top):08x}; {IW} words in and {OW} "
