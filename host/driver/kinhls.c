@@ -35,30 +35,30 @@ unsigned kh_out_words(const kh_core *c) { return words_of(c->out_bits, c->n_out)
 
 static uint64_t mask_of(unsigned bits) { return bits >= 64 ? ~(uint64_t)0 : ((uint64_t)1 << bits) - 1u; }
 
+/* the item layout is kh_items.h's (the HLS tops use it too); it walks up to KH_ITEM_MAX_FIELDS */
+typedef char kh_fields_fit_the_item_layout[KH_MAX_FIELDS <= KH_ITEM_MAX_FIELDS ? 1 : -1];
+
 int kh_pack(const uint8_t *bits, unsigned n, const uint64_t *fields, uint32_t *words)
 {
-    unsigned i, w = 0;
-    for (i = 0; i < n; i++) {
-        uint64_t v = fields[i];
-        unsigned k;
-        if (v & ~mask_of(bits[i])) return KH_E_RANGE;
-        for (k = 0; k < (bits[i] + 31u) / 32u; k++) {
-            words[w++] = (uint32_t)v;
-            v >>= 32;
-        }
-    }
+    unsigned i;
+    if (n > KH_MAX_FIELDS) return KH_E_ARG;
+    for (i = 0; i < n; i++)
+        if (fields[i] & ~mask_of(bits[i])) return KH_E_RANGE;
+    kh_item_to_words(bits, n, fields, words);
     return KH_OK;
 }
 
 int kh_unpack(const uint8_t *bits, unsigned n, const uint32_t *words, uint64_t *fields)
 {
-    unsigned i, w = 0;
-    for (i = 0; i < n; i++) {
-        uint64_t v = words[w++];
-        if (bits[i] > 32) v |= (uint64_t)words[w++] << 32;
-        if (v & ~mask_of(bits[i])) return KH_E_RANGE;
-        fields[i] = v;
-    }
+    uint32_t back[KH_MAX_WORDS];
+    unsigned i;
+    if (n > KH_MAX_FIELDS || words_of(bits, n) > KH_MAX_WORDS) return KH_E_ARG;
+    /* the fields keep each one's low bits; packed again, they give the words back only if no
+       word had bits above its field */
+    kh_item_from_words(bits, n, words, fields);
+    kh_item_to_words(bits, n, fields, back);
+    for (i = 0; i < words_of(bits, n); i++)
+        if (back[i] != words[i]) return KH_E_RANGE;
     return KH_OK;
 }
 
