@@ -120,6 +120,29 @@ void send(Device& b, const std::vector<Words>& items, std::size_t last_at)
 
 uint64_t limit(std::size_t n) { return 200000u + (uint64_t)n * (KH_SYM(LATENCY) + 50u) * 4u; }
 
+// register-only data, as a CPU without DMA moves it: items[first, last) into TXDATA while STATUS
+// shows space, results out of RXDATA while it shows one, until `results` came or time ran out
+std::vector<Words> exchange(Device& b, const std::vector<Words>& items, std::size_t first, std::size_t last,
+                            std::size_t results)
+{
+    std::vector<Words> got;
+    std::size_t sent = first;
+    const uint64_t end = b.cycles + limit(results) * 10;
+    while (got.size() < results && b.cycles < end) {
+        const uint32_t st = b.reg(KH_AXI_STATUS);
+        if (sent < last && (st & KH_AXI_STATUS_TX_SPACE)) {
+            for (unsigned w = 0; w < IW; w++) b.write(KH_AXI_TXDATA, items[sent][w]);
+            sent++;
+        }
+        if (st & KH_AXI_STATUS_RX_AVAIL) {
+            Words r(OW);
+            for (unsigned w = 0; w < OW; w++) r[w] = b.reg(KH_AXI_RXDATA);
+            got.push_back(r);
+        }
+    }
+    return got;
+}
+
 TEST(KH_TEST_NAME, IdentityAndItemSizeAsTheHeaderSays)
 {
     Device b;
@@ -175,21 +198,7 @@ TEST(KH_TEST_NAME, RegisterOnlyBatchEqualsTheModel)
     b.write(KH_AXI_MODE, KH_AXI_MODE_MM_IN | KH_AXI_MODE_MM_OUT);
     b.write(KH_AXI_BATCH, n);
     b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
-    std::vector<Words> got;
-    std::size_t sent = 0;
-    const uint64_t end = b.cycles + limit(n) * 10;
-    while (got.size() < n && b.cycles < end) {
-        const uint32_t st = b.reg(KH_AXI_STATUS);
-        if (sent < n && (st & KH_AXI_STATUS_TX_SPACE)) {
-            for (unsigned w = 0; w < IW; w++) b.write(KH_AXI_TXDATA, items[sent][w]);
-            sent++;
-        }
-        if (st & KH_AXI_STATUS_RX_AVAIL) {
-            Words r(OW);
-            for (unsigned w = 0; w < OW; w++) r[w] = b.reg(KH_AXI_RXDATA);
-            got.push_back(r);
-        }
-    }
+    const auto got = exchange(b, items, 0, n, n);
     ASSERT_EQ(got.size(), n);
     EXPECT_TRUE(wait_done(b, 1000));
     EXPECT_TRUE(got == ref) << "results differing from the model's";
@@ -311,21 +320,7 @@ TEST(KH_TEST_NAME, SoftResetEndsABatchAndTheCoreStartsAfresh)
     // nothing of the old batch comes out of the new one
     b.write(KH_AXI_BATCH, 3);
     b.write(KH_AXI_CTRL, KH_AXI_CTRL_AP_START);
-    std::vector<Words> got;
-    std::size_t sent = 2;
-    const uint64_t end = b.cycles + limit(3) * 10;
-    while (got.size() < 3 && b.cycles < end) {
-        const uint32_t st = b.reg(KH_AXI_STATUS);
-        if (sent < 5 && (st & KH_AXI_STATUS_TX_SPACE)) {
-            for (unsigned w = 0; w < IW; w++) b.write(KH_AXI_TXDATA, items[sent][w]);
-            sent++;
-        }
-        if (st & KH_AXI_STATUS_RX_AVAIL) {
-            Words r(OW);
-            for (unsigned w = 0; w < OW; w++) r[w] = b.reg(KH_AXI_RXDATA);
-            got.push_back(r);
-        }
-    }
+    const auto got = exchange(b, items, 2, 5, 3);
     ASSERT_EQ(got.size(), 3u);
     for (unsigned i = 0; i < 3; i++) EXPECT_TRUE(got[i] == ref[2 + i]) << i;
     EXPECT_TRUE(wait_done(b, 1000));
