@@ -28,11 +28,7 @@
 #include "kh_sim_axi.hpp"
 #include "kinhls.h"
 #ifdef KH_FPDH_JSON
-#include <cstdio>
-#include <cstdlib>
-#include <string>
-
-#include "kh_fp_dh_config.hpp"
+#include "fpdh_config.h"
 #endif
 
 #define KH_CAT2(a, b) a##b
@@ -54,20 +50,7 @@ const kh_fp_fk5_cfg kFk5 = {KH_CAT(KH_FK5_SYM, _FMT), KH_CAT(KH_FK5_SYM, _FMT), 
 #define KH_MODEL_CTX (&kFk5)
 #endif
 #ifdef KH_FPDH_JSON  // the floating-point DH chain: its configuration file, as the CLI reads it
-const kh_fp_dh_cfg& fpdh_cfg()
-{
-    static const kh::FpDhConfig c = [] {
-        kh::FpDhConfig out;
-        std::string error;
-        if (!kh::fp_dh_config_from_file(KH_FPDH_JSON, out, error)) {
-            std::fprintf(stderr, "%s: %s\n", KH_FPDH_JSON, error.c_str());
-            std::abort();
-        }
-        return out;
-    }();
-    return c.cfg;
-}
-#define KH_MODEL_CTX (&fpdh_cfg())
+#define KH_MODEL_CTX (&fpdh_config().cfg)
 #endif
 #ifdef KH_CFR_SYM  // the CFR-CORDIC DH core: the kernel's configuration and its own
 const kh_model_dh_cfr_ctx kCfr = {&KH_CFR_SYM, &KH_CAT(KH_CFR_SYM, _CFR)};

@@ -16,23 +16,11 @@
 #include "cosim_main.h"
 #include "kh_fp.h"
 #include "kh_fp_dh.h"
-#include "kh_fp_dh_config.hpp"
+#include "fpdh_config.h"
 
 namespace {
 
-const kh::FpDhConfig& config()
-{
-    static const kh::FpDhConfig c = [] {
-        kh::FpDhConfig out;
-        std::string error;
-        if (!kh::fp_dh_config_from_file(KH_FPDH_JSON, out, error)) {
-            std::fprintf(stderr, "%s: %s\n", KH_FPDH_JSON, error.c_str());
-            std::abort();
-        }
-        return out;
-    }();
-    return c;
-}
+const kh::FpDhConfig& config() { return fpdh_config(); }
 
 struct Adapter {
     using Top = KH_VTOP;
