@@ -6,7 +6,7 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   # bare metal: the driver and the fixed-point C models as one archive, and model_digest's
   # fixed-point half linked against it with newlib's stubs and without libm
   add_library(kh_baremetal STATIC ${CMAKE_SOURCE_DIR}/host/driver/kinhls.c ${CMAKE_SOURCE_DIR}/host/driver/kh_models.c
-    ${CMAKE_SOURCE_DIR}/hls/top/kh_items.c
+    ${CMAKE_SOURCE_DIR}/host/driver/kh_kernels.c ${CMAKE_SOURCE_DIR}/hls/top/kh_items.c
     ${CMAKE_SOURCE_DIR}/hls/primitives/kh_cordic.c ${CMAKE_SOURCE_DIR}/hls/primitives/kh_isqrt.c
     ${CMAKE_SOURCE_DIR}/hls/primitives/kh_rot.c ${CMAKE_SOURCE_DIR}/hls/primitives/kh_rot_cfr.c
     ${CMAKE_SOURCE_DIR}/hls/kernels/kh_biped_ik.c ${CMAKE_SOURCE_DIR}/hls/kernels/kh_dh_fk.c
@@ -29,7 +29,7 @@ include(GoogleTest)
 add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-set(tests test_biped_ik test_driver)
+set(tests test_biped_ik test_driver test_kernels)
 # The CORDIC accuracy and isqrt tests' references need __int128 (and the CORDIC one a long double
 # wider than double); 32-bit ARM has neither. model_digest still checks those cores' bits there.
 if(CMAKE_SIZEOF_VOID_P EQUAL 8)
@@ -44,6 +44,9 @@ target_include_directories(test_biped_ik PRIVATE ${CMAKE_SOURCE_DIR}/host/ref)
 target_link_libraries(test_biped_ik PRIVATE kh_hls GTest::gtest_main Eigen3::Eigen)
 add_executable(test_driver ${CMAKE_SOURCE_DIR}/tests/driver/test_driver.cpp)
 target_link_libraries(test_driver PRIVATE kh_driver GTest::gtest_main)
+add_executable(test_kernels ${CMAKE_SOURCE_DIR}/tests/driver/test_kernels.cpp)
+target_link_libraries(test_kernels PRIVATE kh_driver GTest::gtest_main)
+include(${CMAKE_SOURCE_DIR}/tests/driver/kernels.cmake)
 foreach(t ${tests})
   # discovery runs the test program, under the emulator (CMAKE_CROSSCOMPILING_EMULATOR)
   gtest_discover_tests(${t} PROPERTIES LABELS "cross" DISCOVERY_TIMEOUT 300)

@@ -20,6 +20,12 @@ include(${CMAKE_SOURCE_DIR}/tests/hls/hls_tops.cmake)
 add_executable(test_driver ${CMAKE_SOURCE_DIR}/tests/driver/test_driver.cpp)
 target_link_libraries(test_driver PRIVATE kh_driver GTest::gtest_main)
 gtest_discover_tests(test_driver PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+# libkinhls per kernel (kh_kernels.h): layouts against the generated wrapper headers, batches
+# against the C models
+add_executable(test_kernels ${CMAKE_SOURCE_DIR}/tests/driver/test_kernels.cpp)
+target_link_libraries(test_kernels PRIVATE kh_driver GTest::gtest_main)
+include(${CMAKE_SOURCE_DIR}/tests/driver/kernels.cmake)
+gtest_discover_tests(test_kernels PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 # Floating point: bit for bit against the CPU (binary32/64) and MPFR set to the format.
 add_executable(test_fp_ops ${CMAKE_SOURCE_DIR}/tests/fp/test_fp_ops.cpp)
