@@ -6,11 +6,9 @@ add_executable(kinhls
   ${KH_CLI_DIR}/cmd_fk.cpp
   ${KH_CLI_DIR}/cmd_fp.cpp
   ${KH_CLI_DIR}/child.cpp
+  ${KH_CLI_DIR}/device.cpp
   ${KH_CLI_DIR}/fk_fp_kernel.cpp
   ${KH_CLI_DIR}/fk_kernel.cpp
-  ${KH_CLI_DIR}/fk_rtl.cpp
-  ${KH_CLI_DIR}/fp_rtl.cpp
-  ${KH_CLI_DIR}/fpdh_rtl.cpp
   ${KH_CLI_DIR}/ik_config.cpp
   ${KH_CLI_DIR}/ik_leg.cpp
   ${KH_CLI_DIR}/batch.cpp
@@ -18,7 +16,7 @@ add_executable(kinhls
   ${KH_CLI_DIR}/csv.cpp
   ${KH_CLI_DIR}/options.cpp)
 target_include_directories(kinhls PRIVATE ${KH_CLI_DIR} ${CMAKE_SOURCE_DIR}/host/ref)
-target_link_libraries(kinhls PRIVATE kh_hls kh_dh_host kh_robot Eigen3::Eigen ${KH_MPFR_LIB} ${KH_GMP_LIB})
+target_link_libraries(kinhls PRIVATE kh_driver kh_hls kh_dh_host kh_robot Eigen3::Eigen ${KH_MPFR_LIB} ${KH_GMP_LIB})
 # the generator's fingerprint keys the kernel cache, so that a changed rtl_gen never serves a
 # configuration it wrote before (configure re-runs when rtl_gen changes: cmake/rtl_gen.cmake)
 set(gen_text "")
@@ -37,18 +35,21 @@ set_target_properties(kinhls PROPERTIES CXX_EXTENSIONS OFF)
 # KH_STRICT_FLAGS exempts (the same set hls/ itself is compiled with)
 target_compile_options(kinhls PRIVATE ${KH_STRICT_FLAGS})
 
-# --backend rtl: the biped cores of the compiled configurations, verilated into a library of
-# their own (Verilator's headers and generated code do not build under -Werror -Wextra)
+# --backend rtl: the bus wrappers of the compiled configurations' pipelined biped cores, verilated
+# into a library of their own (Verilator's headers and generated code do not build under -Werror
+# -Wextra); the generated cores (DH, floating point) are verilated on first use (device.cpp)
 add_library(kh_cli_rtl STATIC ${KH_CLI_DIR}/ik_rtl.cpp)
 target_include_directories(kh_cli_rtl PRIVATE ${KH_CLI_DIR})
-target_link_libraries(kh_cli_rtl PRIVATE kh_hls)
+target_link_libraries(kh_cli_rtl PRIVATE kh_driver_sim)
 if(KH_WITH_RTL)
   target_compile_definitions(kh_cli_rtl PRIVATE KH_CLI_WITH_RTL)
   foreach(k ik8 ik16)
     set(d ${KH_GEN_DIR}/biped/${k})
-    verilate(kh_cli_rtl SOURCES ${d}/kh_biped_${k}_pipe.v ${d}/kh_biped_${k}_leg.v
+    set(w ${KH_AXI_DIR}/kh_biped_${k}_pipe)
+    target_include_directories(kh_cli_rtl PRIVATE ${w})
+    verilate(kh_cli_rtl SOURCES ${w}/kh_axi_biped_${k}_pipe.v ${d}/kh_biped_${k}_pipe.v ${d}/kh_biped_${k}_leg.v
              ${d}/kh_cordic_${k}_cv_core.v ${d}/kh_isqrt_${k}_c5_core.v ${d}/kh_isqrt_${k}_c6_core.v
-             TOP_MODULE kh_biped_${k}_pipe PREFIX Vkh_biped_${k}_pipe VERILATOR_ARGS -O3)
+             TOP_MODULE kh_axi_biped_${k}_pipe PREFIX Vkh_axi_biped_${k}_pipe VERILATOR_ARGS -O3)
   endforeach()
   # the Verilator runtime is the cosimulations' one (cmake/cosim.cmake), compiled once
   get_target_property(srcs kh_cli_rtl SOURCES)

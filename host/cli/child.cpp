@@ -37,14 +37,14 @@ DirLock::~DirLock()
 
 bool verilate_once(const std::string& dir, const std::string& exe_name, const std::string& top,
                    const std::string& top_v, const std::string& ydir, const std::string& driver_cpp,
-                   const std::string& what, std::string& error)
+                   const std::string& what, std::string& error, const std::string& extra)
 {
     if (fs::exists(fs::path(dir) / exe_name))
         return true;
     std::fprintf(stderr, "kinhls: building %s with Verilator (once; cached in %s)\n", what.c_str(), dir.c_str());
     const std::string log = (fs::path(dir) / ("verilator_" + exe_name + ".log")).string();
     const std::string cmd = "cd " + shell_quote(dir) + " && verilator --cc --exe --build -O3 -j 2 --top-module " + top +
-                            " --Mdir obj_" + exe_name + " -o " + exe_name + " -y " + shell_quote(ydir) + " " +
+                            " --Mdir obj_" + exe_name + " -o " + exe_name + " -y " + shell_quote(ydir) + extra + " " +
                             shell_quote(top_v) + " " + shell_quote(driver_cpp) + " > " + shell_quote(log) +
                             " 2>&1 && mv obj_" + exe_name + "/" + exe_name + " .";
     if (std::system(cmd.c_str()) != 0 || !fs::exists(fs::path(dir) / exe_name)) {

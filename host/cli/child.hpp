@@ -26,10 +26,11 @@ private:
 };
 
 // Verilates top (file top_v, other modules found in ydir) with driver_cpp into dir/exe_name,
-// unless it is there; what says what is built (the message on stderr). false with a message.
+// unless it is there; what says what is built (the message on stderr); extra: more Verilator
+// arguments, already quoted. false with a message.
 bool verilate_once(const std::string& dir, const std::string& exe_name, const std::string& top,
                    const std::string& top_v, const std::string& ydir, const std::string& driver_cpp,
-                   const std::string& what, std::string& error);
+                   const std::string& what, std::string& error, const std::string& extra = "");
 
 class Child {
 public:

@@ -10,12 +10,12 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "csv.hpp"
+#include "device.hpp"
 #include "fk_fp_kernel.hpp"
 #include "fk_kernel.hpp"
-#include "fk_rtl.hpp"
-#include "fpdh_rtl.hpp"
 #include "kh_dh_fk.h"
 #include "kh_fp_dh.h"
+#include "kh_kernels.h"
 #include "kh_ref_dh.hpp"
 #include "kh_robot.hpp"
 #include "options.hpp"
@@ -58,8 +58,9 @@ void print_help()
         "                     robot or spec that was not built in is generated on first use by\n"
         "                     rtl_gen into build/cache/ (a message on stderr says so)\n"
         "  --backend B        model (default): the bit-accurate C model; rtl: the generated\n"
-        "                     pipelined core in Verilator, built on first use into the cache\n"
-        "                     (a message on stderr; a few minutes for a 6-joint robot); ref:\n"
+        "                     pipelined core behind its AXI wrapper in Verilator, built on\n"
+        "                     first use into the cache (a message on stderr; a few minutes for\n"
+        "                     a 6-joint robot); both run through libkinhls (docs/driver.md); ref:\n"
         "                     the Eigen double chain on the unrounded joint values\n"
         "  --in FILE          read FILE instead of stdin\n"
         "  --help             this text\n"
@@ -73,11 +74,25 @@ struct FkRun {
     Robot robot;
     Backend backend = Backend::kModel;
     kh_dh_cfg cfg{};
-    std::unique_ptr<FkRtl> rtl;  // --backend rtl
-    bool fp = false;             // --arith fp32|fp64|fp:E,M
+    bool fp = false;  // --arith fp32|fp64|fp:E,M
     FpDhConfig fpcfg;
-    std::unique_ptr<FpDhRtl> fprtl;  // --arith fp... --backend rtl
+    std::unique_ptr<Device> dev;  // model and rtl: the kernel through libkinhls
 };
+
+// The model, or the generated pipelined core's bus wrapper in Verilator: core is the kernel's
+// layout; gen_dir the directory of its generated files in the cache (<key>/gen/<tag>), whose
+// description kh_<kind>_<tag>.json the wrapper is generated from.
+bool open_device(FkRun& run, kh_core core, const std::string& kind, const std::string& gen_dir,
+                 const std::string& what, std::string& error)
+{
+    if (run.backend == Backend::kModel)
+        return (run.dev = Device::model(core, error)) != nullptr;
+    const std::filesystem::path g(gen_dir);
+    const std::string tag = g.filename().string(), name = "kh_" + kind + "_" + tag;
+    auto bus = child_bus((g / (name + ".json")).string(), name + "_pipe", g.parent_path().parent_path().string(),
+                         what, &core.id, error);
+    return bus && (run.dev = Device::on_bus(core, std::move(bus), error)) != nullptr;
+}
 
 bool is_builtin_name(const std::string& s)
 {
@@ -129,7 +144,10 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
         std::string gen_dir;
         if (!fk_fp_kernel(req.robot_file, fmt, run.fpcfg, error, &gen_dir))
             return false;
-        if (run.backend == Backend::kRtl && !(run.fprtl = make_fpdh_rtl(gen_dir, run.fpcfg.cfg.n_joints, error)))
+        kh_core core;
+        kh_core_fpdh(&core, &run.fpcfg.cfg);
+        if (!open_device(run, core, "fpdh", gen_dir,
+                         "the floating-point DH core " + std::filesystem::path(gen_dir).filename().string(), error))
             return false;
         if (run.fpcfg.cfg.n_joints != run.robot.links.size()) {
             error = "the generated program has " + std::to_string(run.fpcfg.cfg.n_joints) + " joints, the robot " +
@@ -141,11 +159,15 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
     // the rtl backend takes its kernel from the cache, where the generated Verilog is
     std::string gen_dir;
     const bool rtl = run.backend == Backend::kRtl;
-    if (run.backend != Backend::kRef && !fk_kernel(req, run.cfg, error, rtl ? &gen_dir : nullptr))
+    if (run.backend == Backend::kRef)
+        return true;
+    if (!fk_kernel(req, run.cfg, error, rtl ? &gen_dir : nullptr))
         return false;
-    if (rtl && !(run.rtl = make_fk_rtl(req, run.cfg, gen_dir, error)))
+    kh_core core;
+    kh_core_dh(&core, &run.cfg);
+    if (!open_device(run, core, "dh", gen_dir, "the RTL core of " + req.robot_file, error))
         return false;
-    if (run.backend != Backend::kRef && run.cfg.n_joints != run.robot.links.size()) {
+    if (run.cfg.n_joints != run.robot.links.size()) {
         error = "the generated kernel has " + std::to_string(run.cfg.n_joints) + " joints, the robot " +
                 std::to_string(run.robot.links.size());
         return false;
@@ -174,53 +196,28 @@ RowResult fk_row(FkRun& run, const std::vector<std::string>& fields)
     if (!within_limits(run.robot, q))
         return RowResult::ok(nan_row("out_of_range"));
     double p[3], r[9];
-    if (run.fp && run.backend != Backend::kRef) {
-        const kh_fp_dh_cfg& c = run.fpcfg.cfg;
-        uint64_t qf[KH_FP_DH_MAX_JOINTS] = {0}, y[12];
-        for (std::size_t j = 0; j < n; j++) qf[j] = kh_fp_from_double(c.f, q[j]);
-        unsigned dom = 0;
-        if (run.backend == Backend::kRtl) {
-            std::string error;
-            if (!run.fprtl->pose(qf, c.n_joints, y, dom, error))
-                return RowResult::internal(nan_row("error"), "internal failure of the RTL core: " + error);
-        } else {
-            dom = kh_fp_dh(&c, qf, y, y + 3) & KH_FP_DH_DOMAIN;
-        }
-        // an angle within the limits but beyond the sin/cos units' domain (|q| >= 2^10)
-        if (dom)
-            return RowResult::ok(nan_row("out_of_range"));
-        for (int k = 0; k < 12; k++) (k < 3 ? p[k] : r[k - 3]) = kh_fp_to_double(c.f, y[k]);
-    } else if (run.backend == Backend::kRef) {
+    if (run.backend == Backend::kRef) {
         const Eigen::Isometry3d T = ref_fk(run.robot, q);
         for (int k = 0; k < 3; k++) {
             p[k] = T.translation()(k);
             for (int i = 0; i < 3; i++) r[3 * k + i] = T.linear()(k, i);
         }
     } else {
-        const kh_dh_cfg& c = run.cfg;
-        int64_t qi[KH_DH_MAX_JOINTS] = {0}, pi[3], ri[9];
-        for (std::size_t j = 0; j < n; j++)
-            qi[j] = static_cast<int64_t>(std::nearbyint(std::ldexp(q[j], c.prismatic[j] ? c.len_frac : c.angle_frac)));
-        uint32_t oor = 0;
-        unsigned st;
-        if (run.backend == Backend::kRtl) {
-            FkRtlPose o;
-            std::string error;
-            if (!run.rtl->pose(qi, c.n_joints, o, error))
-                return RowResult::internal(nan_row("error"), "internal failure of the RTL core: " + error);
-            for (int k = 0; k < 3; k++) pi[k] = o.v[k];
-            for (int k = 0; k < 9; k++) ri[k] = o.v[3 + k];
-            st = o.oor ? KH_DH_OUT_OF_RANGE : KH_DH_OK;
-        } else {
-            st = kh_dh_fk(&c, qi, pi, ri, &oor);
-        }
-        if (st & KH_DH_OUT_OF_RANGE)  // inside the limits, so never expected; said plainly if so
+        // q is within the limits, which lie inside the input words: every code fits
+        kh_pose pose;
+        const int e = run.fp ? kh_fpdh_double(run.dev->get(), &run.fpcfg.cfg, &q, 1, &pose, kRtlTimeoutUs)
+                             : kh_dh_double(run.dev->get(), &run.cfg, &q, 1, &pose, kRtlTimeoutUs);
+        if (e)
+            return RowResult::internal(nan_row("error"), std::string("internal failure of the ") +
+                                                             (run.backend == Backend::kRtl ? "RTL core" : "C model") +
+                                                             ": " + run.dev->explain(e));
+        // an angle within the limits but beyond the sin/cos units' domain (|q| >= 2^10)
+        if (pose.status == KH_POSE_DOMAIN)
+            return RowResult::ok(nan_row("out_of_range"));
+        if (pose.status != KH_POSE_OK)  // inside the limits, so never expected; said plainly if so
             return RowResult::internal(nan_row("error"), "the kernel rejected joint values within the limits");
-        for (int k = 0; k < 3; k++) p[k] = std::ldexp(static_cast<double>(pi[k]), -c.pos_out_frac);
-        for (int k = 0; k < 9; k++) r[k] = std::ldexp(static_cast<double>(ri[k]), -c.axis_out_frac);
-        if (st & KH_DH_EINTERNAL)
-            return RowResult::internal(nan_row("error"), "internal failure of the C model (KH_DH_EINTERNAL); "
-                                                         "this is a bug, please report the row");
+        for (int k = 0; k < 3; k++) p[k] = pose.p[k];
+        for (int k = 0; k < 9; k++) r[k] = pose.r[k];
     }
     std::string row;
     for (int k = 0; k < 3; k++) row += format_real(p[k]) + ",";

@@ -3,17 +3,22 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "batch.hpp"
+#include "child.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 #include "csv.hpp"
-#include "fp_rtl.hpp"
+#include "device.hpp"
+#include "fk_kernel.hpp"
 #include "kh_fp.h"
 #include "kh_fp_trig.h"
+#include "kh_kernels.h"
 #include "kh_ref_fp.hpp"
 #include "options.hpp"
 
@@ -46,8 +51,9 @@ void print_help()
         "  --fmt E,M      the format\n"
         "  --ftz          flush subnormal operands and results to zero\n"
         "  --backend B    model (default): the HLS C model; rtl: the generated pipelined unit\n"
-        "                 in Verilator (generated and built on first use into build/.../cache,\n"
-        "                 bit for bit the model); ref: MPFR set to the format, correctly\n"
+        "                 behind its AXI wrapper in Verilator (generated and built on first\n"
+        "                 use into build/.../cache, bit for bit the model); both run through\n"
+        "                 libkinhls (docs/driver.md); ref: MPFR set to the format, correctly\n"
         "                 rounded for every operation\n"
         "  --in FILE      read FILE instead of stdin\n"
         "  --help         this text\n"
@@ -58,7 +64,9 @@ void print_help()
         kHeader);
 }
 
+// in the order of kh_model_fp_ctx's op (kh_models.h): 0 add .. 5 atan
 enum class Op { kAdd, kSub, kMul, kSin, kCos, kAtan };
+static_assert(static_cast<unsigned>(Op::kAtan) == 5, "Op follows kh_model_fp_ctx's numbering");
 
 struct FpRun {
     Op op = Op::kAdd;
@@ -66,8 +74,39 @@ struct FpRun {
     kh_fp_fmt fmt{8, 23, 0};
     Backend backend = Backend::kModel;
     std::unique_ptr<fpref::Mpfr> ref;
-    std::unique_ptr<FpRtl> rtl;
+    kh_model_fp_ctx unit{};       // model and rtl: the unit through libkinhls
+    std::unique_ptr<Device> dev;
 };
+
+// The generated (E,M) units in the cache, generated on first use (python3 -m rtl_gen fp); their
+// description's path in *meta and the cache directory in *dir. false with a message.
+bool fp_units(const kh_fp_fmt& f, std::string* meta, std::string* dir, std::string& error)
+{
+    namespace fs = std::filesystem;
+    // the format spec, as rtl_gen reads it; its name is its file's (rtl_gen requires that)
+    const std::string name = "e" + std::to_string(f.e) + "m" + std::to_string(f.m) + (f.ftz ? "ftz" : "");
+    const std::string spec = "{\"name\": \"" + name + "\", \"e\": " + std::to_string(f.e) + ", \"m\": " +
+                             std::to_string(f.m) + ", \"ftz\": " + (f.ftz ? "true" : "false") + "}\n";
+    char key[17];
+    std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(fnv1a(spec, fnv1a(KH_GEN_FINGERPRINT))));
+    const fs::path d = fs::path(KH_CACHE_DIR) / "fp" / key, gen = d / "gen" / name;
+    *dir = d.string();
+    *meta = (gen / ("kh_fp_" + name + ".json")).string();
+    std::error_code ec;
+    const DirLock lock(d.string());  // another kinhls generating the same units: wait for it
+    if (fs::exists(*meta))
+        return true;
+    fs::create_directories(d, ec);
+    if (ec) {
+        error = "cannot create the RTL cache " + d.string() + ": " + ec.message();
+        return false;
+    }
+    std::ofstream(d / (name + ".json")) << spec;
+    std::fprintf(stderr, "kinhls: fp: generating the (%u,%u) units with rtl_gen (once; cached in %s)\n", unsigned(f.e),
+                 unsigned(f.m), d.c_str());
+    return run_rtl_gen("fp " + shell_quote((d / (name + ".json")).string()) + " --out " + shell_quote((d / "gen").string()),
+                       (d / "rtl_gen.log").string(), error);
+}
 
 bool configure(const Options& opts, FpRun& run, std::string& error)
 {
@@ -106,12 +145,23 @@ bool configure(const Options& opts, FpRun& run, std::string& error)
         return false;
     }
     if (run.backend == Backend::kRef) run.ref = std::make_unique<fpref::Mpfr>(run.fmt);
-    if (run.backend == Backend::kRtl) {
-        run.rtl = make_fp_rtl(run.fmt, op, error);
-        if (!run.rtl) {
-            error = "--backend rtl: " + error;
-            return false;
-        }
+    if (run.backend == Backend::kRef)
+        return true;
+    run.unit = kh_model_fp_ctx{run.fmt, static_cast<unsigned>(run.op)};  // Op is in the units' order
+    kh_core core;
+    kh_core_fp(&core, &run.unit);
+    if (run.backend == Backend::kModel)
+        return (run.dev = Device::model(core, error)) != nullptr;
+    std::string meta, dir;
+    char what[64];
+    std::snprintf(what, sizeof what, "the (%u,%u) %s unit", unsigned(run.fmt.e), unsigned(run.fmt.m), op.c_str());
+    std::unique_ptr<SimBus> bus;
+    if (!fp_units(run.fmt, &meta, &dir, error) ||
+        !(bus = child_bus(meta, "kh_fp_" + std::filesystem::path(meta).stem().string().substr(6) + "_" + op, dir, what,
+                          &core.id, error)) ||
+        !(run.dev = Device::on_bus(core, std::move(bus), error))) {
+        error = "--backend rtl: " + error;
+        return false;
     }
     return true;
 }
@@ -165,19 +215,13 @@ RowResult fp_row(FpRun& run, const std::vector<std::string>& fields)
         }
         // the units' domain, so that both backends say the same for the same row
         if ((run.op == Op::kSin || run.op == Op::kCos) && !(std::fabs(m.value(a[0])) < 1024.0)) r = kh_fp_nan(f);
-    } else if (run.backend == Backend::kRtl) {
-        std::string error;
-        if (!run.rtl->run(a, run.operands, r, error))
-            return RowResult::internal("error", "internal failure of the RTL unit: " + error);
     } else {
-        switch (run.op) {
-        case Op::kAdd: r = kh_fp_add(f, a[0], a[1]); break;
-        case Op::kSub: r = kh_fp_sub(f, a[0], a[1]); break;
-        case Op::kMul: r = kh_fp_mul(f, a[0], a[1]); break;
-        case Op::kSin: r = kh_fp_sin(f, a[0]); break;
-        case Op::kCos: r = kh_fp_cos(f, a[0]); break;
-        case Op::kAtan: r = kh_fp_atan(f, a[0]); break;
-        }
+        const uint64_t ab[1][2] = {{a[0], a[1]}};
+        const int e = kh_fp_op_fx(run.dev->get(), &run.unit, ab, 1, &r, kRtlTimeoutUs);
+        if (e)
+            return RowResult::internal("error", std::string("internal failure of the ") +
+                                                    (run.backend == Backend::kRtl ? "RTL unit" : "C model") + ": " +
+                                                    run.dev->explain(e));
     }
     char buf[24];
     std::snprintf(buf, sizeof buf, "0x%0*llx", static_cast<int>((f.e + f.m + 4) / 4), static_cast<unsigned long long>(r));

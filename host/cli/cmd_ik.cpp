@@ -11,6 +11,7 @@
 #include "ik_config.hpp"
 #include "ik_leg.hpp"
 #include "ik_rtl.hpp"
+#include "kh_kernels.h"
 #include "options.hpp"
 
 namespace kh::cli {
@@ -50,7 +51,8 @@ void print_help()
         "                     specs/biped/ik16.json naming one of them\n"
         "  --units rad|1e-7   angles in radians (default) or integers in units of 1e-7 rad\n"
         "  --backend B        model (default): the bit-accurate C model; rtl: the generated\n"
-        "                     pipelined core in Verilator (compiled into this tool); ref: the\n"
+        "                     pipelined core behind its AXI wrapper in Verilator (compiled\n"
+        "                     into this tool); both run through libkinhls (docs/driver.md); ref: the\n"
         "                     long-double reference on the unrounded inputs (same out_of_range\n"
         "                     rule)\n"
         "  --in FILE          read FILE instead of stdin\n"
@@ -67,7 +69,7 @@ struct IkRun {
     bool seed_units = false;  // --units 1e-7
     bool have_lengths = false;
     double l1 = 0, l2 = 0;  // --l1, --l2
-    std::unique_ptr<IkRtl> rtl;  // --backend rtl
+    std::unique_ptr<Device> dev;  // model and rtl: the kernel through libkinhls
 };
 
 bool parse_length(const Options& opts, const char* name, double& v, std::string& error)
@@ -102,17 +104,20 @@ bool configure(const Options& opts, IkRun& run, std::string& error)
     run.config = ik_configs().front();
     if (opts.has("config") && !resolve_ik_config(opts.value("config"), run.config, error))
         return false;
-    if (run.backend == Backend::kRtl) {
-        run.rtl = make_ik_rtl(run.config.name, error);
-        if (!run.rtl)
-            return false;
-    }
-    return true;
+    if (run.backend == Backend::kRef)
+        return true;
+    kh_core core;
+    kh_core_biped(&core, run.config.cfg);
+    if (run.backend == Backend::kModel)
+        return (run.dev = Device::model(core, error)) != nullptr;
+    auto bus = make_ik_bus(run.config.name, &core.id, error);
+    return bus && (run.dev = Device::on_bus(core, std::move(bus), error)) != nullptr;
 }
 
-// Both legs through the simulated core. A leg whose inputs do not fit the format is never sent:
-// it is out_of_range, and the core gets zeros in its place.
-bool rtl_legs(IkRun& run, const LegInput legs[2], LegResult r[2], std::string& error)
+// Both legs through the kernel (the C model or the simulated core, both through the driver). A
+// leg whose inputs do not fit the format is never sent: it is out_of_range, and the core gets
+// zeros in its place.
+bool kernel_legs(IkRun& run, const LegInput legs[2], LegResult r[2], std::string& error)
 {
     const kh_biped_cfg& c = *run.config.cfg;
     kh_ik_leg_in codes[2] = {};
@@ -122,11 +127,14 @@ bool rtl_legs(IkRun& run, const LegInput legs[2], LegResult r[2], std::string& e
         if (!fits[k])
             codes[k] = kh_ik_leg_in{};
     }
-    kh_ik_leg_out out[2];
-    if (!run.rtl->solve(codes, out, error))
+    kh_ik_leg_out out[1][2];
+    const int e = kh_biped_fx(run.dev->get(), &c, &codes, 1, out, kRtlTimeoutUs);
+    if (e) {
+        error = run.dev->explain(e);
         return false;
+    }
     for (int k = 0; k < 2; k++)
-        r[k] = fits[k] ? from_kernel(c, out[k]) : out_of_range_leg();
+        r[k] = fits[k] ? from_kernel(c, out[0][k]) : out_of_range_leg();
     return true;
 }
 
@@ -165,14 +173,13 @@ RowResult ik_row(IkRun& run, const std::vector<std::string>& fields)
         legs[1] = {v[5], v[6], v[7], v[8], v[9]};
     }
     LegResult r[2];
-    if (run.backend == Backend::kRtl) {
-        std::string error;
-        if (!rtl_legs(run, legs, r, error))
-            return RowResult::internal("", "internal failure of the RTL core: " + error);
+    if (run.backend == Backend::kRef) {
+        for (int k = 0; k < 2; k++) r[k] = ref_leg(*run.config.cfg, legs[k]);
     } else {
-        for (int k = 0; k < 2; k++)
-            r[k] = run.backend == Backend::kRef ? ref_leg(*run.config.cfg, legs[k])
-                                                : model_leg(*run.config.cfg, legs[k]);
+        std::string error;
+        if (!kernel_legs(run, legs, r, error))
+            return RowResult::internal("", std::string("internal failure of the ") +
+                                               (run.backend == Backend::kRtl ? "RTL core" : "C model") + ": " + error);
     }
     // columns: theta1, theta2 (right front), theta3, theta4 (left front), theta5..7 (right side),
     // theta8..10 (left side)
@@ -185,13 +192,6 @@ RowResult ik_row(IkRun& run, const std::vector<std::string>& fields)
             append(row, angle_text(run, r[k], i));
     append(row, status_word(r[0].status));
     append(row, status_word(r[1].status));
-    std::string failed;
-    for (int k = 0; k < 2; k++)
-        if (r[k].status == LegStatus::kError)
-            failed += std::string(failed.empty() ? "" : " and ") + (k == 0 ? "right" : "left");
-    if (!failed.empty())
-        return RowResult::internal(row, "internal failure of the C model (KH_IK_EINTERNAL) on the " +
-                                            failed + " leg; this is a bug, please report the row");
     return RowResult::ok(row);
 }
 

@@ -3,24 +3,12 @@
 
 #include <cmath>
 
+#include "kh_kernels.h"
 #include "kh_ref_biped.hpp"
 
 namespace kh::cli {
 
 namespace {
-
-// std::nearbyint rounds in the current rounding mode; kinhls never leaves the default
-// (to nearest, ties to even), which is the rounding the input rule asks for.
-bool quantize(double v, unsigned frac, bool is_signed, unsigned width, int32_t& code)
-{
-    const double r = std::nearbyint(std::ldexp(v, (int)frac));  // exact scaling by 2^frac
-    const double lo = is_signed ? -std::ldexp(1.0, (int)width - 1) : 0.0;
-    const double hi = std::ldexp(1.0, is_signed ? (int)width - 1 : (int)width) - 1.0;
-    if (!(r >= lo && r <= hi))  // also false for an overflow to inf
-        return false;
-    code = (int32_t)r;
-    return true;
-}
 
 // What is undefined, from the status precedence (the kernel's flags or the reference's own
 // findings mapped onto them): out_of_range > unreachable > singular > ok.
@@ -63,24 +51,8 @@ const char* status_word(LegStatus s)
 
 bool quantize_leg(const kh_biped_cfg& c, const LegInput& in, kh_ik_leg_in& codes)
 {
-    return quantize(in.x, c.in_frac, true, c.in_width, codes.x) &&
-           quantize(in.y, c.in_frac, true, c.in_width, codes.y) &&
-           quantize(in.z, c.in_frac, true, c.in_width, codes.z) &&
-           quantize(in.l1, c.in_frac, false, c.len_width, codes.l1) &&
-           quantize(in.l2, c.in_frac, false, c.len_width, codes.l2);
-}
-
-LegResult model_leg(const kh_biped_cfg& c, const LegInput& in)
-{
-    LegResult r;
-    kh_ik_leg_in codes{};
-    if (!quantize_leg(c, in, codes)) {
-        set_status(r, KH_IK_OUT_OF_RANGE);
-        return r;
-    }
-    kh_ik_leg_out out{};
-    kh_biped_leg(&c, &codes, &out);
-    return from_kernel(c, out);
+    const kh_leg_target t{in.x, in.y, in.z, in.l1, in.l2};
+    return kh_biped_codes(&c, &t, &codes) != 0;
 }
 
 LegResult from_kernel(const kh_biped_cfg& c, const kh_ik_leg_out& out)

@@ -25,13 +25,10 @@ struct LegResult {
     int64_t seed_unit[5] = {0, 0, 0, 0, 0};  // round(theta * 1e7), half to even
 };
 
-// The core's input codes: each value times 2^in_frac, rounded to nearest with ties to even; false
-// if any code does not fit its format (x, y, z signed in_width bits, l1, l2 unsigned len_width),
-// which is out_of_range: never wrapped, never clamped.
+// The core's input codes (libkinhls kh_biped_codes): each value times 2^in_frac, rounded to
+// nearest with ties to even; false if any code does not fit its format (x, y, z signed in_width
+// bits, l1, l2 unsigned len_width), which is out_of_range: never wrapped, never clamped.
 bool quantize_leg(const kh_biped_cfg& c, const LegInput& in, kh_ik_leg_in& codes);
-
-// The C model: kh_biped_leg() on the quantized inputs.
-LegResult model_leg(const kh_biped_cfg& c, const LegInput& in);
 
 // A kernel result (the C model's or the RTL's: same flags, same Q3.angle_frac angles) as reported.
 LegResult from_kernel(const kh_biped_cfg& c, const kh_ik_leg_out& out);

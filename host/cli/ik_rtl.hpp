@@ -1,23 +1,18 @@
-// ik_rtl.hpp - the RTL backend of `kinhls ik`: the generated pipelined biped core (Verilator),
-// driven through its valid/ready ports one two-leg solution at a time.
+// ik_rtl.hpp - the RTL backend of `kinhls ik`: the bus wrapper of a compiled configuration's
+// pipelined biped core (Verilator, built with kinhls), simulated in this process behind the
+// driver's bus (host/driver/sim/kh_sim_axi.hpp).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
-#include "kh_biped_ik.h"
+#include "device.hpp"
 
 namespace kh::cli {
 
-class IkRtl {
-public:
-    virtual ~IkRtl() = default;
-    // Runs both legs' codes through the core; false (with a message) if the core never answers.
-    virtual bool solve(const kh_ik_leg_in in[2], kh_ik_leg_out out[2], std::string& error) = 0;
-};
-
-// The simulated core of a compiled configuration (ik8, ik16), or nullptr (with a message) when
-// this build has no RTL for it.
-std::unique_ptr<IkRtl> make_ik_rtl(const std::string& config_name, std::string& error);
+// The simulated device of a compiled configuration (ik8, ik16), its ID in *id; nullptr (with a
+// message) when this build has no RTL for it.
+std::unique_ptr<SimBus> make_ik_bus(const std::string& config_name, uint32_t* id, std::string& error);
 
 }  // namespace kh::cli
