@@ -109,9 +109,15 @@ lint: rtl
 synth: rtl
 	$(PY) scripts/synth.py --core $(CORE) --variant $(VARIANT) --speed $(SPEED) --build $(BUILD)
 
+# benchmarks, not tests: results/s of the C models, the references and the Verilated cores on this
+# CPU, and instructions per item under callgrind; summary in $(BUILD)/bench/BENCH.md
 bench: build
 	@mkdir -p $(BUILD)/bench
-	$(BUILD)/release/bin/bench_dh --benchmark_out=$(BUILD)/bench/bench_dh.json --benchmark_out_format=json
+	cmake --build $(BUILD)/release --target bench_rtl -j $(JOBS)
+	for b in bench_dh bench_kernels bench_rtl; do \
+	  $(BUILD)/release/bin/$$b --benchmark_out=$(BUILD)/bench/$$b.json --benchmark_out_format=json || exit 1; done
+	$(PY) scripts/insn_count.py --build $(BUILD)
+	$(PY) scripts/bench_summary.py --build $(BUILD)
 
 synth-all: rtl
 	$(PY) scripts/synth.py --all --build $(BUILD)

@@ -16,6 +16,7 @@ debs=(
   libeigen3-dev libgtest-dev libgmock-dev
   libmpfr-dev libyaml-cpp-dev libbenchmark-dev
   liborocos-kdl-dev python3-yaml
+  valgrind  # make bench: instructions per item (scripts/insn_count.py)
   clang
   # make test-cross (scripts/test_cross.sh): cross compilers, qemu-user, newlib for Cortex-M4
   gcc-arm-linux-gnueabihf g++-arm-linux-gnueabihf gcc-aarch64-linux-gnu g++-aarch64-linux-gnu
