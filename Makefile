@@ -22,7 +22,7 @@ DEPS_STAMP := $(BUILD)/.deps-ok
 GEN_INC = $(addprefix -I,$(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/ $(BUILD)/gen/fp/))
 STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 
-.PHONY: all build run test test-unit test-cosim test-sanitize test-long test-cross rtl lint synth synth-all bench deps clean
+.PHONY: all build run test test-unit test-cosim test-sanitize test-long test-cross rtl lint synth synth-all bench report deps clean
 
 all: build
 
@@ -118,6 +118,11 @@ bench: build
 	  $(BUILD)/release/bin/$$b --benchmark_out=$(BUILD)/bench/$$b.json --benchmark_out_format=json || exit 1; done
 	$(PY) scripts/insn_count.py --build $(BUILD)
 	$(PY) scripts/bench_summary.py --build $(BUILD)
+
+# the measured report (issue 7, in progress): the seed tables side by side, make bench's results
+# and plots, in $(BUILD)/report/REPORT.md; matplotlib from the build venv
+report: bench
+	$(BUILD)/venv/bin/python scripts/report.py --build $(BUILD)
 
 synth-all: rtl
 	$(PY) scripts/synth.py --all --build $(BUILD)
