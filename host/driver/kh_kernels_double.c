@@ -106,44 +106,59 @@ static void fp_pose(kh_fp_fmt f, const kh_fp_pose_fx *x, kh_pose *o)
     o->status = KH_POSE_OK;
 }
 
+/* rows of joint values (stride doubles apart) rounded to the format as the batch goes */
+typedef struct {
+    kh_fp_fmt f;
+    const double *q;
+    unsigned stride, n_joints;
+    kh_pose *out;
+} fp_job;
+
+static int fp_put(void *ctx, uint32_t i, uint64_t *f)
+{
+    const fp_job *j = (const fp_job *)ctx;
+    unsigned k;
+    for (k = 0; k < j->n_joints; k++) f[k] = kh_fp_from_double(j->f, j->q[(uint64_t)i * j->stride + k]);
+    return KH_OK;
+}
+
+static void fp_take(void *ctx, uint32_t i, const uint64_t *f)
+{
+    const fp_job *j = (const fp_job *)ctx;
+    kh_fp_pose_fx x;
+    unsigned k;
+    for (k = 0; k < 3; k++) x.p[k] = f[k];
+    for (k = 0; k < 9; k++) x.r[k] = f[3 + k];
+    x.status = (unsigned)f[12];
+    fp_pose(j->f, &x, &j->out[i]);
+}
+
+static int fp_double(kh_dev *d, const kh_core *want, kh_fp_fmt f, const double *q, unsigned stride, uint32_t n,
+                     kh_pose *out, uint32_t timeout_us)
+{
+    fp_job j;
+    if (!d || (n && (!q || !out))) return KH_E_ARG;
+    if (kh_same_layout(d->core, want)) return KH_E_ARG;
+    j.f = f, j.q = q, j.stride = stride, j.n_joints = want->n_in, j.out = out;
+    return kh_run_fields(d, n, fp_put, fp_take, &j, timeout_us);
+}
+
 int kh_fk5_double(kh_dev *d, const kh_fp_fk5_cfg *cfg, const double (*q)[5], uint32_t n, kh_pose *out,
                   uint32_t timeout_us)
 {
-    uint64_t bits[KH_CHUNK][5];
-    kh_fp_pose_fx fx[KH_CHUNK];
-    uint32_t i, k, m;
-    unsigned j;
-    int e;
-    if (!d || !cfg || (n && (!q || !out))) return KH_E_ARG;
-    for (i = 0; i < n; i += m) {
-        m = n - i < KH_CHUNK ? n - i : KH_CHUNK;
-        for (k = 0; k < m; k++)
-            for (j = 0; j < 5; j++) bits[k][j] = kh_fp_from_double(cfg->f, q[i + k][j]);
-        if ((e = kh_fk5_fx(d, cfg, (const uint64_t(*)[5])bits, m, fx, timeout_us)) != 0) return e;
-        for (k = 0; k < m; k++) fp_pose(cfg->f, &fx[k], &out[i + k]);
-    }
-    return KH_OK;
+    kh_core want;
+    if (!cfg) return KH_E_ARG;
+    kh_core_fk5(&want, cfg);
+    return fp_double(d, &want, cfg->f, q ? q[0] : 0, 5, n, out, timeout_us);
 }
 
 int kh_fpdh_double(kh_dev *d, const kh_fp_dh_cfg *cfg, const double (*q)[KH_FP_DH_MAX_JOINTS], uint32_t n,
                    kh_pose *out, uint32_t timeout_us)
 {
-    uint64_t bits[KH_CHUNK][KH_FP_DH_MAX_JOINTS];
-    kh_fp_pose_fx fx[KH_CHUNK];
-    uint32_t i, k, m;
-    unsigned j;
-    int e;
-    if (!d || !cfg || (n && (!q || !out))) return KH_E_ARG;
-    for (i = 0; i < n; i += m) {
-        m = n - i < KH_CHUNK ? n - i : KH_CHUNK;
-        for (k = 0; k < m; k++)
-            for (j = 0; j < KH_FP_DH_MAX_JOINTS; j++)
-                bits[k][j] = j < cfg->n_joints ? kh_fp_from_double(cfg->f, q[i + k][j]) : 0u;
-        if ((e = kh_fpdh_fx(d, cfg, (const uint64_t(*)[KH_FP_DH_MAX_JOINTS])bits, m, fx, timeout_us)) != 0)
-            return e;
-        for (k = 0; k < m; k++) fp_pose(cfg->f, &fx[k], &out[i + k]);
-    }
-    return KH_OK;
+    kh_core want;
+    if (!cfg) return KH_E_ARG;
+    kh_core_fpdh(&want, cfg);
+    return fp_double(d, &want, cfg->f, q ? q[0] : 0, KH_FP_DH_MAX_JOINTS, n, out, timeout_us);
 }
 
 /* ---- biped ---------------------------------------------------------------------------------- */
