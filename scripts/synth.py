@@ -240,6 +240,8 @@ def main():
         for meta in sorted(glob.glob(os.path.join(args.build, "gen", "*", "*", "kh_*.json"))):
             core = os.path.basename(os.path.dirname(meta))
             m = json.load(open(meta))
+            if "modules" not in m:
+                continue  # a bus wrapper's description (build/gen/axi, rtl_gen axi), not a core
             if m.get("kind") in ("fp", "fp_dh"):
                 continue  # floating point one at a time (--core fp32 --variant mul, --core puma560_fp32)
             for v in m["modules"]:
