@@ -67,6 +67,8 @@ typedef struct {
     uint64_t p[3], r[9]; /* bit patterns in the kernel's format */
     unsigned status;     /* 0, or 1: an angle outside the sin/cos domain (the pose is NaN) */
 } kh_fp_pose_fx;
+/* the pose ports' fields (p0 p1 p2 r0..r8 status, fk5's and fpdh's) as a pose */
+void kh_fp_pose_of(const uint64_t *fields, kh_fp_pose_fx *x);
 void kh_core_fk5(kh_core *c, const kh_fp_fk5_cfg *cfg);
 int kh_fk5_fx(kh_dev *d, const kh_fp_fk5_cfg *cfg, const uint64_t (*q)[5], uint32_t n, kh_fp_pose_fx *out,
               uint32_t timeout_us);

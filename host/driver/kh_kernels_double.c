@@ -126,10 +126,7 @@ static void fp_take(void *ctx, uint32_t i, const uint64_t *f)
 {
     const fp_job *j = (const fp_job *)ctx;
     kh_fp_pose_fx x;
-    unsigned k;
-    for (k = 0; k < 3; k++) x.p[k] = f[k];
-    for (k = 0; k < 9; k++) x.r[k] = f[3 + k];
-    x.status = (unsigned)f[12];
+    kh_fp_pose_of(f, &x);
     fp_pose(j->f, &x, &j->out[i]);
 }
 

@@ -67,17 +67,21 @@ static int fp_put(void *ctx, uint32_t i, uint64_t *f)
     return KH_OK; /* kh_pack refuses a pattern wider than the format */
 }
 
+void kh_fp_pose_of(const uint64_t *fields, kh_fp_pose_fx *x)
+{
+    unsigned k;
+    for (k = 0; k < 3; k++) x->p[k] = fields[k];
+    for (k = 0; k < 9; k++) x->r[k] = fields[3 + k];
+    x->status = (unsigned)fields[12];
+}
+
 static void fp_take(void *ctx, uint32_t i, const uint64_t *f)
 {
     const fp_job *j = (const fp_job *)ctx;
-    unsigned k;
-    if (j->y) {
+    if (j->y)
         j->y[i] = f[0];
-        return;
-    }
-    for (k = 0; k < 3; k++) j->pose[i].p[k] = f[k];
-    for (k = 0; k < 9; k++) j->pose[i].r[k] = f[3 + k];
-    j->pose[i].status = (unsigned)f[12];
+    else
+        kh_fp_pose_of(f, &j->pose[i]);
 }
 
 static int fp_run(kh_dev *d, const kh_core *want, const uint64_t *in, unsigned stride, uint32_t n, uint64_t *y,
