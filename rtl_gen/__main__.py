@@ -202,8 +202,7 @@ def cmd_fp(args) -> int:
             return 2
         if not _name_matches_file(sp, f.name):
             return 2
-        banner = _banner(os.path.relpath(sp), {"name": f.name, "e": f.e, "m": f.m, "ftz": f.ftz,
-                                                "round_stages": f.round_stages})
+        banner = _banner(os.path.relpath(sp), verilog_fp.spec_dict(f))
         d = os.path.join(args.out, f.name)
         os.makedirs(d, exist_ok=True)
         lat, modules, sources = {}, {}, {}
@@ -269,7 +268,7 @@ def cmd_fp(args) -> int:
                                  "outputs": [[f"m_{o}", N] for o in verilog_fp_fk5.OUTS] + [["m_status", 1]]}
             ports["fk5_sched"] = ports["fk5_pipe"]
         meta = {"name": f.name, "kind": "fp", "e": f.e, "m": f.m, "ftz": f.ftz, "round_stages": f.round_stages,
-                "modules": modules,
+                "sincos_sum_stages": f.sincos_sum_stages, "modules": modules,
                 "sources": sources, "ports": ports, "generated_by": banner,
                 **{f"{op}_latency": t for op, (c, t) in lat.items()},
                 **{f"{op}_core_latency": c for op, (c, t) in lat.items()}}
@@ -327,8 +326,7 @@ def cmd_fpdh(args) -> int:
             tag = f"{r.name.replace('-', '_')}_{f.name}"
             d = os.path.join(args.out, tag)
             os.makedirs(d, exist_ok=True)
-            banner = _banner(os.path.relpath(sp), {"name": f.name, "e": f.e, "m": f.m, "ftz": f.ftz,
-                                                "round_stages": f.round_stages}) + \
+            banner = _banner(os.path.relpath(sp), verilog_fp.spec_dict(f)) + \
                 f"\nrobot: {os.path.relpath(r.path)}"
             _write(os.path.join(d, f"kh_fpdh_{tag}.h"), fp_dh.header(f, prog, banner, f"KH_FPDH_{tag.upper()}"))
             meta = fp_dh.to_json(f, prog, r, banner)

@@ -26,6 +26,11 @@ class _Shim:
         self.P = P
 
 
+def _horner_sub(ow: int, c: int, b: int, t: str) -> str:
+    """c - t, t of b bits, at the width ow of c."""
+    return f"{_lit(ow, c)} - {{{ow - b}'d0, {t}}}" if ow > b else f"{_lit(ow, c)} - {t}"
+
+
 def _lit(w: int, v: int) -> str:
     return f"{w}'d{v}"
 
@@ -280,15 +285,37 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
         if j == H - 1:
             P.drop("z")
         P.end()
+        # (z acc) >> q: the top b bits of the sum; with sincos_sum_stages = 2 a sum of several
+        # partial products is registered before the subtraction (a third stage in this step)
+        split = f.sincos_sum_stages == 2 and any(len(pp[nm]) > 1 for nm in step)
         P.begin()
+        top = {}
         for nm, (co, i, b) in step.items():
             t = P.w(f"p{nm}")
-            ow = co[i].bit_length()              # acc_i <= c_i
             W("/* verilator lint_off UNUSEDSIGNAL */")
             W(f"wire [{2 * b - 1}:0] {t} = {mul_sum(P, pp[nm], 2 * b)};")
             W("/* verilator lint_on UNUSEDSIGNAL */")
-            S(nm, ow, f"{_lit(ow, co[i])} - {{{ow - b}'d0, {t}[{2 * b - 1}:{b}]}}" if ow > b
-              else f"{_lit(ow, co[i])} - {t}[{2 * b - 1}:{b}]")
+            if split and len(pp[nm]) > 1:
+                S(f"t{nm}", b, f"{t}[{2 * b - 1}:{b}]")
+            else:
+                top[nm] = f"{t}[{2 * b - 1}:{b}]"
+        if split:
+            for nm in step:
+                if nm not in top:
+                    continue
+                co, i, b = step[nm]
+                ow = co[i].bit_length()
+                S(nm, ow, _horner_sub(ow, co[i], b, top.pop(nm)))
+            P.end()
+            P.begin()
+            for nm in step:
+                if len(pp[nm]) > 1:
+                    top[nm] = v(f"t{nm}")
+                    P.drop(f"t{nm}")
+        for nm, t in top.items():
+            co, i, b = step[nm]
+            ow = co[i].bit_length()              # acc_i <= c_i
+            S(nm, ow, _horner_sub(ow, co[i], b, t))
         P.end()
     if H == 0:
         P.drop("z")
@@ -301,10 +328,21 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
 
     # r S (leading one at 2q or 2q - 1) and C (at q or q - 1), normalized; sin's exponent
     PW = 2 * q + 2
-    P.begin()
-    W("/* verilator lint_off UNUSEDSIGNAL */  // r S < 2^(2q + 1)")
-    W(f"wire [{PW - 1}:0] {P.w('p')} = {mul_sum(P, parts, PW)};")
-    W("/* verilator lint_on UNUSEDSIGNAL */")
+    if f.sincos_sum_stages == 2 and len(parts) > 1:
+        P.begin()
+        W("/* verilator lint_off UNUSEDSIGNAL */  // r S < 2^(2q + 1)")
+        W(f"wire [{PW - 1}:0] {P.w('rS')} = {mul_sum(P, parts, PW)};")
+        W("/* verilator lint_on UNUSEDSIGNAL */")
+        S("rS", 2 * q + 1, f"{P.w('rS')}[{2 * q}:0]")
+        P.end()
+        P.begin()
+        W(f"wire [{2 * q}:0] {P.w('p')} = {v('rS')};")
+        P.drop("rS")
+    else:
+        P.begin()
+        W("/* verilator lint_off UNUSEDSIGNAL */  // r S < 2^(2q + 1)")
+        W(f"wire [{PW - 1}:0] {P.w('p')} = {mul_sum(P, parts, PW)};")
+        W("/* verilator lint_on UNUSEDSIGNAL */")
     p = P.w("p")
     S("ns", 2 * q + 1, f"{p}[{2 * q}] ? {p}[{2 * q}:0] : {{{p}[{2 * q - 1}:0], 1'b0}}")
     S("es", SW, f"{v('er')} + {_slit(SW, bias)} - ({p}[{2 * q}] ? {_slit(SW, 0)} : {_slit(SW, 1)})", signed=True)
