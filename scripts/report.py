@@ -13,7 +13,9 @@ Sections, each measured by this run unless it says where its numbers come from:
      - cordic_accuracy.png: the CORDIC cores' largest error against word width
        (test_cordic_accuracy, >= 1e6 inputs per core);
      - throughput.png: results/s of the C models, the double-precision references and the
-       Verilated cores (make bench).
+       Verilated cores (make bench);
+     - cordic_iterations.png, cordic_pareto.png: the design-space sweep of scripts/sweep_cordic.py
+       (rtl_gen writes every point; accuracy of the C model, area of the pipelined core).
 """
 import argparse
 import json
@@ -121,6 +123,63 @@ def cordic_accuracy(build, out_dir):
     return pts
 
 
+# ---- plots 4, 5: the CORDIC design-space sweep (scripts/sweep_cordic.py, through rtl_gen) --------
+
+def sweep(build, out_dir):
+    r = subprocess.run([sys.executable, os.path.join(TOP, "scripts", "sweep_cordic.py"), "--build", build],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("report: sweep_cordic.py failed:\n%s" % (r.stdout + r.stderr)[-2000:])
+    pts = json.load(open(os.path.join(build, "sweep", "sweep.json")))
+    widths = sorted({p["width"] for p in pts})
+    colors = dict(zip(widths, ["#3b6ea5", "#c0602a", "#5a8f5a", "#8a5aa5", "#a58a3b", "#444444"]))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
+    for w in widths:
+        row = sorted((p for p in pts if p["width"] == w), key=lambda p: p["iterations"])
+        n = [p["iterations"] for p in row]
+        a1.semilogy(n, [p["max_angle_rad"] for p in row], marker="o", color=colors[w], label="W = %d" % w)
+        a1.axhline(row[0]["angle_lsb_rad"], color=colors[w], linestyle=":", linewidth=1)
+        a2.semilogy(n, [p["max_mag_lsb"] for p in row], marker="s", color=colors[w], label="W = %d" % w)
+    a1.set_ylabel("largest angle error (rad)")
+    a1.set_title("angle, |(x, y)| >= 2^(W-2) (dotted: 1 angle LSB)")
+    a2.axhline(1.0, color="grey", linestyle="--", linewidth=1)
+    a2.set_ylabel("largest magnitude error (output LSB)")
+    a2.set_title("magnitude (dashed: 1 LSB)")
+    for a in (a1, a2):
+        a.set_xlabel("iterations N")
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    fig.suptitle("CORDIC vectoring against iterations and word width W: C model vs long double, "
+                 "%d random inputs per point" % pts[0]["inputs"])
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "cordic_iterations.png"), dpi=110)
+    plt.close(fig)
+    # area-accuracy: a point is on the front when no other is both smaller and more accurate
+    front = [p for p in pts if not any(q["ge"] <= p["ge"] and q["max_angle_rad"] < p["max_angle_rad"] or
+                                       q["ge"] < p["ge"] and q["max_angle_rad"] <= p["max_angle_rad"] for q in pts)]
+    front.sort(key=lambda p: p["ge"])
+    fig, ax = plt.subplots(figsize=(8, 4.6))
+    for w in widths:
+        row = [p for p in pts if p["width"] == w]
+        ax.scatter([p["ge"] for p in row], [p["max_angle_rad"] for p in row], color=colors[w], s=18,
+                   label="W = %d" % w)
+    ax.plot([p["ge"] for p in front], [p["max_angle_rad"] for p in front], color="black", linewidth=1,
+            drawstyle="steps-post", label="Pareto front")
+    for p in front:
+        ax.annotate("%d/%d" % (p["width"], p["iterations"]), (p["ge"], p["max_angle_rad"]), fontsize=7,
+                    xytext=(3, 3), textcoords="offset points")
+    ax.set_yscale("log")
+    ax.set_xlabel("area of the pipelined core (gate equivalents, Yosys NAND/NOT/DFF)")
+    ax.set_ylabel("largest angle error (rad)")
+    ax.set_title("CORDIC vectoring design space (labels on the front: W/N)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "cordic_pareto.png"), dpi=110)
+    plt.close(fig)
+    return pts, front
+
+
 # ---- plot 3: throughput ---------------------------------------------------------------------
 
 def throughput(build, out_dir):
@@ -172,6 +231,18 @@ def main():
     parts.append("![CORDIC accuracy](cordic_accuracy.png)\n")
     throughput(build, out_dir)
     parts.append("![throughput](throughput.png)\n")
+    pts, front = sweep(build, out_dir)
+    parts.append("### CORDIC design space\n")
+    parts.append("scripts/sweep_cordic.py generated %d circular vectoring cores with rtl_gen (word width W "
+                 "%s, iterations 4 to W + 2) and measured each: the C model against long double, and the "
+                 "pipelined core's area (Yosys generic gates).\n" % (len(pts), ", ".join(sorted({str(p["width"]) for p in pts}, key=int))))
+    parts.append("![CORDIC accuracy against iterations](cordic_iterations.png)\n")
+    parts.append("![CORDIC area against accuracy](cordic_pareto.png)\n")
+    parts.append("| W | N | GE | latency (cycles) | largest angle error (rad) | largest magnitude error (LSB) |")
+    parts.append("|---|---|---|---|---|---|")
+    parts.extend("| %d | %d | %.0f | %d | %.3g | %.3g |" % (p["width"], p["iterations"], p["ge"], p["latency_cycles"],
+                                                         p["max_angle_rad"], p["max_mag_lsb"]) for p in front)
+    parts.append("\nThe Pareto front above: no other point of the sweep is both smaller and more accurate.\n")
     with open(os.path.join(out_dir, "REPORT.md"), "w") as f:
         f.write("\n".join(parts) + "\n")
     print("report: %s" % os.path.join(out_dir, "REPORT.md"))
