@@ -6,6 +6,8 @@
 Sections, each measured by this run unless it says where its numbers come from:
   1. the seed tables side by side: scripts/report_cores.py, report_biped.py, report_dh.py,
      report_fp.py (each runs the C models, the cosimulations and the CLI it quotes);
+     the synthesis table of every core and variant (report_synth.py, which places the quick set
+     and shows kept results for the rest, marked) and the cosimulation counts (report_cosim.py);
   2. make bench's results (build/bench/BENCH.md, written by the make bench that make report runs);
   3. plots:
      - biped_errors.png: the C model's error per angle, kinhls ik --backend model minus
@@ -14,6 +16,7 @@ Sections, each measured by this run unless it says where its numbers come from:
        (test_cordic_accuracy, >= 1e6 inputs per core);
      - throughput.png: results/s of the C models, the double-precision references and the
        Verilated cores (make bench);
+     - latency_fmax.png: latency in cycles and in ns against Fmax, every placed core;
      - cordic_iterations.png, cordic_pareto.png: the design-space sweep of scripts/sweep_cordic.py
        (rtl_gen writes every point; accuracy of the C model, area of the pipelined core).
 """
@@ -180,6 +183,39 @@ def sweep(build, out_dir):
     return pts, front
 
 
+# ---- plot 6: latency against Fmax (the synthesis table) --------------------------------------
+
+def latency_fmax(build, out_dir):
+    rows = [r for r in json.load(open(os.path.join(build, "report", "synth_table.json")))
+            if r["ecp5"] and r["ecp5"].get("fmax_mhz")]
+    if not rows:
+        sys.exit("report: no placed core in the synthesis table")
+    kinds = sorted({r["kind"] for r in rows})
+    colors = dict(zip(kinds, ["#3b6ea5", "#c0602a", "#5a8f5a", "#8a5aa5", "#a58a3b", "#444444"]))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.4))
+    for k in kinds:
+        rr = [r for r in rows if r["kind"] == k]
+        f = [r["ecp5"]["fmax_mhz"] for r in rr]
+        a1.scatter(f, [r["latency_cycles"] for r in rr], color=colors[k], s=20, label=k)
+        a2.scatter(f, [r["latency_cycles"] * 1e3 / r["ecp5"]["fmax_mhz"] for r in rr], color=colors[k], s=20,
+                   label=k)
+        for r, x in zip(rr, f):
+            a2.annotate("%s %s" % (r["core"], r["variant"]), (x, r["latency_cycles"] * 1e3 / x), fontsize=6,
+                        xytext=(2, 2), textcoords="offset points")
+    a1.set_ylabel("latency (cycles)")
+    a2.set_ylabel("latency (ns) = cycles / Fmax")
+    for a in (a1, a2):
+        a.set_yscale("log")
+        a.set_xlabel("Fmax on the ECP5 LFE5U-85F-8 (MHz, nextpnr)")
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    fig.suptitle("Latency against clock, every placed core of the synthesis table")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "latency_fmax.png"), dpi=110)
+    plt.close(fig)
+    return len(rows)
+
+
 # ---- plot 3: throughput ---------------------------------------------------------------------
 
 def throughput(build, out_dir):
@@ -216,7 +252,8 @@ def main():
              "Written by `make report` (scripts/report.py). Every number of ours below was measured "
              "by that run; the seeds' and the peers' numbers are quoted from the papers, as each "
              "table says.\n"]
-    for s in ("report_cores.py", "report_biped.py", "report_dh.py", "report_fp.py"):
+    for s in ("report_cores.py", "report_biped.py", "report_dh.py", "report_fp.py", "report_synth.py",
+              "report_cosim.py"):
         parts.append(run_script(s, build))
     bench = os.path.join(build, "bench", "BENCH.md")
     if os.path.exists(bench):
@@ -231,6 +268,9 @@ def main():
     parts.append("![CORDIC accuracy](cordic_accuracy.png)\n")
     throughput(build, out_dir)
     parts.append("![throughput](throughput.png)\n")
+    n = latency_fmax(build, out_dir)
+    parts.append("![latency against Fmax](latency_fmax.png)\n")
+    parts.append("(%d placed cores from the synthesis table above.)\n" % n)
     pts, front = sweep(build, out_dir)
     parts.append("### CORDIC design space\n")
     parts.append("scripts/sweep_cordic.py generated %d circular vectoring cores with rtl_gen (word width W "

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""make report's synthesis table: every generated core and variant, with the place-and-route
+results that stand for its sources as they are (scripts/synth_results.py).
+
+    scripts/report_synth.py [--build build] [--jobs 2] [--no-run]
+
+It first synthesizes, --jobs at a time, every core of the quick set (the CORDIC cores, both
+variants: under three minutes each) that has no current result in build/synth, so a clean
+build measures them in this run. The kernels take from ten minutes to two hours each (the fp32
+kernel's place and route alone 96 minutes), past make report's budget; their rows show the
+result kept under results/synth/ when its fingerprint still matches, with its date, and say so.
+Prints the Markdown table; writes build/report/synth_table.json for the plots.
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import subprocess
+import sys
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+import synth_results  # noqa: E402
+
+QUICK = ("cordic",)
+
+
+def run_one(build, core, variant):
+    r = subprocess.run([sys.executable, os.path.join(TOP, "scripts", "synth.py"), "--core", core, "--variant",
+                        variant, "--build", build], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"report_synth: synth.py {core} {variant} failed:\n{r.stdout[-1000:]}{r.stderr[-1000:]}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=os.path.join(TOP, "build"))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--no-run", action="store_true", help="only read the results there are")
+    a = ap.parse_args()
+    build = os.path.abspath(a.build)
+    cores = synth_results.every_core(build)
+    if not a.no_run:
+        todo = [(c, v) for k, c, v in cores if k in QUICK
+                and not (lambda r: r["generic"] and r["ecp5"] and
+                         r["from"]["ecp5"][0].startswith(os.path.join(build, "synth")))(
+                    synth_results.current(build, c, v))]
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
+            list(ex.map(lambda cv: run_one(build, *cv), todo))
+    rows, kept, missing = [], set(), []
+    print("## Synthesis: every core and variant\n")
+    print("Yosys 0.23 generic gates (GE = NAND + 0.5 NOT + 6 FF, flip-flops included) and the ECP5 "
+          "LFE5U-85F-8 through nextpnr-ecp5 (LUT4 slots = LUT4 + 2 CCU2C, core inside an "
+          "out-of-context register wrapper, placer seed 1; scripts/synth.py). Results/s = Fmax / II. "
+          "A row marked * was not placed by this run: it shows a result kept in results/synth/ "
+          "(its date), whose fingerprint shows that the sources, the tools and the options are "
+          "the same as now.\n")
+    print("| kind | core | variant | GE | LUT4 slots | FF | MULT18 | Fmax (MHz) | target | latency (cycles) "
+          "| II | results/s | measured |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for kind, core, variant in cores:
+        r = synth_results.current(build, core, variant)
+        g, e = r["generic"], r["ecp5"]
+        if not g and not e:
+            missing.append((kind, core, variant))
+            continue
+        when = sorted({t for _, t in r["from"].values()})
+        star = any(not p.startswith(os.path.join(build, "synth")) for p, _ in r["from"].values())
+        if star:
+            kept.add(core)
+        fmax, ii = (e or {}).get("fmax_mhz"), r["ii_cycles"]
+        rate = "%.3g" % (fmax * 1e6 / ii) if fmax else "-"
+        cell = lambda d, k, f="%s": (f % d[k]) if d and d.get(k) is not None else "-"  # noqa: E731
+        print(f"| {kind} | {core} | {variant} | {cell(g, 'ge', '%.0f')} | {cell(e, 'lut4_total')} | "
+              f"{cell(e, 'ff')} | {cell(e, 'mult18')} | {cell(e, 'fmax_mhz', '%.2f')} | "
+              f"{cell(e, 'target_mhz', '%.0f')} | {r['latency_cycles']} | {ii} | {rate} | "
+              f"{'* ' if star else ''}{', '.join(when)} |")
+        rows.append({"kind": kind, "core": core, "variant": variant, "generic": g, "ecp5": e,
+                     "latency_cycles": r["latency_cycles"], "ii_cycles": ii, "kept": star})
+    if missing:
+        print(f"\nNot placed by this run and no current kept result ({len(missing)} of {len(cores)}; each is "
+              "`make synth CORE=<core> VARIANT=<variant>`, ten minutes to two hours):\n")
+        by = {}
+        for kind, core, variant in missing:
+            by.setdefault((kind, core), []).append(variant)
+        print(", ".join(f"{c} ({'/'.join(v)})" for (k, c), v in by.items()) + "\n")
+    os.makedirs(os.path.join(build, "report"), exist_ok=True)
+    with open(os.path.join(build, "report", "synth_table.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()

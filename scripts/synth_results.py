@@ -1,0 +1,73 @@
+"""Synthesis results that stand for the sources as they are now.
+
+A result is a build/synth/*.json written by scripts/synth.py, or a kept copy of one under
+results/synth/ (place and route of the large kernels takes up to two hours, longer than make
+report may run). A result counts only while its fingerprint (synth.py: the sources' code, the
+wrapper, the tools' versions and options) equals the one the current sources give.
+
+    current(build, core, variant) -> {"generic": {...} | None, "ecp5": {...} | None,
+                                      "from": {"generic": (path, measured), "ecp5": (...)}}
+"""
+import glob
+import json
+import os
+
+import synth
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+KEPT = os.path.join(TOP, "results", "synth")
+
+
+def _candidates(build, core):
+    for d in (os.path.join(build, "synth"), KEPT):
+        for p in glob.glob(os.path.join(d, f"{core}_*.json")):
+            try:
+                j = json.load(open(p))
+            except (OSError, json.JSONDecodeError):
+                continue
+            if j.get("core") == core and "fingerprint" in j:
+                yield p, j
+
+
+_TOOLS = {}
+
+
+def tools(build):
+    """The versions of Yosys and nextpnr installed now (a result of other versions is stale)."""
+    if not _TOOLS:
+        _TOOLS.update(synth.options(_Args(), build))
+    return {"yosys": _TOOLS["yosys"], "nextpnr": _TOOLS["nextpnr"]}
+
+
+class _Args:
+    no_generic = no_ecp5 = False
+    freq, seed, speed, router = 150.0, 1, 8, "router1"
+
+
+def current(build, core, variant):
+    meta, top, verilog = synth.sources(build, core, variant)
+    best = {"generic": None, "ecp5": None, "from": {}}
+    for p, j in _candidates(build, core):
+        if j.get("module") != top:
+            continue
+        if synth.fingerprint(verilog, meta, top, {**j["options"], **tools(build)}) != j["fingerprint"]:
+            continue
+        for part in ("generic", "ecp5"):
+            if part in j and (best[part] is None or j["measured"] > best["from"][part][1]):
+                best[part] = j[part]
+                best["from"][part] = (p, j["measured"])
+                best["latency_cycles"], best["ii_cycles"] = j["latency_cycles"], j["ii_cycles"]
+    return best
+
+
+def every_core(build):
+    """(kind, core, variant) of every generated core and kernel, in synth.py --all's order."""
+    out = []
+    for meta in sorted(glob.glob(os.path.join(build, "gen", "*", "*", "kh_*.json"))):
+        m = json.load(open(meta))
+        if "modules" not in m:
+            continue  # a bus wrapper's description (build/gen/axi)
+        core = os.path.basename(os.path.dirname(meta))
+        kind = m.get("kind", os.path.basename(os.path.dirname(os.path.dirname(meta))))
+        out.extend((kind, core, v) for v in m["modules"])
+    return out
