@@ -16,6 +16,8 @@ import subprocess
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+import synth_results  # noqa: E402
 
 SEED_T1 = [  # absolute maximum error, rad: theta1, theta2, theta5, theta6, theta7, average
     ("[18]", [5.7e-4, 8.75e-4, 1.924e-2, 3.8e-2, 2.715e-2, 1.717e-2]),
@@ -91,14 +93,8 @@ def main():
         m = re.search(r"measured latency (\d+) cycles", p.stdout)
         ii = re.search(r"II ([\d.]+) cycles", p.stdout)
         lat[v] = (int(m.group(1)) if m else None, float(ii.group(1)) if ii else (1.0 if v == "pipe" else None))
-    syn = {}
-    for v in ("pipe", "fold"):
-        # one run with both parts, or separate runs tagged _gen (gates) and _ecp5 (FPGA)
-        for tag in ("", "_gen", "_ecp5"):
-            f = os.path.join(b, "synth", f"ik8_{v}{tag}.json")
-            if os.path.exists(f):
-                for k, val in json.load(open(f)).items():
-                    syn.setdefault(v, {}).setdefault(k, val)
+    # results that stand for the sources as they are (build/synth or kept in results/synth)
+    syn = {v: synth_results.current(os.path.abspath(args.build), "ik8", v) for v in ("pipe", "fold")}
     print("\n## Table 2: latency (us); ours measured in Verilator, in ns at our ECP5 Fmax\n")
     print("| design | theta1 (3) | theta2 (4) | theta5 (8) | theta6 (9) | theta7 (10) | average | results/s |")
     print("|---|---|---|---|---|---|---|---|")
@@ -107,7 +103,7 @@ def main():
         print(f"| {name} | " + " | ".join(f"{x:g}" for x in v) + " |" + extra)
     for v, label in (("pipe", "pipelined, II = 1"), ("fold", "folded")):
         cyc, ii = lat[v]
-        fmax = syn.get(v, {}).get("ecp5", {}).get("fmax_mhz")
+        fmax = (syn[v]["ecp5"] or {}).get("fmax_mhz")
         if cyc is None:
             continue
         us = f"{cyc / fmax:.3f}" if fmax else "-"
@@ -123,16 +119,19 @@ def main():
     for name, impl, add, mul, gc in SEED_T3:
         print(f"| {name} | {impl} | {add} | {mul} | {gc} ({add} x {SEED_GE_ADDER} + {mul} x {SEED_GE_MULT}) | - | - | - | - |")
     for v, label in (("fold", "folded"), ("pipe", "pipelined")):
-        s = syn.get(v)
-        if not s:
-            print(f"| kinhls ik8 {label} | (not synthesized yet: make synth CORE=ik8 VARIANT={v}) | | | | | | | |")
+        s = syn[v]
+        if not s["generic"] or not s["ecp5"]:
+            print(f"| kinhls ik8 {label} | no result for these sources: make synth CORE=ik8 VARIANT={v} | | | | | | | |")
             continue
-        o, g, e = s.get("operators", {}), s.get("generic", {}), s.get("ecp5", {})
+        o, g, e = s.get("operators") or {}, s["generic"], s["ecp5"]
         add, mul = o.get("adders_subtractors"), o.get("multipliers")
         seedf = f"{(add * SEED_GE_ADDER + mul * SEED_GE_MULT) / 1000:.1f}K by the seed's formula; " if add is not None else ""
         print(f"| **kinhls ik8 {label}** | Yosys `abc -g NAND` / ECP5-{e.get('speed_grade', '?')} | {add} | {mul} | "
               f"{seedf}{g.get('ge', 0) / 1000:.1f}K GE synthesized (flip-flops included) | {e.get('lut4_total')} | "
               f"{e.get('ff')} | {e.get('mult18')} | {e.get('fmax_mhz')} |")
+    src = [f"{v}: {synth_results.where(syn[v], os.path.abspath(args.build))}" for v in syn if syn[v]["from"]]
+    if src:
+        print("\nSynthesis results: " + "; ".join(src) + ".")
     print("\nThe seed's gate counts are its adders and multipliers priced at 171 and 1773 NAND2 each")
     print("(its section 5); our synthesized GE counts every gate and flip-flop (NAND + 0.5 NOT + 6 FF).")
     return 0 if ok else 1

@@ -16,6 +16,8 @@ import subprocess
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+import synth_results  # noqa: E402
 GAINS = [("cv32_none", "none"), ("cv32_binomial", "binomial (seed 000)"), ("cv32", "csd constant"),
          ("cv32_mult", "multiplier")]
 
@@ -53,12 +55,13 @@ def cosim(build, vectors):
     return res
 
 
-def synth(build):
-    out = {}
-    for f in glob.glob(os.path.join(build, "synth", "*.json")):
-        j = json.load(open(f))
-        out[(j["core"], j["variant"])] = j
-    return out
+def synth(build, cores):
+    """The synthesis results that stand for each (core, variant)'s sources as they are."""
+    out = {cv: synth_results.current(os.path.abspath(build), *cv) for cv in cores}
+    s6 = synth_results.current(os.path.abspath(build), "cv32", "pipe", speed=6)
+    if s6["ecp5"]:
+        out[("cv32", "pipe_s6")] = s6
+    return {cv: {k: v for k, v in r.items() if v is not None} for cv, r in out.items() if r["from"]}
 
 
 def fmt(v, nd=0):
@@ -73,7 +76,8 @@ def main():
     ap.add_argument("--vectors", type=int, default=20000)
     ap.add_argument("--gain-table")
     args = ap.parse_args()
-    acc, cs, sy = accuracy(args.build), cosim(args.build, args.vectors), synth(args.build)
+    acc, cs = accuracy(args.build), cosim(args.build, args.vectors)
+    sy = synth(args.build, [(c, v) for c, _ in GAINS for v in ("pipe", "fold")] + list(cs))
 
     print("# kinhls CORDIC cores: measured\n")
     print("## Accuracy, C model vs long double (>= 1e6 random + sweeps + corners per core)\n")

@@ -18,6 +18,8 @@ import os
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+import synth_results  # noqa: E402
 
 SEED_T1 = [  # description, step time / Delta, T per position, positions/s, transistors
     ("bit-serial", "1", "1200", "600K-4M", "2K-12K"),
@@ -27,17 +29,9 @@ VARIANTS = [("serial", "bit-serial"), ("fold", "folded (one rotation unit)"),
 
 
 def load(build, core, variant):
-    """Merge the generic and ECP5 results of one core variant (untagged, _gen, _ecp5)."""
-    out = {}
-    for tag in ("", "_gen", "_ecp5"):
-        p = os.path.join(build, "synth", f"{core}_{variant}{tag}.json")
-        if os.path.exists(p):
-            for k, v in json.load(open(p)).items():
-                if isinstance(v, dict):
-                    out[k] = {**out.get(k, {}), **v}
-                elif v is not None:
-                    out.setdefault(k, v)
-    return out
+    """The results that stand for the sources as they are (build/synth or kept in results/synth)."""
+    r = synth_results.current(os.path.abspath(build), core, variant)
+    return {k: v for k, v in r.items() if v is not None}
 
 
 def meta(build, core):
@@ -79,14 +73,14 @@ def main() -> int:
     print("| core | clocks per pose | latency (clocks) | logic depth per clock (NAND levels) | GE | "
           "transistors (4 GE) | FF | ECP5-85F Fmax (MHz) | poses/s at Fmax |")
     print("|---|---|---|---|---|---|---|---|---|")
-    missing = []
+    missing, where = [], []
     for v, name in VARIANTS:
         r = load(a.build, core, v)
         g, e = r.get("generic", {}), r.get("ecp5", {})
-        if not g:
-            missing.append(f"python3 scripts/synth.py --core {core} --variant {v} --no-ecp5")
-        if not e:
-            missing.append(f"python3 scripts/synth.py --core {core} --variant {v} --no-generic --tag _ecp5")
+        if not g or not e:
+            missing.append(f"make synth CORE={core} VARIANT={v}")
+        if r.get("from"):
+            where.append(f"{v}: {synth_results.where(r, os.path.abspath(a.build))}")
         fmax = e.get("fmax_mhz")
         rate = fmax * 1e6 / cyc[v] if fmax and cyc[v] else None
         print(f"| {name} | {fmt(cyc[v])} | {fmt(lat[v])} | {fmt(g.get('logic_depth_gates'))} | "
@@ -98,7 +92,11 @@ def main() -> int:
           f"{fmt(e.get('fmax_mhz'), '{:.4g}')}M poses/s at II = 1; LUT4 {fmt(e.get('lut4'))} + CCU2C "
           f"{fmt(e.get('ccu2c'))}, FF {fmt(e.get('ff'))}.")
     if not e:
-        missing.append("python3 scripts/synth.py --core puma560_d32 --variant pipe --no-generic --tag _ecp5")
+        missing.append("python3 scripts/synth.py --core puma560_d32 --variant pipe --no-generic")
+    elif r.get("from"):
+        where.append(f"d32 pipe: {synth_results.where(r, os.path.abspath(a.build))}")
+    if where:
+        print("\nSynthesis results: " + "; ".join(where) + ".")
     b = bench(a.build)
     if b:
         print("\nSoftware on this CPU (make bench; poses/s, one thread):\n")

@@ -20,6 +20,8 @@ import subprocess
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+import synth_results  # noqa: E402
 
 FORMATS = ["24(6,17)", "32(8,23)", "43(11,31)", "64(11,52)"]
 SEED_T2 = [("Add/sub", ["2.27E-7", "2.76E-11", "3.24E-15", "1.26E-17"]),
@@ -135,22 +137,22 @@ def main():
         print(f"| seed: {f} | Virtex2 XC2VP30 | {luts} | {mult} MULT18 | {fm} | 67 cycles |")
     for f, luts, mult, fm in SEED_T5:
         print(f"| seed: {f} | Virtex5 XC5VLX110T | {luts} | {mult} DSP48E | {fm} | 67 cycles |")
+    where = []
     for core, var in (("fp32", "fk5_sched"), ("fp32", "fk5_pipe"), ("fp32ftz", "fk5_pipe")):
-        found = False
-        for tag in ("_ecp5_rs2", "_ecp5", ""):  # the newest run first (two-stage rounding: _rs2)
-            path = os.path.join(b, "synth", f"{core}_{var}{tag}.json")
-            if os.path.exists(path):
-                res = json.load(open(path))
-                e = res.get("ecp5", {})
-                # the placed design's own latency: an older run may predate the RTL generated now
-                rate = (f"II = 1, latency {res.get('latency_cycles', '?')} cycles" if var == "fk5_pipe"
-                        else f"{fmt.get(core, {}).get('fk5_sched_cycles', '?')} cycles")
-                print(f"| **kinhls {core} {var}** | ECP5 LFE5U-85F-{e.get('speed_grade', '?')} | {e.get('lut4_total')} LUT4 "
-                      f"| {e.get('mult18')} MULT18 | {e.get('fmax_mhz')} | {rate} |")
-                found = True
-                break
-        if not found:
-            print(f"| kinhls {core} {var} | (not placed yet: make synth CORE={core} VARIANT={var}) | | | | |")
+        # the result that stands for the sources as they are (build/synth or kept in results/synth)
+        res = synth_results.current(os.path.abspath(b), core, var)
+        e = res["ecp5"]
+        if not e:
+            print(f"| kinhls {core} {var} | no result for these sources: make synth CORE={core} VARIANT={var} | | | | |")
+            continue
+        rate = (f"II = 1, latency {res['latency_cycles']} cycles" if var == "fk5_pipe"
+                else f"{res['latency_cycles']} cycles")
+        fm = e.get("fmax_mhz")
+        print(f"| **kinhls {core} {var}** | ECP5 LFE5U-85F-{e.get('speed_grade', '?')} | {e.get('lut4_total')} LUT4 "
+              f"| {e.get('mult18')} MULT18 | {fm if fm else 'not placed: ' + str(e.get('error', 'does not fit'))} | {rate} |")
+        where.append(f"{core} {var}: {synth_results.where(res, os.path.abspath(b))}")
+    if where:
+        print("\nSynthesis results: " + "; ".join(where) + ".")
     print("\nOur LUT4 count is LUT4 cells plus two per carry cell (CCU2C); a Virtex LUT has 4 (Virtex2)")
     print("or 6 (Virtex5) inputs.")
     return 0 if ok else 1

@@ -169,11 +169,22 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
     if not os.path.exists(npr):
         sys.exit(f"synth: {npr} missing; run scripts/deps.sh")
     rep = os.path.join(d, "nextpnr_report.json")
-    s2 = run([npr, "--85k", "--package", "CABGA381", "--json", js, "--freq", str(freq),
-              "--speed", str(speed), "--seed", str(seed), "--router", router, "--timing-allow-fail",
-              "--report", rep],
-             os.path.join(d, "nextpnr.log"), d)
-    r = json.load(open(rep))
+    log = os.path.join(d, "nextpnr.log")
+    cmd = [npr, "--85k", "--package", "CABGA381", "--json", js, "--freq", str(freq), "--speed", str(speed),
+           "--seed", str(seed), "--router", router, "--timing-allow-fail", "--report", rep]
+    t0 = time.time()
+    with open(log, "w") as f:
+        rc = subprocess.run(cmd, cwd=d, stdout=f, stderr=subprocess.STDOUT).returncode
+    s2 = time.time() - t0
+    if rc != 0:
+        # a design larger than the device is a result (its cell counts above), not a failure
+        over = re.search(r"ERROR: (Design utilisation exceeds|Unable to place).*", open(log).read())
+        if not over:
+            sys.exit(f"synth: nextpnr failed ({rc}); see {log}")
+        r = {"utilization": {}}
+        fit_error = over.group(0)[len("ERROR: "):]
+    else:
+        r, fit_error = json.load(open(rep)), None
     fmax = min(v["achieved"] for v in r["fmax"].values()) if r.get("fmax") else None
     util = r.get("utilization", {})
     return {"lut4": c.get("LUT4", 0), "ccu2c": c.get("CCU2C", 0),
@@ -181,7 +192,8 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
             "ff": c.get("TRELLIS_FF", 0), "mult18": c.get("MULT18X18D", 0),
             "placed_comb": util.get("TRELLIS_COMB", {}).get("used"),
             "fmax_mhz": round(fmax, 2) if fmax else None, "target_mhz": freq, "seed": seed, "router": router,
-            "device": f"LFE5U-85F-{speed} CABGA381", "speed_grade": speed, "ooc_wrapper": True, "seconds": round(s0 + s1 + s2, 1)}
+            "device": f"LFE5U-85F-{speed} CABGA381", "speed_grade": speed, "ooc_wrapper": True, "seconds": round(s0 + s1 + s2, 1),
+            **({"error": fit_error} if fit_error else {})}
 
 
 def _code(text):

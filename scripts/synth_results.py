@@ -44,20 +44,31 @@ class _Args:
     freq, seed, speed, router = 150.0, 1, 8, "router1"
 
 
-def current(build, core, variant):
+def current(build, core, variant, speed=8, seed=1):
+    """The newest results for the ECP5 speed grade and placer seed asked for (any target
+    frequency and router: the table shows the target)."""
     meta, top, verilog = synth.sources(build, core, variant)
     best = {"generic": None, "ecp5": None, "from": {}}
     for p, j in _candidates(build, core):
-        if j.get("module") != top:
+        if j.get("module") != top or j["options"].get("speed") != speed or j["options"].get("seed") != seed:
             continue
         if synth.fingerprint(verilog, meta, top, {**j["options"], **tools(build)}) != j["fingerprint"]:
             continue
-        for part in ("generic", "ecp5"):
-            if part in j and (best[part] is None or j["measured"] > best["from"][part][1]):
+        for part in ("generic", "ecp5", "operators"):
+            if part in j and (best.get(part) is None or j["measured"] > best["from"][part][1]):
                 best[part] = j[part]
                 best["from"][part] = (p, j["measured"])
                 best["latency_cycles"], best["ii_cycles"] = j["latency_cycles"], j["ii_cycles"]
     return best
+
+
+def where(r, build):
+    """Where a result's numbers come from, for a table's note."""
+    out = []
+    for p, t in sorted(set(r["from"].values())):
+        out.append(f"{'kept in results/synth' if not p.startswith(os.path.join(build, 'synth')) else 'build/synth'}, "
+                   f"{t}")
+    return "; ".join(out)
 
 
 def every_core(build):
