@@ -147,9 +147,12 @@ def _word(path, where, v, words):
 
 
 def _key_text(k) -> str:
-    if isinstance(k, bool):
-        return "true" if k else "false"
-    return "null" if k is None else str(k)
+    """A key as a message shows it: bytes outside printable ASCII as \\xNN, at most 64 (as the
+    C++ loader, host/robot/kh_robot.cpp key_text)."""
+    raw = ("true" if k else "false") if isinstance(k, bool) else ("null" if k is None else str(k))
+    b = raw.encode("utf-8", "surrogateescape")
+    out = "".join(chr(c) if 0x20 <= c < 0x7f else f"\\x{c:02x}" for c in b[:64])
+    return out + ("..." if len(b) > 64 else "")
 
 
 def _matrix(path, where, m) -> list[list[float]]:

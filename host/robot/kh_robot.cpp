@@ -3,11 +3,13 @@
 #include "kh_robot.hpp"
 
 #include <Eigen/LU>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -120,12 +122,31 @@ double number_or(const std::optional<YAML::Node> &n, const std::string &path, do
     return n ? number(*n, path) : dflt;
 }
 
+// A key as a message shows it: bytes outside printable ASCII as \xNN (a NUL would end the
+// message, a control byte garble a terminal), at most 64 of them.
 std::string key_text(const YAML::Node &k)
 {
-    if (k.IsScalar()) return k.Scalar();
-    YAML::Emitter e;
-    e << YAML::Flow << k;
-    return e.c_str();
+    std::string raw;
+    if (k.IsScalar()) {
+        raw = k.Scalar();
+    } else {
+        YAML::Emitter e;
+        e << YAML::Flow << k;
+        raw.assign(e.c_str(), e.size());
+    }
+    constexpr std::size_t kMax = 64;
+    std::string out;
+    for (std::size_t i = 0; i < raw.size() && i < kMax; i++) {
+        const unsigned char c = (unsigned char)raw[i];
+        if (c >= 0x20 && c < 0x7f) {
+            out += (char)c;
+        } else {
+            char b[8];
+            std::snprintf(b, sizeof b, "\\x%02x", c);
+            out += b;
+        }
+    }
+    return raw.size() > kMax ? out + "..." : out;
 }
 
 // The value of `key` in a mapping whose keys are known to be unique.
@@ -173,19 +194,50 @@ void check_unique_keys(const YAML::Node &n)
     }
 }
 
+// Where each document starts, and nothing else.
+class DocumentStarts : public YAML::EventHandler {
+public:
+    std::vector<YAML::Mark> marks;
+    void OnDocumentStart(const YAML::Mark &mark) override { marks.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t, const std::string &) override {}
+    void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+};
+
 YAML::Node parse_document(const std::string &text)
 {
-    std::vector<YAML::Node> docs;
+    YAML::Node doc;
     try {
-        docs = YAML::LoadAll(text);
+        // yaml-cpp 0.7 (Debian 12) loops for ever in LoadAll on a stream its parser cannot move
+        // on in, such as one that starts with ',' (jbeder/yaml-cpp issue 1040, fixed upstream by
+        // pull request 1319). So the documents are counted with at most two calls, and a second
+        // document that starts where the first did is that stuck parser, not a document.
+        std::istringstream in(text);
+        YAML::Parser parser(in);
+        DocumentStarts starts;
+        for (int i = 0; i < 2 && parser.HandleNextDocument(starts); i++) {
+        }
+        if (starts.marks.size() == 2) {
+            const YAML::Mark &a = starts.marks[0], &b = starts.marks[1];
+            if (a.pos == b.pos) {
+                std::ostringstream m;
+                m << "not valid YAML: no node can be read at line " << a.line + 1 << ", column " << a.column + 1;
+                reject("(top)", m.str());
+            }
+            reject("(top)", "not valid YAML: more than one document");
+        }
+        if (!starts.marks.empty()) doc = YAML::Load(text);
     } catch (const YAML::Exception &e) {
         std::ostringstream m;
         m << "not valid YAML: " << e.msg;
         if (!e.mark.is_null()) m << " at line " << e.mark.line + 1 << ", column " << e.mark.column + 1;
         reject("(top)", m.str());
     }
-    if (docs.size() > 1) reject("(top)", "not valid YAML: more than one document");
-    const YAML::Node doc = docs.empty() ? YAML::Node() : docs[0];
     check_unique_keys(doc);
     if (!doc.IsMap()) reject("(top)", "expected a mapping");
     return doc;
@@ -303,10 +355,15 @@ Robot load_robot_file(const std::string &path)
         throw RobotError(path + ": (top): cannot read the file (" + std::strerror(in ? EISDIR : errno) + ")");
     std::ostringstream text;
     text << in.rdbuf();
+    return parse_robot(text.str(), path);
+}
+
+Robot parse_robot(const std::string &text, const std::string &origin)
+{
     try {
-        return read_robot(parse_document(text.str()));
+        return read_robot(parse_document(text));
     } catch (const Reject &e) {
-        throw RobotError(path + ": " + e.path + ": " + e.problem);
+        throw RobotError(origin + ": " + e.path + ": " + e.problem);
     }
 }
 

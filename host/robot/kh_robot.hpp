@@ -38,6 +38,9 @@ public:
 
 Robot load_robot_file(const std::string &path);
 
+// The same for a robot file's text; origin takes the file's place in the messages.
+Robot parse_robot(const std::string &text, const std::string &origin);
+
 // A word of letters, digits, '_' and '-' that is not an existing file names a built-in robot
 // (KH_ROBOT_DIR/<name>.yaml); anything else is a path.
 Robot load_robot(const std::string &file_or_name);

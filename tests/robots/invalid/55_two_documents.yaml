@@ -1,0 +1,5 @@
+# expect-prefix: (top): not valid YAML:
+name: a
+links: [{joint: revolute}]
+---
+name: b
