@@ -7,6 +7,7 @@
 #                 hls/ held to the HLS subset (scripts/hls_check.py)
 #   make synth    CORE=<core> [VARIANT=pipe|fold]: Yosys gate count and ECP5 P&R -> build/synth
 #   make test-long  the cosimulations with 10x the vectors
+#   make fuzz     the libFuzzer targets of tests/fuzz, FUZZ_TIME (60) seconds each
 #   make test-cross the C models and the driver for arm, aarch64, riscv64 (under qemu) and a
 #                 Cortex-M4 archive without libm (scripts/test_cross.sh; not part of make test)
 #   make bench    poses/s of the DH references (Eigen, KDL) and C models on this CPU -> build/bench
@@ -22,7 +23,7 @@ DEPS_STAMP := $(BUILD)/.deps-ok
 GEN_INC = $(addprefix -I,$(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/ $(BUILD)/gen/fp/))
 STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 
-.PHONY: all build run test test-unit test-cosim test-sanitize test-long test-cross rtl lint synth synth-all bench report deps clean
+.PHONY: all build run test test-unit test-cosim test-sanitize test-long fuzz test-cross rtl lint synth synth-all bench report deps clean
 
 all: build
 
@@ -59,6 +60,11 @@ test-sanitize: $(BUILD)/asan/CMakeCache.txt
 
 test-cross: $(DEPS_STAMP)
 	scripts/test_cross.sh $(BUILD) $(JOBS)
+
+# libFuzzer targets (tests/fuzz), FUZZ_TIME seconds each, in a clang build of their own (build/fuzz)
+FUZZ_TIME ?= 60
+fuzz: $(DEPS_STAMP)
+	scripts/fuzz.sh $(BUILD) $(FUZZ_TIME)
 
 test-long: build
 	for t in $(BUILD)/release/bin/cosim_*; do $$t --vectors 10000000 || exit 1; done

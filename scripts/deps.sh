@@ -17,7 +17,7 @@ debs=(
   libmpfr-dev libyaml-cpp-dev libbenchmark-dev
   liborocos-kdl-dev python3-yaml
   valgrind  # make bench: instructions per item (scripts/insn_count.py)
-  clang
+  clang libclang-rt-14-dev  # make fuzz: libFuzzer and the sanitizers' runtimes for clang
   # make test-cross (scripts/test_cross.sh): cross compilers, qemu-user, newlib for Cortex-M4
   gcc-arm-linux-gnueabihf g++-arm-linux-gnueabihf gcc-aarch64-linux-gnu g++-aarch64-linux-gnu
   gcc-riscv64-linux-gnu g++-riscv64-linux-gnu gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user file
