@@ -129,7 +129,8 @@ def cordic_accuracy(build, out_dir):
 # ---- plots 4, 5: the CORDIC design-space sweep (scripts/sweep_cordic.py, through rtl_gen) --------
 
 def sweep(build, out_dir):
-    r = subprocess.run([sys.executable, os.path.join(TOP, "scripts", "sweep_cordic.py"), "--build", build],
+    # the project's Python (rtl_gen reads robot files with PyYAML, which the plotting venv lacks)
+    r = subprocess.run(["python3", os.path.join(TOP, "scripts", "sweep_cordic.py"), "--build", build],
                        capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit("report: sweep_cordic.py failed:\n%s" % (r.stdout + r.stderr)[-2000:])
