@@ -271,8 +271,7 @@ def one(core, variant, args):
            # bit-serial: one at a time
            "latency_cycles": meta[f"{variant}_cycles"] if f"{variant}_cycles" in meta else meta[f"{variant}_latency"],
            "ii_cycles": meta[f"{variant}_cycles"] if f"{variant}_cycles" in meta else 1,
-           "options": opts, "fingerprint": fingerprint(verilog, meta, top, opts),
-           "measured": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")}
+           "options": opts, "fingerprint": fingerprint(verilog, meta, top, opts)}
     if not args.no_generic:
         res["operators"] = operators(verilog, top, d)
         res["generic"] = generic(verilog, top, d)
@@ -281,6 +280,7 @@ def one(core, variant, args):
                            args.speed, args.reuse_netlist, args.router)
         if args.reuse_netlist:
             res["ecp5"]["netlist_reused"] = True  # its "seconds" are then place and route only
+    res["measured"] = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")  # when it ended
     out = os.path.join(args.build, "synth", f"{core}_{variant}{args.tag}.json")
     with open(out, "w") as f:
         json.dump(res, f, indent=2)
