@@ -27,34 +27,28 @@ void fits(kh_fp_fmt f, uint64_t y)
     if (y & ~kh_fp_mask(f)) std::abort();
 }
 
-float f32(uint64_t a)
+// the bits of a float or double as a code, and back
+template <class F, class U>
+F as_float(uint64_t a)
 {
-    float x;
-    const uint32_t u = (uint32_t)a;
-    std::memcpy(&x, &u, 4);
+    F x;
+    const U u = (U)a;
+    std::memcpy(&x, &u, sizeof x);
     return x;
 }
 
-uint64_t bits32(float x)
+template <class U, class F>
+uint64_t as_bits(F x)
 {
-    uint32_t u;
-    std::memcpy(&u, &x, 4);
+    U u;
+    std::memcpy(&u, &x, sizeof u);
     return u;
 }
 
-double f64(uint64_t a)
-{
-    double x;
-    std::memcpy(&x, &a, 8);
-    return x;
-}
-
-uint64_t bits64(double x)
-{
-    uint64_t u;
-    std::memcpy(&u, &x, 8);
-    return u;
-}
+float f32(uint64_t a) { return as_float<float, uint32_t>(a); }
+double f64(uint64_t a) { return as_float<double, uint64_t>(a); }
+uint64_t bits32(float x) { return as_bits<uint32_t>(x); }
+uint64_t bits64(double x) { return as_bits<uint64_t>(x); }
 
 void same(kh_fp_fmt f, uint64_t model, uint64_t cpu, bool cpu_nan)
 {

@@ -35,40 +35,37 @@ refuse '{"name": "t_h", "e": 8, "m": 23, "sincos_sum_stages": true}' sincos_sum_
 refuse '{"name": "t_e", "e": 1, "m": 23}' e e
 refuse '{"name": "t_f", "e": 8, "m": 53}' m f
 
-# latencies: one format, generated with round_stages 1 and 2
-for rs in 1 2; do
-    printf '{"name": "t_rs", "e": 6, "m": 9, "ftz": false, "round_stages": %s}\n' $rs > "$work/t_rs.json"
-    (cd "$src" && "$py" -m rtl_gen fp "$work/t_rs.json" --out "$work/rs$rs") > "$work/log" 2>&1 ||
-        { fail "round_stages $rs: generator failed"; cat "$work/log"; }
-done
+# option OPT VALUE E M FTZ: generate format t_OPT with OPT = VALUE into $work/OPT_VALUE
+option() {
+    printf '{"name": "t_%s", "e": %s, "m": %s, "ftz": %s, "%s": %s}\n' $1 $3 $4 $5 $1 $2 > "$work/t_$1.json"
+    (cd "$src" && "$py" -m rtl_gen fp "$work/t_$1.json" --out "$work/$1_$2") > "$work/log" 2>&1 ||
+        { fail "$1 $2: generator failed"; cat "$work/log"; }
+}
+# lat OPT VALUE OP: OP's core latency in that format
 lat() { "$py" -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2] + '_core_latency'])" \
-          "$work/rs$1/t_rs/kh_fp_t_rs.json" "$2"; }
-for op in add sub mul; do
-    a=$(lat 1 $op); b=$(lat 2 $op)
-    [ $((b - a)) -eq 1 ] && pass "round_stages 2: $op one cycle longer ($a -> $b)" || fail "$op: $a -> $b"
-done
-for op in sin cos atan; do
-    a=$(lat 1 $op); b=$(lat 2 $op)
-    [ "$a" = "$b" ] && pass "round_stages 2: $op unchanged ($a)" || fail "$op: $a -> $b"
-done
+          "$work/$1_$2/t_$1/kh_fp_t_$1.json" "$3"; }
+# longer OPT CYCLES OP...: with OPT = 2 each OP is CYCLES longer than with OPT = 1
+longer() {
+    local o=$1 d=$2 op a b
+    shift 2
+    for op in "$@"; do
+        a=$(lat $o 1 $op); b=$(lat $o 2 $op)
+        [ $((b - a)) -eq $d ] && pass "$o 2: $op $d cycles longer ($a -> $b)" || fail "$o: $op $a -> $b"
+    done
+}
+
+# round_stages, in a format with subnormals
+option round_stages 1 6 9 false
+option round_stages 2 6 9 false
+longer round_stages 1 add sub mul
+longer round_stages 0 sin cos atan
 # sincos_sum_stages: in (8,23) sin/cos (q = 33 bits) three Horner steps multiply operands wider
 # than one 18-bit block (the accumulator has 21..33 bits there) and r S is 34 x 34 bits: four
 # products of several partial products, a stage more each; the other units have no such sum
-for ss in 1 2; do
-    printf '{"name": "t_ss", "e": 8, "m": 23, "ftz": true, "sincos_sum_stages": %s}\n' $ss > "$work/t_ss.json"
-    (cd "$src" && "$py" -m rtl_gen fp "$work/t_ss.json" --out "$work/ss$ss") > "$work/log" 2>&1 ||
-        { fail "sincos_sum_stages $ss: generator failed"; cat "$work/log"; }
-done
-lss() { "$py" -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2] + '_core_latency'])" \
-          "$work/ss$1/t_ss/kh_fp_t_ss.json" "$2"; }
-for op in sin cos; do
-    a=$(lss 1 $op); b=$(lss 2 $op)
-    [ $((b - a)) -eq 4 ] && pass "sincos_sum_stages 2: $op four cycles longer ($a -> $b)" || fail "$op: $a -> $b"
-done
-for op in add sub mul atan; do
-    a=$(lss 1 $op); b=$(lss 2 $op)
-    [ "$a" = "$b" ] && pass "sincos_sum_stages 2: $op unchanged ($a)" || fail "$op: $a -> $b"
-done
+option sincos_sum_stages 1 8 23 true
+option sincos_sum_stages 2 8 23 true
+longer sincos_sum_stages 4 sin cos
+longer sincos_sum_stages 0 add sub mul atan
 
 # the shipped fp32 formats: the pipelined kernel within the seed's 67 cycles
 for name in fp32 fp32ftz; do
