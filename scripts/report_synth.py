@@ -32,6 +32,12 @@ def run_one(build, core, variant):
         sys.exit(f"report_synth: synth.py {core} {variant} failed:\n{r.stdout[-1000:]}{r.stderr[-1000:]}")
 
 
+def placed_here(build, core, variant):
+    """Whether build/synth has a current result with both parts (gates and ECP5)."""
+    r = synth_results.current(build, core, variant)
+    return bool(r["generic"] and r["ecp5"] and r["from"]["ecp5"][0].startswith(os.path.join(build, "synth")))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(TOP, "build"))
@@ -41,10 +47,7 @@ def main():
     build = os.path.abspath(a.build)
     cores = synth_results.every_core(build)
     if not a.no_run:
-        todo = [(c, v) for k, c, v in cores if k in QUICK
-                and not (lambda r: r["generic"] and r["ecp5"] and
-                         r["from"]["ecp5"][0].startswith(os.path.join(build, "synth")))(
-                    synth_results.current(build, c, v))]
+        todo = [(c, v) for k, c, v in cores if k in QUICK and not placed_here(build, c, v)]
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
             list(ex.map(lambda cv: run_one(build, *cv), todo))
     rows, kept, missing = [], set(), []

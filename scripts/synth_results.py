@@ -33,15 +33,10 @@ _TOOLS = {}
 
 
 def tools(build):
-    """The versions of Yosys and nextpnr installed now (a result of other versions is stale)."""
+    """The versions of Yosys and nextpnr installed now, asked once (a result of other versions is stale)."""
     if not _TOOLS:
-        _TOOLS.update(synth.options(_Args(), build))
-    return {"yosys": _TOOLS["yosys"], "nextpnr": _TOOLS["nextpnr"]}
-
-
-class _Args:
-    no_generic = no_ecp5 = False
-    freq, seed, speed, router = 150.0, 1, 8, "router1"
+        _TOOLS.update(synth.tools(build))
+    return _TOOLS
 
 
 def current(build, core, variant, speed=8, seed=1):
