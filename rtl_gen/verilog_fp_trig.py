@@ -26,8 +26,9 @@ class _Shim:
         self.P = P
 
 
-def _horner_sub(ow: int, c: int, b: int, t: str) -> str:
-    """c - t, t of b bits, at the width ow of c."""
+def _horner_sub(c: int, b: int, t: str) -> str:
+    """c - t, t of b bits, at the width of c (acc_i <= c_i)."""
+    ow = c.bit_length()
     return f"{_lit(ow, c)} - {{{ow - b}'d0, {t}}}" if ow > b else f"{_lit(ow, c)} - {t}"
 
 
@@ -286,36 +287,28 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
             P.drop("z")
         P.end()
         # (z acc) >> q: the top b bits of the sum; with sincos_sum_stages = 2 a sum of several
-        # partial products is registered before the subtraction (a third stage in this step)
-        split = f.sincos_sum_stages == 2 and any(len(pp[nm]) > 1 for nm in step)
+        # partial products is registered first and subtracted in a third stage of this step
+        late = [nm for nm in step if f.sincos_sum_stages == 2 and len(pp[nm]) > 1]
+        hi = {}
         P.begin()
-        top = {}
         for nm, (co, i, b) in step.items():
             t = P.w(f"p{nm}")
             W("/* verilator lint_off UNUSEDSIGNAL */")
             W(f"wire [{2 * b - 1}:0] {t} = {mul_sum(P, pp[nm], 2 * b)};")
             W("/* verilator lint_on UNUSEDSIGNAL */")
-            if split and len(pp[nm]) > 1:
-                S(f"t{nm}", b, f"{t}[{2 * b - 1}:{b}]")
-            else:
-                top[nm] = f"{t}[{2 * b - 1}:{b}]"
-        if split:
-            for nm in step:
-                if nm not in top:
-                    continue
-                co, i, b = step[nm]
-                ow = co[i].bit_length()
-                S(nm, ow, _horner_sub(ow, co[i], b, top.pop(nm)))
+            hi[nm] = f"{t}[{2 * b - 1}:{b}]"
+            if nm in late:
+                S(f"t{nm}", b, hi[nm])
+        for nm, (co, i, b) in step.items():
+            if nm not in late:
+                S(nm, co[i].bit_length(), _horner_sub(co[i], b, hi[nm]))
+        if late:
             P.end()
             P.begin()
-            for nm in step:
-                if len(pp[nm]) > 1:
-                    top[nm] = v(f"t{nm}")
-                    P.drop(f"t{nm}")
-        for nm, t in top.items():
-            co, i, b = step[nm]
-            ow = co[i].bit_length()              # acc_i <= c_i
-            S(nm, ow, _horner_sub(ow, co[i], b, t))
+            for nm in late:
+                co, i, b = step[nm]
+                S(nm, co[i].bit_length(), _horner_sub(co[i], b, v(f"t{nm}")))
+                P.drop(f"t{nm}")
         P.end()
     if H == 0:
         P.drop("z")
