@@ -374,8 +374,11 @@ def _mul_core(f: FpFormat, U: _Unit) -> str:
     U.next_stage()
     # st2: partial products (vmul: 18-bit pieces in MULT18s, narrow ones in LUTs), registered
     parts = []
-    for k, (expr, wd, sh, _dsp) in enumerate(vmul.partial_products("r1_ga", P, "r1_gb", P)):
-        R(f"r2_p{k}", wd, expr)
+    for k, (expr, wd, sh, dsp) in enumerate(vmul.partial_products("r1_ga", P, "r1_gb", P)):
+        if dsp is None:
+            R(f"r2_p{k}", wd, expr)
+        else:
+            U.P.product(f"r2_p{k}", wd, *dsp)
         parts.append((f"r2_p{k}", wd, sh))
     for n, w, sg in (("s", 1, False), ("e", EW, True), ("sp", 1, False), ("sv", N, False)):
         R(f"r2_{n}", w, f"r1_{n}", signed=sg)

@@ -44,16 +44,18 @@ def _lut_product(x: str, wx: int, bit, wt: int) -> str:
 
 
 def partial_products(a: str, aw: int, b: str, bw: int, a_off: int = 0, b_off: int = 0,
-                     lut: bool = False) -> list[tuple[str, int, int, bool]]:
+                     lut: bool = False) -> list[tuple[str, int, int, tuple | None]]:
     """The partial products of unsigned a[a_off +: aw] and b[b_off +: bw] (a and b names, so
-    that they can be indexed): (expression, width, shift, in_dsp) for each, the expression to be
-    registered as it is. lut: one shift-and-add over the narrower operand's bits, no block."""
+    that they can be indexed): (expression, width, shift, dsp) for each, the expression to be
+    registered as it is; dsp is None for a product in LUTs, else its operands (xa, wa, xb, wb)
+    for one MULT18X18D (vpipe.StallPipe.product). lut: one shift-and-add over the narrower
+    operand's bits, no block."""
     out = []
     if lut:
         xa, xb = _slice(a, a_off, aw, 0, aw), _slice(b, b_off, bw, 0, bw)
         if bw <= aw:
-            return [(_lut_product(xa, aw, lambda i: f"{b}[{b_off + i}]", bw), aw + bw, 0, False)]
-        return [(_lut_product(xb, bw, lambda i: f"{a}[{a_off + i}]", aw), aw + bw, 0, False)]
+            return [(_lut_product(xa, aw, lambda i: f"{b}[{b_off + i}]", bw), aw + bw, 0, None)]
+        return [(_lut_product(xb, bw, lambda i: f"{a}[{a_off + i}]", aw), aw + bw, 0, None)]
     for alo, ahi in pieces(aw):
         for blo, bhi in pieces(bw):
             wa, wb = ahi - alo, bhi - blo
@@ -63,9 +65,9 @@ def partial_products(a: str, aw: int, b: str, bw: int, a_off: int = 0, b_off: in
                     expr = _lut_product(xa, wa, lambda i: f"{b}[{b_off + blo + i}]", wb)
                 else:
                     expr = _lut_product(xb, wb, lambda i: f"{a}[{a_off + alo + i}]", wa)
-                out.append((expr, wa + wb, alo + blo, False))
+                out.append((expr, wa + wb, alo + blo, None))
             else:
-                out.append((f"{xa} * {xb}", wa + wb, alo + blo, True))
+                out.append((f"{xa} * {xb}", wa + wb, alo + blo, (xa, wa, xb, wb)))
     return out
 
 
@@ -83,4 +85,4 @@ def sum_expr(parts: list[tuple[str, int, int]], width: int) -> str:
 
 def dsp_count(aw: int, bw: int) -> int:
     """MULT18X18D blocks of one aw x bw product split as above."""
-    return sum(1 for *_, d in partial_products("a", aw, "b", bw) if d)
+    return sum(1 for *_, d in partial_products("a", aw, "b", bw) if d is not None)

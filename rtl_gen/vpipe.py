@@ -5,11 +5,18 @@ side of a top-level core, whose stages run free behind an output FIFO with credi
 from __future__ import annotations
 
 
+# Defined for ECP5 synthesis only (scripts/synth.py): registered block products become MULT18X18D
+# instances whose output register holds the product (StallPipe.product).
+MULT18_DEFINE = "KH_ECP5_MULT18"
+MULT18_W = 18
+
+
 class StallPipe:
     def __init__(self):
         self.body: list[str] = []        # wires, instances
         self.regs: list[tuple[str, int, bool]] = []
         self.assigns: list[str] = []     # nonblocking, under en
+        self.prods: list[tuple[str, int, str, int, str, int]] = []
         self.stages = 0
 
     def wire(self, line: str):
@@ -27,15 +34,65 @@ class StallPipe:
             prev = f"{name}_d{i}"
         return prev
 
+    def product(self, name: str, width: int, a: str, aw: int, b: str, bw: int):
+        """name <= a * b under en, a and b unsigned and at most 18 bits wide (width = aw + bw).
+        Plain Verilog simulates and synthesizes it as a register after a multiplier. Under
+        KH_ECP5_MULT18 it is one MULT18X18D whose own output register (CLK0, CE0 = en) holds
+        the product: the block's delay then ends at that register instead of running on through
+        the fabric to one, and Yosys 0.23 does not move fabric registers into the block itself."""
+        assert aw <= MULT18_W and bw <= MULT18_W and width == aw + bw, (name, aw, bw, width)
+        self.prods.append((name, width, a, aw, b, bw))
+
     def decls(self) -> list[str]:
         out = []
         for name, w, sgn in self.regs:
             out.append(f"    reg {'signed ' if sgn else ''}[{w - 1}:0] {name};" if w > 1 else f"    reg {name};")
+        if self.prods:
+            out.append(f"`ifdef {MULT18_DEFINE}")
+            out += [f"    wire [{w - 1}:0] {name};" for name, w, *_ in self.prods]
+            out.append("`else")
+            out += [f"    reg [{w - 1}:0] {name};" for name, w, *_ in self.prods]
+            out.append("`endif")
         return out
 
     def always(self) -> list[str]:
-        return ["    always @(posedge clk) begin", "        if (en) begin", *self.assigns,
-                "        end", "    end"]
+        out = ["    always @(posedge clk) begin", "        if (en) begin", *self.assigns,
+               "        end", "    end"]
+        if self.prods:
+            out.append(f"`ifdef {MULT18_DEFINE}")
+            for p in self.prods:
+                out += _mult18(*p)
+            out += ["`else", "    always @(posedge clk) begin", "        if (en) begin"]
+            out += [f"            {name} <= {a} * {b};" for name, _, a, _, b, _ in self.prods]
+            out += ["        end", "    end", "`endif"]
+        return out
+
+
+def _mult18(name: str, width: int, a: str, aw: int, b: str, bw: int) -> list[str]:
+    """One MULT18X18D, unsigned, product in its output register (TN1267's REG_OUTPUT on CLK0,
+    CE0; no reset, like the fabric register it stands for; GSR off for the same reason). The
+    outputs other than P (cascade and register read-back) stay open."""
+    def pad(x, w):
+        return f"{{{MULT18_W - w}'d0, {x}}}" if w < MULT18_W else x
+    L = [f"    wire [{MULT18_W - 1}:0] {name}_ma = {pad(a, aw)};",
+         f"    wire [{MULT18_W - 1}:0] {name}_mb = {pad(b, bw)};",
+         "    /* verilator lint_off UNUSEDSIGNAL */  // above the product's width: zero",
+         f"    wire [{2 * MULT18_W - 1}:0] {name}_mp;",
+         "    /* verilator lint_on UNUSEDSIGNAL */",
+         f"    assign {name} = {name}_mp[{width - 1}:0];",
+         "    MULT18X18D #(.REG_OUTPUT_CLK(\"CLK0\"), .REG_OUTPUT_CE(\"CE0\"), .REG_OUTPUT_RST(\"RST0\"),",
+         f"                 .GSR(\"DISABLED\")) {name}_m ("]
+    pins = [f".A{i}({name}_ma[{i}])" for i in range(MULT18_W)] + \
+           [f".B{i}({name}_mb[{i}])" for i in range(MULT18_W)] + \
+           [f".C{i}(1'b0)" for i in range(MULT18_W)] + \
+           [".SIGNEDA(1'b0)", ".SIGNEDB(1'b0)", ".SOURCEA(1'b0)", ".SOURCEB(1'b0)",
+            ".CLK0(clk)", ".CE0(en)", ".RST0(1'b0)"] + \
+           [f".{p}{i}(1'b0)" for p in ("CLK", "CE", "RST") for i in (1, 2, 3)] + \
+           [f".SRI{p}{i}(1'b0)" for p in "AB" for i in range(MULT18_W)] + \
+           [f".P{i}({name}_mp[{i}])" for i in range(2 * MULT18_W)]
+    for i in range(0, len(pins), 9):
+        L.append("        " + ", ".join(pins[i:i + 9]) + ("," if i + 9 < len(pins) else ");"))
+    return L
 
 
 def valid_chain(n: int, src: str = "i_valid", name: str = "v", en: str | None = "en") -> list[str]:

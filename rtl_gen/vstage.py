@@ -51,6 +51,14 @@ class Stages:
         self.new[name] = r
         self.info[name] = (width, signed)
 
+    def set_product(self, name: str, a: str, aw: int, b: str, bw: int):
+        """A register of this stage holding a * b (vpipe.StallPipe.product: one MULT18X18D)."""
+        assert self.open and name not in self.new, name
+        r = f"s{self.n}_{name}"
+        self.pipe.product(r, aw + bw, a, aw, b, bw)
+        self.new[name] = r
+        self.info[name] = (aw + bw, False)
+
     def drop(self, *names: str):
         for n in names:
             self.cur.pop(n)
@@ -78,9 +86,12 @@ def mul_pieces(P: Stages, name: str, a: str, aw: int, b: str, bw: int, a_off: in
     """Registers of this stage: the partial products of unsigned a[a_off +: aw] and
     b[b_off +: bw] (vmul.partial_products). Returns (value name, width, shift) for mul_sum."""
     out = []
-    for k, (expr, w, sh, _dsp) in enumerate(vmul.partial_products(a, aw, b, bw, a_off, b_off, lut)):
+    for k, (expr, w, sh, dsp) in enumerate(vmul.partial_products(a, aw, b, bw, a_off, b_off, lut)):
         nm = f"{name}_p{k}"
-        P.set(nm, w, expr)
+        if dsp is None:
+            P.set(nm, w, expr)
+        else:
+            P.set_product(nm, *dsp)
         out.append((nm, w, sh))
     return out
 

@@ -167,6 +167,16 @@ if(KH_WITH_RTL)
       endif()
     endforeach()
   endforeach()
+  # The branch that ECP5 synthesis reads (-DKH_ECP5_MULT18: block products in MULT18X18Ds'
+  # output registers, rtl_gen/vpipe.py) cosimulated too, with the project's model of that one
+  # MULT18X18D mode (tests/cosim/ecp5), for fp32ftz: the format of the placed and routed kernel.
+  # "plain" is the other branch, which every format's cosimulations run (test names unsuffixed).
+  set(KH_FP_VARGS_plain "")
+  set(KH_FP_VARGS_mult18 -DKH_ECP5_MULT18 -y ${CMAKE_SOURCE_DIR}/tests/cosim/ecp5)
+  foreach(f ${KH_FP_FORMATS})
+    set(KH_FP_BRANCHES_${f} plain)
+  endforeach()
+  set(KH_FP_BRANCHES_fp32ftz plain mult18)
   foreach(f ${KH_FP_FORMATS})
     set(d ${KH_GEN_DIR}/fp/${f})
     string(TOUPPER ${f} F)
@@ -180,27 +190,44 @@ if(KH_WITH_RTL)
       else()
         set(core ${top}_core)
       endif()
-      add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_cosim.cpp)
-      target_compile_definitions(${t} PRIVATE
-        KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_FMT=KH_FP_${F}_FMT KH_FMT_H="kh_fp_${f}.h"
-        KH_OP=${op_id} KH_CYCLES=KH_FP_${F}_${OP}_LATENCY KH_TEST_NAME=CosimFp${F}${OP})
-      target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
-      target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      kh_cosim(${t} TOP ${top} SOURCES ${d}/${top}.v ${d}/${core}.v)
+      foreach(b ${KH_FP_BRANCHES_${f}})
+        if(b STREQUAL "plain")
+          set(m "")
+        elseif(op STREQUAL "add" OR op STREQUAL "sub")
+          continue()  # no product: both branches are one
+        else()
+          set(m _${b})
+        endif()
+        add_executable(${t}${m} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_cosim.cpp)
+        target_compile_definitions(${t}${m} PRIVATE
+          KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_FMT=KH_FP_${F}_FMT KH_FMT_H="kh_fp_${f}.h"
+          KH_OP=${op_id} KH_CYCLES=KH_FP_${F}_${OP}_LATENCY KH_TEST_NAME=CosimFp${F}${OP})
+        target_include_directories(${t}${m} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
+        target_link_libraries(${t}${m} PRIVATE kh_hls GTest::gtest)
+        kh_cosim(${t}${m} TOP ${top} SOURCES ${d}/${top}.v ${d}/${core}.v VARGS ${KH_FP_VARGS_${b}})
+      endforeach()
       math(EXPR op_id "${op_id} + 1")
     endforeach()
     # seed 002's kernel, when the format spec names its robot
     if(EXISTS ${d}/kh_fp_${f}_fk5_pipe.v)
       set(t cosim_fp_${f}_fk5_pipe)
       set(top kh_fp_${f}_fk5_pipe)
-      add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_fk5_cosim.cpp)
-      target_compile_definitions(${t} PRIVATE
-        KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_FMT=KH_FP_${F}_FMT KH_FMT_H="kh_fp_${f}.h" KH_SYM=KH_FP_${F}
-        KH_CYCLES=KH_FP_${F}_FK5_PIPE_LATENCY KH_II=1 KH_TEST_NAME=CosimFp${F}Fk5Pipe)
-      target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
-      target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      kh_cosim(${t} TOP ${top} SOURCES ${d}/${top}.v ${d}/${top}_core.v ${d}/kh_fp_${f}_sincos_core.v
-               ${d}/kh_fp_${f}_mul_core.v ${d}/kh_fp_${f}_add_core.v ${d}/kh_fp_${f}_sub_core.v)
+      foreach(b ${KH_FP_BRANCHES_${f}})
+        if(b STREQUAL "plain")
+          set(m "")
+        else()
+          set(m _${b})
+        endif()
+        add_executable(${t}${m} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_fk5_cosim.cpp)
+        target_compile_definitions(${t}${m} PRIVATE
+          KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_FMT=KH_FP_${F}_FMT KH_FMT_H="kh_fp_${f}.h" KH_SYM=KH_FP_${F}
+          KH_CYCLES=KH_FP_${F}_FK5_PIPE_LATENCY KH_II=1 KH_TEST_NAME=CosimFp${F}Fk5Pipe)
+        target_include_directories(${t}${m} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
+        target_link_libraries(${t}${m} PRIVATE kh_hls GTest::gtest)
+        kh_cosim(${t}${m} TOP ${top} SOURCES ${d}/${top}.v ${d}/${top}_core.v ${d}/kh_fp_${f}_sincos_core.v
+                 ${d}/kh_fp_${f}_mul_core.v ${d}/kh_fp_${f}_add_core.v ${d}/kh_fp_${f}_sub_core.v
+                 VARGS ${KH_FP_VARGS_${b}})
+      endforeach()
       # the same closed form scheduled on 4 multipliers and 2 adders, one pose at a time
       set(t cosim_fp_${f}_fk5_sched)
       set(top kh_fp_${f}_fk5_sched)
