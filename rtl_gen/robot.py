@@ -67,17 +67,28 @@ def _float12(loader, node):
         return v
 
 
+def _node_text(node) -> str:
+    """A key as its file writes it: a scalar's text (so `0x10:` stays 0x10 and `~:` stays ~, as
+    in the C++ loader, which compares keys as text), a collection in flow style."""
+    if isinstance(node, yaml.ScalarNode):
+        return node.value
+    if isinstance(node, yaml.SequenceNode):
+        return "[" + ", ".join(_node_text(n) for n in node.value) + "]"
+    return "{" + ", ".join(f"{_node_text(k)}: {_node_text(v)}" for k, v in node.value) + "}"
+
+
 def _mapping_unique(loader, node, deep=False):
-    """YAML requires distinct keys; parsers that accept duplicates disagree on which wins."""
-    seen = set()
-    for key_node, _ in node.value:
-        k = key_node.value if isinstance(key_node, yaml.ScalarNode) else id(key_node)
-        if k in seen:
+    """A mapping whose keys are their text. YAML requires distinct keys; parsers that accept
+    duplicates disagree on which wins. No merge key (`<<`): the C++ loader has none either."""
+    out = {}
+    for key_node, value_node in node.value:
+        k = _node_text(key_node)
+        if k in out:
             m = key_node.start_mark
             raise yaml.constructor.ConstructorError(
-                None, None, f"duplicate key '{k}' at line {m.line + 1}, column {m.column + 1}")
-        seen.add(k)
-    return loader.construct_mapping(node, deep=deep)
+                None, None, f"duplicate key '{_key_text(k)}' at line {m.line + 1}, column {m.column + 1}")
+        out[k] = loader.construct_object(value_node, deep=True)
+    return out
 
 
 _Loader.add_constructor("tag:yaml.org,2002:int", _int12)
@@ -149,8 +160,7 @@ def _word(path, where, v, words):
 def _key_text(k) -> str:
     """A key as a message shows it: bytes outside printable ASCII as \\xNN, at most 64 (as the
     C++ loader, host/robot/kh_robot.cpp key_text)."""
-    raw = ("true" if k else "false") if isinstance(k, bool) else ("null" if k is None else str(k))
-    b = raw.encode("utf-8", "surrogateescape")
+    b = k.encode("utf-8", "surrogateescape")
     out = "".join(chr(c) if 0x20 <= c < 0x7f else f"\\x{c:02x}" for c in b[:64])
     return out + ("..." if len(b) > 64 else "")
 
@@ -209,12 +219,35 @@ def _link(path, i, raw, deg) -> Link:
     return link
 
 
+MAX_DEPTH = 32  # collections within collections; a robot file needs 3 (host/robot/kh_robot.cpp kMaxDepth)
+
+
+def _too_deep(text: str):
+    """The start of the first collection nested deeper than MAX_DEPTH, or None. Read from the
+    event stream, which needs no recursion: building the nodes of a deep file would exhaust
+    Python's stack."""
+    depth = 0
+    for ev in yaml.parse(text, Loader=_Loader):
+        if isinstance(ev, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+            depth += 1
+            if depth > MAX_DEPTH:
+                return ev.start_mark
+        elif isinstance(ev, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
+            depth -= 1
+    return None
+
+
 def parse(text: str, path: str = "<string>") -> Robot:
     try:
-        doc = yaml.load(text, Loader=_Loader)
+        deep = _too_deep(text)
+        if deep is None:
+            doc = yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as e:
         reason = " ".join(str(e).split())
         _fail(path, "(top)", f"not valid YAML: {reason}")
+    if deep is not None:
+        _fail(path, "(top)", f"nested deeper than {MAX_DEPTH} levels at line {deep.line + 1}, "
+                             f"column {deep.column + 1}")
     if not isinstance(doc, dict):
         _fail(path, "(top)", "expected a mapping")
     for k in doc:

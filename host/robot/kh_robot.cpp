@@ -122,18 +122,20 @@ double number_or(const std::optional<YAML::Node> &n, const std::string &path, do
     return n ? number(*n, path) : dflt;
 }
 
+// A key as the file writes it: a scalar's text, a collection in flow style.
+std::string key_source(const YAML::Node &k)
+{
+    if (k.IsScalar()) return k.Scalar();
+    YAML::Emitter e;
+    e << YAML::Flow << k;
+    return std::string(e.c_str(), e.size());
+}
+
 // A key as a message shows it: bytes outside printable ASCII as \xNN (a NUL would end the
 // message, a control byte garble a terminal), at most 64 of them.
 std::string key_text(const YAML::Node &k)
 {
-    std::string raw;
-    if (k.IsScalar()) {
-        raw = k.Scalar();
-    } else {
-        YAML::Emitter e;
-        e << YAML::Flow << k;
-        raw.assign(e.c_str(), e.size());
-    }
+    const std::string raw = key_source(k);
     constexpr std::size_t kMax = 64;
     std::string out;
     for (std::size_t i = 0; i < raw.size() && i < kMax; i++) {
@@ -184,7 +186,8 @@ void check_unique_keys(const YAML::Node &n)
     if (!n.IsMap()) return;
     std::set<std::string> seen;
     for (const auto &kv : n) {
-        if (!seen.insert(key_text(kv.first)).second) {
+        // the whole text: two keys may differ only after the 64 bytes that a message shows
+        if (!seen.insert(key_source(kv.first)).second) {
             std::ostringstream m;
             m << "not valid YAML: duplicate key '" << key_text(kv.first) << "' at line " << kv.first.Mark().line + 1
               << ", column " << kv.first.Mark().column + 1;
@@ -194,7 +197,16 @@ void check_unique_keys(const YAML::Node &n)
     }
 }
 
-// Where each document starts, and nothing else.
+// A robot file nests three collections deep (a matrix in the top mapping). Deeper than this is
+// refused before any node is built: yaml-cpp's own guard stops near 500 levels with a message
+// that names no place, and PyYAML runs out of stack below that.
+constexpr int kMaxDepth = 32;
+
+struct TooDeep {
+    YAML::Mark mark;
+};
+
+// Where each document starts, and how deep its collections nest; nothing else.
 class DocumentStarts : public YAML::EventHandler {
 public:
     std::vector<YAML::Mark> marks;
@@ -203,10 +215,23 @@ public:
     void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
     void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
     void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t, const std::string &) override {}
-    void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-    void OnSequenceEnd() override {}
-    void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-    void OnMapEnd() override {}
+    void OnSequenceStart(const YAML::Mark &m, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override
+    {
+        enter(m);
+    }
+    void OnSequenceEnd() override { depth_--; }
+    void OnMapStart(const YAML::Mark &m, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override
+    {
+        enter(m);
+    }
+    void OnMapEnd() override { depth_--; }
+
+private:
+    int depth_ = 0;
+    void enter(const YAML::Mark &m)
+    {
+        if (++depth_ > kMaxDepth) throw TooDeep{m};
+    }
 };
 
 YAML::Node parse_document(const std::string &text)
@@ -232,6 +257,11 @@ YAML::Node parse_document(const std::string &text)
             reject("(top)", "not valid YAML: more than one document");
         }
         if (!starts.marks.empty()) doc = YAML::Load(text);
+    } catch (const TooDeep &t) {
+        std::ostringstream m;
+        m << "nested deeper than " << kMaxDepth << " levels at line " << t.mark.line + 1 << ", column "
+          << t.mark.column + 1;
+        reject("(top)", m.str());
     } catch (const YAML::Exception &e) {
         std::ostringstream m;
         m << "not valid YAML: " << e.msg;
