@@ -159,10 +159,15 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
     // the rtl backend takes its kernel from the cache, where the generated Verilog is
     std::string gen_dir;
     const bool rtl = run.backend == Backend::kRtl;
-    if (run.backend == Backend::kRef)
+    // ref computes in double and needs no kernel, but a --config given to it is still checked
+    // against the robot (by the generator, as for the other backends): a bad spec exits 2 on
+    // every backend
+    if (run.backend == Backend::kRef && !opts.has("config"))
         return true;
     if (!fk_kernel(req, run.cfg, error, rtl ? &gen_dir : nullptr))
         return false;
+    if (run.backend == Backend::kRef)
+        return true;
     kh_core core;
     kh_core_dh(&core, &run.cfg);
     if (!open_device(run, core, "dh", gen_dir, "the RTL core of " + req.robot_file, error))

@@ -152,6 +152,14 @@ std::string angle_text(const IkRun& run, const LegResult& leg, int i)
     return run.seed_units ? format_int(leg.seed_unit[i]) : format_real(leg.rad[i]);
 }
 
+// the row of a failed call: no angle, both legs 'error'
+std::string error_row()
+{
+    std::string row;
+    for (int i = 0; i < 10; i++) row += "nan,";
+    return row + "error,error";
+}
+
 RowResult ik_row(IkRun& run, const std::vector<std::string>& fields)
 {
     const std::size_t n = fields.size();
@@ -178,8 +186,9 @@ RowResult ik_row(IkRun& run, const std::vector<std::string>& fields)
     } else {
         std::string error;
         if (!kernel_legs(run, legs, r, error))
-            return RowResult::internal("", std::string("internal failure of the ") +
-                                               (run.backend == Backend::kRtl ? "RTL core" : "C model") + ": " + error);
+            return RowResult::internal(error_row(), std::string("internal failure of the ") +
+                                                        (run.backend == Backend::kRtl ? "RTL core" : "C model") +
+                                                        ": " + error);
     }
     // columns: theta1, theta2 (right front), theta3, theta4 (left front), theta5..7 (right side),
     // theta8..10 (left side)
@@ -192,6 +201,10 @@ RowResult ik_row(IkRun& run, const std::vector<std::string>& fields)
             append(row, angle_text(run, r[k], i));
     append(row, status_word(r[0].status));
     append(row, status_word(r[1].status));
+    // a leg's 'error' is a core's internal failure: exit 1, as the help says, not a good row
+    for (int k = 0; k < 2; k++)
+        if (r[k].status == LegStatus::kError)
+            return RowResult::internal(row, std::string(k == 0 ? "right" : "left") + " leg: internal failure of the core");
     return RowResult::ok(row);
 }
 

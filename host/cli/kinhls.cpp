@@ -1,5 +1,7 @@
 // kinhls.cpp - the kinhls command-line tool (SPEC 3.2): subcommand dispatch and global help.
 #include <cstdio>
+#include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -46,12 +48,24 @@ int main(int argc, char** argv)
         print_help();
         return kExitOk;
     }
-    if (cmd == "ik")
-        return cmd_ik(rest);
-    if (cmd == "fk")
-        return cmd_fk(rest);
-    if (cmd == "fp")
-        return cmd_fp(rest);
+    // A file-system call that fails where the code did not ask for an error code (a cache path
+    // that cannot be read, say) ends the run with a message, never an abort.
+    try {
+        if (cmd == "ik")
+            return cmd_ik(rest);
+        if (cmd == "fk")
+            return cmd_fk(rest);
+        if (cmd == "fp")
+            return cmd_fp(rest);
+    } catch (const std::filesystem::filesystem_error& e) {
+        std::fflush(stdout);
+        std::fprintf(stderr, "kinhls: %s: %s\n", cmd.c_str(), e.what());
+        return kExitUsage;
+    } catch (const std::exception& e) {
+        std::fflush(stdout);
+        std::fprintf(stderr, "kinhls: %s: internal failure: %s\n", cmd.c_str(), e.what());
+        return kExitInternal;
+    }
     if (cmd.compare(0, 1, "-") == 0)
         std::fprintf(stderr, "kinhls: unknown option '%s' before the command; see kinhls --help\n",
                      cmd.c_str());

@@ -91,7 +91,11 @@ static void clear(kh_dev *d, const kh_core *c)
 
 int kh_open_model(kh_dev *d, const kh_core *c)
 {
-    if (!d || !core_ok(c) || !c->model) return KH_E_ARG;
+    if (!d) return KH_E_ARG;
+    if (!core_ok(c) || !c->model) {
+        d->core = 0; /* not open (see kh_open_bus) */
+        return KH_E_ARG;
+    }
     clear(d, c);
     d->on_bus = 0;
     return KH_OK;
@@ -115,14 +119,21 @@ int kh_open_bus(kh_dev *d, const kh_core *c, const kh_bus *bus)
 {
     uint32_t id = 0;
     int e;
-    if (!d || !core_ok(c) || !bus || !bus->read32 || !bus->write32) return KH_E_ARG;
+    if (!d) return KH_E_ARG;
+    if (!core_ok(c) || !bus || !bus->read32 || !bus->write32) {
+        d->core = 0;
+        return KH_E_ARG;
+    }
     clear(d, c);
     d->bus = *bus;
     d->on_bus = 1;
     e = rd(d, KH_AXI_ID, &id);
-    if (e) return e;
-    if (id != c->id) return KH_E_NODEV;
-    return kh_reset(d);
+    if (!e && id != c->id) e = KH_E_NODEV;
+    if (!e) e = kh_reset(d);
+    /* a device that did not open is not open: every later call gives KH_E_ARG, none reaches a
+       bus or a core that failed its checks */
+    if (e) d->core = 0;
+    return e;
 }
 
 static int model_batch(kh_dev *d)
@@ -171,9 +182,12 @@ int kh_submit(kh_dev *d, const uint32_t *in, uint32_t n, uint32_t *out)
 
 /* one pass: send an item if TXDATA has space, take a result if RXDATA has one, and check for
    the end of the batch */
+static int poll_bus(kh_dev *d);
+
+/* Any error ends the batch, as a timeout does: the device's state is then unknown, and kh_reset
+   starts it afresh; only KH_E_BUSY leaves the batch running. */
 int kh_poll(kh_dev *d)
 {
-    uint32_t st, w, ctrl, res;
     int e;
     if (!d || !d->core) return KH_E_ARG;
     if (!d->active) return KH_E_IDLE;
@@ -181,13 +195,20 @@ int kh_poll(kh_dev *d)
         d->active = 0;
         return KH_OK;
     }
+    e = poll_bus(d);
+    if (e != KH_E_BUSY) d->active = 0;
+    return e;
+}
+
+static int poll_bus(kh_dev *d)
+{
+    uint32_t st, w, ctrl, res;
+    int e;
     e = rd(d, KH_AXI_STATUS, &st);
     if (e) return e;
     if (st & (KH_AXI_STATUS_TLAST_ERR | KH_AXI_STATUS_TX_OVERFLOW | KH_AXI_STATUS_RX_UNDERFLOW |
-              KH_AXI_STATUS_START_BUSY)) {
-        d->active = 0;
+              KH_AXI_STATUS_START_BUSY))
         return KH_E_PROTOCOL;
-    }
     if (d->sent < d->n && (st & KH_AXI_STATUS_TX_SPACE)) {
         const uint32_t *item = d->in + (uint64_t)d->sent * d->in_words;
         for (w = 0; w < d->in_words; w++)
@@ -205,7 +226,6 @@ int kh_poll(kh_dev *d)
     e = rd(d, KH_AXI_CTRL, &ctrl);
     if (e) return e;
     if (!(ctrl & KH_AXI_CTRL_AP_DONE)) return KH_E_BUSY;
-    d->active = 0;
     e = rd(d, KH_AXI_RESULTS, &res);
     if (e) return e;
     e = rd(d, KH_AXI_STATUS, &st);

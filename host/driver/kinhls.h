@@ -27,7 +27,7 @@ extern "C" {
 
 enum {
     KH_OK = 0,
-    KH_E_ARG,      /* a null pointer, a core without fields, a batch of more than 2^32 - 1 items */
+    KH_E_ARG,      /* a null pointer, a core without fields, a device that did not open */
     KH_E_NODEV,    /* the ID register does not hold the expected core's identity */
     KH_E_BUS,      /* the bus reported an error */
     KH_E_TIMEOUT,  /* the batch (or a bus access) did not finish in time */
@@ -80,7 +80,8 @@ int kh_open_model(kh_dev *d, const kh_core *c);
 int kh_open_bus(kh_dev *d, const kh_core *c, const kh_bus *bus);
 /* n items of in (n * kh_in_words words) -> out (n * kh_out_words words); n = 0 is allowed */
 int kh_submit(kh_dev *d, const uint32_t *in, uint32_t n, uint32_t *out);
-/* KH_OK: the batch is done and every result is in out; KH_E_BUSY: not yet; or an error */
+/* KH_OK: the batch is done and every result is in out; KH_E_BUSY: not yet; or an error, which
+   ends the batch (kh_reset before the next, as after a timeout) */
 int kh_poll(kh_dev *d);
 /* polls until done or until timeout_us passed (counted in polls without a clock) */
 int kh_wait(kh_dev *d, uint32_t timeout_us);

@@ -167,6 +167,16 @@ fi
 run "0 0 300 0 0
 " fk --robot sanchez5 --config "$ROOT/specs/dh/d12.json"
 [ $rc -eq 0 ] && pose 1 -300 -130 106 0.1 && pass "--config d12 (seed 001's 12/16 bits)" || fail "d12"
-run "" fk --robot puma560 --config /nonexistent.json
-[ $rc -eq 2 ] && grep -q "cannot read" "$T/err" && pass "unreadable --config: exit 2" || fail "bad config"
+# a bad --config exits 2 on every backend, ref included (which computes without the kernel)
+printf '{"name": "bogus", "in_width": 12, "out_width": 16, "wat": 1}\n' > "$T/bogus.json"
+for b in model ref; do
+    run "" fk --robot puma560 --config /nonexistent.json --backend $b
+    [ $rc -eq 2 ] && grep -q "cannot read" "$T/err" && pass "unreadable --config, backend $b: exit 2" \
+        || fail "unreadable config ($b, rc $rc)"
+    run "0 0 0 0 0 0
+" fk --robot puma560 --config "$T/bogus.json" --backend $b
+    [ $rc -eq 2 ] && grep -q "'wat'" "$T/err" && [ ! -s "$T/out" ] \
+        && pass "--config with an unknown key, backend $b: exit 2 naming the key, no output" \
+        || fail "bad config key ($b, rc $rc)"
+done
 echo "all $n checks passed"

@@ -171,6 +171,28 @@ TEST(Driver, OpenChecksTheIdentityResetsTheDeviceAndSelectsRegisterData)
     EXPECT_EQ(kh_open_model(&d, &kOne), KH_E_ARG);  // no model
 }
 
+TEST(Driver, ADeviceThatFailedToOpenRefusesEveryCall)
+{
+    uint32_t in = 5, out = 0;
+    for (int why = 0; why < 3; why++) {
+        Scripted s;
+        kh_bus bus = s.bus();
+        kh_dev d;
+        ASSERT_EQ(kh_open_bus(&d, &kOne, &bus), KH_OK);  // open once, so that a failure must close it
+        if (why == 0) s.id = 0x4321u;
+        if (why == 1) s.fail_at = KH_AXI_ID;
+        const int e = why == 2 ? kh_open_model(&d, &kOne) : kh_open_bus(&d, &kOne, &bus);
+        EXPECT_EQ(e, why == 0 ? KH_E_NODEV : why == 1 ? KH_E_BUS : KH_E_ARG) << why;
+        s.written.clear();
+        s.reads.clear();
+        s.fail_at = -1;
+        EXPECT_EQ(kh_submit(&d, &in, 1, &out), KH_E_ARG) << why;
+        EXPECT_EQ(kh_poll(&d), KH_E_ARG) << why;
+        EXPECT_EQ(kh_reset(&d), KH_E_ARG) << why;
+        EXPECT_TRUE(s.written.empty() && s.reads.empty()) << why;  // nothing reached the bus
+    }
+}
+
 TEST(Driver, WithoutAClockTheTimeoutCountsPollsAndThenGivesUp)
 {
     Scripted s;
@@ -227,6 +249,11 @@ TEST(Driver, ABusErrorInTheMiddleOfABatchIsReturned)
     s.fail_at = KH_AXI_TXDATA;
     ASSERT_EQ(kh_submit(&d, &in, 1, &out), KH_OK);
     EXPECT_EQ(kh_wait(&d, 100), KH_E_BUS);
+    // the error ended the batch, as a timeout does: no batch left to poll, and a new one starts
+    EXPECT_EQ(kh_poll(&d), KH_E_IDLE);
+    s.fail_at = -1;
+    EXPECT_EQ(kh_reset(&d), KH_OK);
+    EXPECT_EQ(kh_submit(&d, &in, 1, &out), KH_OK);
 }
 
 TEST(Driver, ErrorCodesHaveNames)
