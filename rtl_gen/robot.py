@@ -222,25 +222,30 @@ def _link(path, i, raw, deg) -> Link:
 MAX_DEPTH = 32  # collections within collections; a robot file needs 3 (host/robot/kh_robot.cpp kMaxDepth)
 
 
-def _too_deep(text: str):
-    """The start of the first collection nested deeper than MAX_DEPTH, or None. Read from the
-    event stream, which needs no recursion: building the nodes of a deep file would exhaust
-    Python's stack."""
-    depth = 0
+def _scan(text: str):
+    """(the start of the first collection nested deeper than MAX_DEPTH or None, whether a second
+    document follows), from the event stream of at most two documents, as the C++ loader reads
+    it. The stream needs no recursion: building the nodes of a deep file would exhaust Python's
+    stack."""
+    depth = docs = 0
     for ev in yaml.parse(text, Loader=_Loader):
         if isinstance(ev, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
             depth += 1
             if depth > MAX_DEPTH:
-                return ev.start_mark
+                return ev.start_mark, False
         elif isinstance(ev, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
             depth -= 1
-    return None
+        elif isinstance(ev, yaml.DocumentStartEvent):
+            docs += 1
+        elif isinstance(ev, yaml.DocumentEndEvent) and docs == 2:
+            break
+    return None, docs > 1
 
 
 def parse(text: str, path: str = "<string>") -> Robot:
     try:
-        deep = _too_deep(text)
-        if deep is None:
+        deep, two = _scan(text)
+        if deep is None and not two:
             doc = yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as e:
         reason = " ".join(str(e).split())
@@ -248,6 +253,8 @@ def parse(text: str, path: str = "<string>") -> Robot:
     if deep is not None:
         _fail(path, "(top)", f"nested deeper than {MAX_DEPTH} levels at line {deep.line + 1}, "
                              f"column {deep.column + 1}")
+    if two:
+        _fail(path, "(top)", "not valid YAML: more than one document")
     if not isinstance(doc, dict):
         _fail(path, "(top)", "expected a mapping")
     for k in doc:

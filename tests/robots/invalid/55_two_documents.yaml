@@ -1,4 +1,4 @@
-# expect-prefix: (top): not valid YAML:
+# expect: (top): not valid YAML: more than one document
 name: a
 links: [{joint: revolute}]
 ---
