@@ -72,6 +72,9 @@ add_test(NAME cli_fk COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fk.sh $
 set_tests_properties(cli_fk PROPERTIES LABELS "unit")
 add_test(NAME cli_fp COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fp.sh $<TARGET_FILE:kinhls> ${KH_CLI_TEST_RTL})
 set_tests_properties(cli_fp PROPERTIES LABELS "unit")
+# the error paths of docs/errors.md that the scripts above do not reach
+add_test(NAME cli_errors COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_errors.sh $<TARGET_FILE:kinhls>)
+set_tests_properties(cli_errors PROPERTIES LABELS "unit")
 # cli_fk and cli_fp verilate cores on first use (about 2 minutes each on this 2-core machine):
 # started first, they run beside the rest instead of after it. COST orders a parallel ctest
 # run before it has timings of its own (a fresh clone has none).
