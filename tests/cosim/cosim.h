@@ -39,6 +39,8 @@ struct Options {
     uint64_t stall_burst = 0;
     // no output for this many cycles with m_ready high while results are due: a hang
     uint64_t max_idle_cycles = 10000;
+    // when > 0, run() returns once this many inputs were accepted, results still in flight
+    uint64_t stop_after_sent = 0;
     std::string trace_file;   // VCD when not empty
 };
 
@@ -74,6 +76,15 @@ public:
 
     Harness() : ctx_(std::make_unique<VerilatedContext>()), top_(std::make_unique<Top>(ctx_.get()))
     {
+    }
+
+    // Every register and every X the model was verilated to randomize (--x-initial unique,
+    // --x-assign unique) drawn from this seed: a core must not depend on values before reset.
+    explicit Harness(int x_seed) : ctx_(std::make_unique<VerilatedContext>())
+    {
+        ctx_->randReset(2);
+        ctx_->randSeed(x_seed);
+        top_ = std::make_unique<Top>(ctx_.get());
     }
 
     ~Harness()
@@ -143,6 +154,7 @@ public:
         bool held = false;  // m_valid was high and m_ready low in the previous cycle
         typename A::Out held_out{};
         while (r.received < ins.size()) {
+            if (opt.stop_after_sent && r.sent >= opt.stop_after_sent) break;
             // source: once valid is raised it stays up with stable data until accepted (AXIS rule)
             if (!src_valid && next < ins.size() && !gap(rng)) {
                 A::drive(*top_, ins[next]);
@@ -255,6 +267,62 @@ Result expect_bit_exact_through_long_stalls(const std::vector<typename A::In>& i
     Result r = expect_bit_exact<A>(ins, o, what);
     EXPECT_GT(r.source_blocked, burst) << "the stalls never filled the core: this run proves nothing";
     return r;
+}
+
+// Protocol stress, for each of four seeds (each its own gap and stall rates, handshake sequence
+// and initial register values): stream the inputs and stop after some of them were taken, with
+// results in flight; reset; with the sink ready and no input, no result may appear for `quiet`
+// cycles (one would be a stale result of the abandoned stream); then stream the inputs twice,
+// back to back, bit-exact. The inputs are first cut to those whose results are pairwise
+// distinct, so that the in-order comparison proves each result came exactly once and in its
+// place: a lost, repeated or swapped result meets a different expected value.
+template <class A>
+void expect_every_result_once_in_order_through_resets(const std::vector<typename A::In>& all, uint64_t quiet)
+{
+    std::vector<typename A::In> ins;
+    std::vector<typename A::Out> outs;
+    for (const auto& in : all) {
+        const typename A::Out o = A::model(in);
+        bool seen = false;
+        for (const auto& p : outs) seen = seen || p == o;
+        if (!seen) {
+            ins.push_back(in);
+            outs.push_back(o);
+        }
+    }
+    ASSERT_GE(ins.size(), 100u) << "too few distinct results for an order check";
+    std::vector<typename A::In> twice(ins);
+    twice.insert(twice.end(), ins.begin(), ins.end());
+    for (int seed = 1; seed <= 4; seed++) {
+        Harness<A> h(seed);
+        h.reset();
+        Options o;
+        o.seed = 100 + (uint64_t)seed;
+        o.gap_prob = 0.1 * seed;
+        o.stall_prob = 0.5 - 0.1 * seed;
+        o.stop_after_sent = (uint64_t)seed * ins.size() / 5;
+        h.run(ins, o);
+        h.reset();
+        auto& t = h.top();
+        t.s_valid = 0;
+        t.m_ready = 1;
+        uint64_t stale = 0;
+        for (uint64_t c = 0; c < quiet; c++) {
+            t.clk = 0;
+            t.eval();
+            stale += t.m_valid ? 1 : 0;
+            h.tick();
+        }
+        EXPECT_EQ(stale, 0u) << "seed " << seed << ": a result came out after the reset";
+        o.stop_after_sent = 0;
+        const Result r = h.run(twice, o);
+        EXPECT_FALSE(r.hung) << "seed " << seed;
+        EXPECT_EQ(r.received, twice.size()) << "seed " << seed;
+        EXPECT_EQ(r.mismatches, 0u) << "seed " << seed << ": " << r.first_mismatch;
+        EXPECT_EQ(r.hold_violations, 0u) << "seed " << seed;
+    }
+    std::printf("[cosim] protocol stress: %zu distinct results, 4 seeds, reset mid-stream, then twice back to back\n",
+                ins.size());
 }
 
 }  // namespace kh::cosim

@@ -136,4 +136,10 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
                 (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles, (int)KH_II);
 }
 
+TEST(KH_TEST_NAME, EveryResultOnceAndInOrderThroughResetsAndSeeds)
+{
+    // quiet: longer than the pipeline and its output FIFO, so a stale result would show
+    kh::cosim::expect_every_result_once_in_order_through_resets<Adapter>(random_inputs(2000, 31), 4 * (uint64_t)KH_CYCLES + 16);
+}
+
 }  // namespace
