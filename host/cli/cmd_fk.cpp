@@ -213,9 +213,7 @@ RowResult fk_row(FkRun& run, const std::vector<std::string>& fields)
         const int e = run.fp ? kh_fpdh_double(run.dev->get(), &run.fpcfg.cfg, &q, 1, &pose, kRtlTimeoutUs)
                              : kh_dh_double(run.dev->get(), &run.cfg, &q, 1, &pose, kRtlTimeoutUs);
         if (e)
-            return RowResult::internal(nan_row("error"), std::string("internal failure of the ") +
-                                                             (run.backend == Backend::kRtl ? "RTL core" : "C model") +
-                                                             ": " + run.dev->explain(e));
+            return RowResult::internal(nan_row("error"), internal_failure(run.backend, "RTL core", run.dev->explain(e)));
         // an angle within the limits but beyond the sin/cos units' domain (|q| >= 2^10)
         if (pose.status == KH_POSE_DOMAIN)
             return RowResult::ok(nan_row("out_of_range"));

@@ -78,13 +78,15 @@ struct FpRun {
     std::unique_ptr<Device> dev;
 };
 
-// The generated (E,M) units in the cache, generated on first use (python3 -m rtl_gen fp); their
-// description's path in *meta and the cache directory in *dir. false with a message.
-bool fp_units(const kh_fp_fmt& f, std::string* meta, std::string* dir, std::string& error)
+// The generated (E,M) units in the cache, generated on first use (python3 -m rtl_gen fp); the
+// format's name in *name (the units are kh_fp_<name>_<op>), their description's path in *meta
+// and the cache directory in *dir. false with a message.
+bool fp_units(const kh_fp_fmt& f, std::string* name_out, std::string* meta, std::string* dir, std::string& error)
 {
     namespace fs = std::filesystem;
     // the format spec, as rtl_gen reads it; its name is its file's (rtl_gen requires that)
     const std::string name = "e" + std::to_string(f.e) + "m" + std::to_string(f.m) + (f.ftz ? "ftz" : "");
+    *name_out = name;
     const std::string spec = "{\"name\": \"" + name + "\", \"e\": " + std::to_string(f.e) + ", \"m\": " +
                              std::to_string(f.m) + ", \"ftz\": " + (f.ftz ? "true" : "false") + "}\n";
     char key[17];
@@ -144,21 +146,21 @@ bool configure(const Options& opts, FpRun& run, std::string& error)
         error = "--fmt " + fmt + ": E must be within 2..11 and M within 4..52";
         return false;
     }
-    if (run.backend == Backend::kRef) run.ref = std::make_unique<fpref::Mpfr>(run.fmt);
-    if (run.backend == Backend::kRef)
+    if (run.backend == Backend::kRef) {
+        run.ref = std::make_unique<fpref::Mpfr>(run.fmt);
         return true;
+    }
     run.unit = kh_model_fp_ctx{run.fmt, static_cast<unsigned>(run.op)};  // Op is in the units' order
     kh_core core;
     kh_core_fp(&core, &run.unit);
     if (run.backend == Backend::kModel)
         return (run.dev = Device::model(core, error)) != nullptr;
-    std::string meta, dir;
+    std::string name, meta, dir;
     char what[64];
     std::snprintf(what, sizeof what, "the (%u,%u) %s unit", unsigned(run.fmt.e), unsigned(run.fmt.m), op.c_str());
     std::unique_ptr<SimBus> bus;
-    if (!fp_units(run.fmt, &meta, &dir, error) ||
-        !(bus = child_bus(meta, "kh_fp_" + std::filesystem::path(meta).stem().string().substr(6) + "_" + op, dir, what,
-                          &core.id, error)) ||
+    if (!fp_units(run.fmt, &name, &meta, &dir, error) ||
+        !(bus = child_bus(meta, "kh_fp_" + name + "_" + op, dir, what, &core.id, error)) ||
         !(run.dev = Device::on_bus(core, std::move(bus), error))) {
         error = "--backend rtl: " + error;
         return false;
@@ -219,9 +221,7 @@ RowResult fp_row(FpRun& run, const std::vector<std::string>& fields)
         const uint64_t ab[1][2] = {{a[0], a[1]}};
         const int e = kh_fp_op_fx(run.dev->get(), &run.unit, ab, 1, &r, kRtlTimeoutUs);
         if (e)
-            return RowResult::internal("error", std::string("internal failure of the ") +
-                                                    (run.backend == Backend::kRtl ? "RTL unit" : "C model") + ": " +
-                                                    run.dev->explain(e));
+            return RowResult::internal("error", internal_failure(run.backend, "RTL unit", run.dev->explain(e)));
     }
     char buf[24];
     std::snprintf(buf, sizeof buf, "0x%0*llx", static_cast<int>((f.e + f.m + 4) / 4), static_cast<unsigned long long>(r));

@@ -186,9 +186,7 @@ RowResult ik_row(IkRun& run, const std::vector<std::string>& fields)
     } else {
         std::string error;
         if (!kernel_legs(run, legs, r, error))
-            return RowResult::internal(error_row(), std::string("internal failure of the ") +
-                                                        (run.backend == Backend::kRtl ? "RTL core" : "C model") +
-                                                        ": " + error);
+            return RowResult::internal(error_row(), internal_failure(run.backend, "RTL core", error));
     }
     // columns: theta1, theta2 (right front), theta3, theta4 (left front), theta5..7 (right side),
     // theta8..10 (left side)

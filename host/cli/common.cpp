@@ -31,6 +31,11 @@ bool parse_backend(const Options& opts, Backend& backend, std::string& error)
     return true;
 }
 
+std::string internal_failure(Backend backend, const char* rtl_name, const std::string& why)
+{
+    return std::string("internal failure of the ") + (backend == Backend::kRtl ? rtl_name : "C model") + ": " + why;
+}
+
 bool open_input(const Options& opts, std::ifstream& file, std::istream*& in, std::string& error)
 {
     if (!opts.has("in") || opts.value("in") == "-") {

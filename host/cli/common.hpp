@@ -21,6 +21,10 @@ std::vector<OptionSpec> common_option_specs();
 // The --backend value (default model); false with a message on an unknown name.
 bool parse_backend(const Options& opts, Backend& backend, std::string& error);
 
+// "internal failure of the C model: WHY", or of the RTL (rtl_name: "RTL core", "RTL unit"): the
+// message of a row the driver could not compute.
+std::string internal_failure(Backend backend, const char* rtl_name, const std::string& why);
+
 // --in FILE (or "-") or stdin. Opens the file now, so that an unreadable file is reported before
 // any output; false with a message naming the file.
 bool open_input(const Options& opts, std::ifstream& file, std::istream*& in, std::string& error);
