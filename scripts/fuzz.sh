@@ -10,7 +10,7 @@ build=$(cd "$1" && pwd)/fuzz
 secs=$2
 shift 2
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_csv fuzz_robot fuzz_fp fuzz_models)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_csv fuzz_robot fuzz_fp fuzz_models fuzz_driver)
 
 CC=clang CXX=clang++ cmake -S "$top" -B "$build" -G Ninja -DKH_FUZZ=ON -DKH_WITH_RTL=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
