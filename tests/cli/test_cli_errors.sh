@@ -43,4 +43,12 @@ refused "unknown key 'wat'" ik --config "$T/ik8.json"
 # fk and fp options
 refused "--robot FILE|NAME is required" fk
 refused "--arith 'bogus'" fk --robot puma560 --arith bogus
+# fp operands that are no bit pattern: malformed lines (exit 2, their line numbers, header only)
+run "0x00000000000000001
+0x
+" fp --op sin --fmt 8,23
+[ $rc -eq 2 ] && [ "$(cat "$T/out")" = result ] \
+    && grep -qF "line 1: operand 1 '0x00000000000000001' is not a hexadecimal bit pattern of at most 64 bits" "$T/err" \
+    && grep -qF "line 2: operand 1 '0x' is not a hexadecimal bit pattern" "$T/err" \
+    && pass "fp: 17 hex digits and a bare 0x are malformed lines" || fail "fp long or bare operand (rc $rc)"
 echo "all $n checks passed"
