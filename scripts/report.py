@@ -24,6 +24,7 @@ import argparse
 import json
 import os
 import random
+import shutil
 import subprocess
 import sys
 
@@ -37,6 +38,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
 import report_cores  # noqa: E402
+import report_run  # noqa: E402
 
 
 def run_script(name, build):
@@ -249,6 +251,10 @@ def main():
     build = os.path.abspath(a.build)
     out_dir = os.path.join(build, "report")
     os.makedirs(out_dir, exist_ok=True)
+    runs = os.path.join(out_dir, "runs")  # one run of each program for every section (report_run.py)
+    shutil.rmtree(runs, ignore_errors=True)
+    os.makedirs(runs)
+    os.environ[report_run.ENV] = runs
     parts = ["# kinhls: the measured report\n",
              "Written by `make report` (scripts/report.py). Every number of ours below was measured "
              "by that run; the seeds' and the peers' numbers are quoted from the papers, as each "

@@ -12,12 +12,12 @@ import argparse
 import json
 import os
 import re
-import subprocess
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 import synth_results  # noqa: E402
+from report_run import run  # noqa: E402
 
 SEED_T1 = [  # absolute maximum error, rad: theta1, theta2, theta5, theta6, theta7, average
     ("[18]", [5.7e-4, 8.75e-4, 1.924e-2, 3.8e-2, 2.715e-2, 1.717e-2]),
@@ -34,7 +34,7 @@ SEED_GE_ADDER, SEED_GE_MULT = 171, 1773  # the seed's NAND equivalents per adder
 
 
 def sh(cmd, stdin=None):
-    return subprocess.run(cmd, input=stdin, capture_output=True, text=True)
+    return run(cmd, stdin)
 
 
 def main():
@@ -88,7 +88,7 @@ def main():
     # --- Table 2: latency ----------------------------------------------------------------------
     lat = {}
     for v in ("pipe", "fold"):
-        p = sh([os.path.join(b, "bin", f"cosim_biped_ik8_{v}"), "--vectors", "2000"])
+        p = sh([os.path.join(b, "bin", f"cosim_biped_ik8_{v}")])
         ok &= p.returncode == 0
         m = re.search(r"measured latency (\d+) cycles", p.stdout)
         ii = re.search(r"II ([\d.]+) cycles", p.stdout)

@@ -2,9 +2,11 @@
 """Measured report of the CORDIC cores: accuracy (C model vs long double), cosimulation (RTL vs C
 model), latency / II, and synthesis results where `make synth` has produced them.
 
-    scripts/report_cores.py [--build build] [--vectors 20000] [--gain-table FILE]
+    scripts/report_cores.py [--build build] [--vectors N] [--gain-table FILE]
 
-Every number printed comes from a run made by this script or from build/synth/*.json.
+Every number printed comes from a run made by this script (or, under make report, by another
+section's identical run: scripts/report_run.py) or from build/synth/*.json. The cosimulations
+run at their programs' default vectors unless --vectors is given.
 --gain-table writes the gain-compensation comparison (cv32 with none / binomial / csd / mult).
 """
 import argparse
@@ -12,19 +14,19 @@ import glob
 import json
 import os
 import re
-import subprocess
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 import synth_results  # noqa: E402
+from report_run import run  # noqa: E402
 GAINS = [("cv32_none", "none"), ("cv32_binomial", "binomial (seed 000)"), ("cv32", "csd constant"),
          ("cv32_mult", "multiplier")]
 
 
 def accuracy(build):
     exe = os.path.join(build, "bin", "test_cordic_accuracy")
-    out = subprocess.run([exe], capture_output=True, text=True).stdout
+    out = run([exe]).stdout
     acc = {}
     for m in re.finditer(r"\[accuracy\] (\S+) (.+?)\s+n=(\d+)\s+max ([\d.]+) LSB \((\S+) (\S+)\)\s+"
                          r"mean ([\d.]+) LSB\s+max/bound ([\d.]+)", out):
@@ -43,14 +45,14 @@ def cosim(build, vectors):
     for exe in sorted(glob.glob(os.path.join(build, "bin", "cosim_cordic_*"))):
         name = os.path.basename(exe)[len("cosim_cordic_"):]
         core, variant = name.rsplit("_", 1)
-        p = subprocess.run([exe, "--vectors", str(vectors)], capture_output=True, text=True)
-        m = re.search(r"(\d+) vectors, (\d+) cycles, (\d+) mismatches, (\d+) vectors/s", p.stdout)
+        p = run([exe] + (["--vectors", str(vectors)] if vectors else []))
+        runs = re.findall(r"(\d+) vectors, (\d+) cycles, (\d+) mismatches, (\d+) vectors/s", p.stdout)
         lat = re.search(r"measured latency (\d+) cycles", p.stdout)
         ii = re.search(r"II ([\d.]+) cycles per result", p.stdout)
         res[(core, variant)] = {
             "passed": p.returncode == 0,
-            "vectors": int(m.group(1)) if m else 0, "mismatches": int(m.group(3)) if m else None,
-            "rate": int(m.group(4)) if m else 0, "latency": int(lat.group(1)) if lat else None,
+            "vectors": sum(int(r[0]) for r in runs), "mismatches": sum(int(r[2]) for r in runs) if runs else None,
+            "rate": int(runs[0][3]) if runs else 0, "latency": int(lat.group(1)) if lat else None,
             "ii": (float(ii.group(1)) if ii else 1.0) if p.returncode == 0 else None}
     return res
 
@@ -73,7 +75,7 @@ def fmt(v, nd=0):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(TOP, "build"))
-    ap.add_argument("--vectors", type=int, default=20000)
+    ap.add_argument("--vectors", type=int, help="random vectors per cosimulation run (default: the program's)")
     ap.add_argument("--gain-table")
     args = ap.parse_args()
     acc, cs = accuracy(args.build), cosim(args.build, args.vectors)
@@ -92,17 +94,19 @@ def main():
     if "angle r>=2^24" in acc.get("cv32", {}):
         print(f"\ncv32 angle over inputs of magnitude >= 2^24 LSB: max "
               f"{acc['cv32']['angle r>=2^24']['max_lsb']:.4f} LSB of 2^-29 rad.")
-    print(f"\n## RTL vs C model, Verilator ({args.vectors:,} random vectors, 30% input gaps, "
-          "30% output stalls, plus corners)\n")
-    print("| core | variant | result | mismatches | latency (cycles) | II (cycles) | vectors/s |"
+    per = f"{args.vectors:,} random vectors a run" if args.vectors else "each program's default vectors"
+    print(f"\n## RTL vs C model, Verilator ({per}, 30% input gaps, 30% output stalls, plus corners)\n")
+    print("Vectors: compared over every run of the program; vectors/s: its first random run.\n")
+    print("| core | variant | result | vectors | mismatches | latency (cycles) | II (cycles) | vectors/s |"
           " GE | LUT4 | FF (ECP5) | MULT18 | Fmax ECP5 (MHz) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     bad = 0
     for (core, variant), r in sorted(cs.items()):
         s = sy.get((core, variant), {})
         g, e = s.get("generic", {}), s.get("ecp5", {})
         bad += 0 if r["passed"] else 1
-        print(f"| {core} | {variant} | {'bit-exact' if r['passed'] else 'FAILED'} | {fmt(r['mismatches'])} "
+        print(f"| {core} | {variant} | {'bit-exact' if r['passed'] else 'FAILED'} | {fmt(r['vectors'])} "
+              f"| {fmt(r['mismatches'])} "
               f"| {fmt(r['latency'])} | {fmt(r['ii'], 2) if r['ii'] is not None else '-'} | {fmt(r['rate'])} "
               f"| {fmt(g.get('ge'))} | {fmt(e.get('lut4_total'))} | {fmt(e.get('ff'))} | {fmt(e.get('mult18'))} "
               f"| {fmt(e.get('fmax_mhz'), 1)} |")

@@ -13,9 +13,11 @@ import concurrent.futures
 import glob
 import os
 import re
-import subprocess
+import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+from report_run import run as run_once  # noqa: E402
 VEC = re.compile(r"^\[cosim\] .*?(\d+) (?:vectors|transactions), \d+ cycles, (\d+) mismatches", re.M)
 LAT = re.compile(r"measured latency (\d+) cycles.*?\(II = ([\d.]+)\)")
 AXI = re.compile(r"^\[axi\] .*?(\d+) (?:results|words) equal", re.M)
@@ -23,7 +25,7 @@ GT = re.compile(r"^\[==========\] (\d+) tests? from .* ran", re.M)
 
 
 def run(exe):
-    p = subprocess.run([exe], capture_output=True, text=True)
+    p = run_once([exe])
     vec = VEC.findall(p.stdout) + [(n, "0") for n in AXI.findall(p.stdout)]  # a bus mismatch fails its test
     lat = LAT.search(p.stdout)
     n = GT.search(p.stdout)

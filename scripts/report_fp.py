@@ -22,6 +22,7 @@ import sys
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 import synth_results  # noqa: E402
+from report_run import run  # noqa: E402
 
 FORMATS = ["24(6,17)", "32(8,23)", "43(11,31)", "64(11,52)"]
 SEED_T2 = [("Add/sub", ["2.27E-7", "2.76E-11", "3.24E-15", "1.26E-17"]),
@@ -44,7 +45,7 @@ def sh(cmd):
     if not os.path.exists(cmd[0]):
         print(f"report_fp: {cmd[0]} is missing (make build first); its table stays empty", file=sys.stderr)
         return subprocess.CompletedProcess(cmd, 127, "", "")
-    return subprocess.run(cmd, capture_output=True, text=True)
+    return run(cmd)
 
 
 def main():
