@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 
 namespace kh::cli {
 
@@ -35,6 +36,14 @@ bool LineReader::next(InputLine& line)
         return true;
     }
     return false;
+}
+
+bool LineReader::read_failed() const
+{
+    // std::cin reads through C stdio (it is synced with it), and a failed read there (stdin a
+    // directory, EIO) reaches the stream as a plain end of file: only ferror(stdin) tells the two
+    // apart. A file stream's failed read sets badbit.
+    return in_.bad() || (&in_ == &std::cin && std::ferror(stdin) != 0);
 }
 
 bool split_fields(const std::string& text, std::vector<std::string>& fields, std::string& error)

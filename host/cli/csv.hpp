@@ -20,7 +20,7 @@ public:
     explicit LineReader(std::istream& in) : in_(in) {}
     // The next data line; false at the end of the input (or on a read error: see read_failed).
     bool next(InputLine& line);
-    bool read_failed() const { return in_.bad(); }
+    bool read_failed() const;
 
 private:
     std::istream& in_;

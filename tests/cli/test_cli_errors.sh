@@ -51,4 +51,54 @@ run "0x00000000000000001
     && grep -qF "line 1: operand 1 '0x00000000000000001' is not a hexadecimal bit pattern of at most 64 bits" "$T/err" \
     && grep -qF "line 2: operand 1 '0x' is not a hexadecimal bit pattern" "$T/err" \
     && pass "fp: 17 hex digits and a bare 0x are malformed lines" || fail "fp long or bare operand (rc $rc)"
+# ik specs: keys of the wrong type, a missing key, a rounding other than the compiled one
+spec='"name": "ik8", "len_width": 8, "in_frac": 0, "norm_bits": 31, "angle_frac": 28, "iterations": 30, "guard": 4, "angle_guard": 4'
+printf '{%s, "in_width": "8", "rounding": "rne"}\n' "$spec" > "$T/ik8.json"
+refused "key 'in_width' must be an integer" ik --config "$T/ik8.json"
+printf '{%s, "in_width": 8, "rounding": 1}\n' "$spec" > "$T/ik8.json"
+refused "key 'rounding' must be a string" ik --config "$T/ik8.json"
+printf '{%s, "rounding": "rne"}\n' "$spec" > "$T/ik8.json"
+refused "missing key 'in_width'" ik --config "$T/ik8.json"
+printf '{%s, "in_width": 8, "rounding": "trunc"}\n' "$spec" > "$T/ik8.json"
+refused "key 'rounding' is 'trunc' but the compiled configuration 'ik8' has 'rne'" ik --config "$T/ik8.json"
+
+# input lines: tokens strtod reads only in part, and physical line numbers after skipped lines
+run "1e 55 -63 18 55 -63
+1-2 0 0 0 0 0
+. 0 0 0 0 0
+
+# a comment, then a blank line
+
+18 55 -63 18 55 x
+18 55 -63 18 55 -63
+" ik --l1 60 --l2 60
+[ $rc -eq 2 ] && [ "$(rows)" = 1 ] && [ "$(field 1 11)" = ok ] \
+    && grep -qF "line 1: field 1 '1e' is not a finite decimal number" "$T/err" \
+    && grep -qF "line 2: field 1 '1-2' is not a finite decimal number" "$T/err" \
+    && grep -qF "line 3: field 1 '.' is not a finite decimal number" "$T/err" \
+    && grep -qF "line 7: field 6 'x' is not a finite decimal number" "$T/err" \
+    && pass "ik: '1e', '1-2' and '.' are malformed; line numbers count blank and comment lines; the good row is kept" \
+    || fail "ik partial numbers and line numbers (rc $rc)"
+
+# a read error on stdin (a directory) is not the end of the input: exit 2, header only
+for c in "ik --l1 60 --l2 60" "fk --robot puma560" "fp --op sin --fmt 8,23"; do
+    # shellcheck disable=SC2086
+    "$K" $c < / >"$T/out" 2>"$T/err"
+    rc=$?
+    [ $rc -eq 2 ] && [ "$(rows)" = 0 ] && grep -qF "error reading the input" "$T/err" \
+        && pass "$c < /: exit 2, 'error reading the input'" || fail "$c < / (rc $rc)"
+done
+
+# stdout that cannot be written: exit 1 (an internal failure, not the input's fault)
+printf '18 55 -63 18 55 -63\n' | "$K" ik --l1 60 --l2 60 >/dev/full 2>"$T/err"
+rc=$?
+[ $rc -eq 1 ] && grep -qF "error writing the output" "$T/err" \
+    && pass "ik > /dev/full: exit 1, 'error writing the output'" || fail "ik > /dev/full (rc $rc)"
+
+# a zero leg length with the foot still reachable: singular, the side angles nan, exit 0
+run "0 0 -100 0 0 -100
+" ik --l1 0 --l2 100
+[ $rc -eq 0 ] && [ "$(field 1 11)" = singular ] && [ "$(field 1 12)" = singular ] && [ "$(field 1 5)" = nan ] \
+    && [ "$(field 1 10)" = nan ] && pass "ik --l1 0: a reachable foot is singular, side angles nan" \
+    || fail "ik --l1 0 (rc $rc)"
 echo "all $n checks passed"
