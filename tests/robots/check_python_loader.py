@@ -1,12 +1,15 @@
 """The Python robot-file loader (rtl_gen/robot.py) against the corpus the C++ loader is tested
 with: each file of invalid/ is rejected with exactly the message its first line states, each
-file of valid/ and each built-in robot loads.
+file of valid/ and each built-in robot loads. Then three refusals the corpus cannot hold (the
+C++ loader words or checks them differently, docs/errors.md): a file that is not UTF-8, a path
+that cannot be read (a directory), and an unknown built-in name.
 
 Usage: PYTHONPATH=<repo> python3 check_python_loader.py [TESTS_ROBOTS_DIR]
 Exit status 0 when every file behaves, 1 otherwise (each failure printed).
 """
 import os
 import sys
+import tempfile
 
 from rtl_gen import robot
 
@@ -47,6 +50,31 @@ def check_valid(path):
     return None
 
 
+def refusal(fn, want):
+    """None if fn() raises RobotError with exactly the message want, else what happened."""
+    try:
+        fn()
+    except robot.RobotError as e:
+        return None if str(e) == want else f"got {str(e)!r}, want {want!r}"
+    return f"accepted, want {want!r}"
+
+
+def check_python_only():
+    """(what, problem) for each refusal only the Python loader is held to here."""
+    out = []
+    with tempfile.TemporaryDirectory() as d:
+        latin1 = os.path.join(d, "latin1.yaml")
+        with open(latin1, "wb") as f:
+            f.write(b"name: r\xe9sum\xe9\nlinks: []\n")  # Latin-1 bytes, not UTF-8
+        out.append(("a file that is not UTF-8",
+                    refusal(lambda: robot.load(latin1), f"{latin1}: (top): not valid YAML: not UTF-8 text")))
+        out.append(("a directory", refusal(lambda: robot.load(d), f"{d}: (top): cannot read the file (Is a directory)")))
+    names = ", ".join(robot.builtin_names())
+    out.append(("an unknown built-in name",
+                refusal(lambda: robot.load_any("nosuchrobot"), f"unknown robot 'nosuchrobot' (built-in: {names})")))
+    return out
+
+
 def main():
     here = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     builtins = os.path.join(here, "..", "..", "specs", "robots")
@@ -59,6 +87,9 @@ def main():
             failures += 1
             print(f"FAIL {path}: {problem}")
     print(f"python loader: {len(checks) - failures} of {len(checks)} files as expected")
+    for what, problem in check_python_only():
+        failures += problem is not None
+        print(f"{'FAIL' if problem else 'ok'} {what}" + (f": {problem}" if problem else ""))
     # an empty corpus would pass vacuously
     return 1 if failures or len(checks) < 20 else 0
 
