@@ -5,7 +5,7 @@
  */
 #include "kh_kernels.h"
 
-/* 2^k, exactly, for |k| <= 1000 */
+/* 2^k, exactly, for -1074 <= k <= 1023 */
 static double pow2(int k)
 {
     double r = 1.0, b = k < 0 ? 0.5 : 2.0;
@@ -22,11 +22,21 @@ static int finite(double v) { return v == v && v - v == 0.0; }
 
 int kh_code_of(double v, int frac, unsigned width, int is_signed, int64_t *code)
 {
-    const double s = v * pow2(frac); /* exact unless it under- or overflows */
-    const double lim = pow2((int)width - (is_signed ? 1 : 0));
-    double t, rest;
+    double s, lim, t, rest;
     int64_t c;
-    if (!finite(s) || width < 1 || width > 62) return 0;
+    if (!finite(v) || width < 1 || width > 62) return 0;
+    /* Every finite v other than 0 has 2^-1074 <= |v| < 2^1024. So from frac >= 1136 on, |v| 2^frac
+       >= 2^62 fits no word, and from frac <= -1025 on, |v| 2^frac < 1/2 rounds to 0; in between
+       the scaling goes in two steps of at most 2^568, each exact but for an underflow or overflow
+       that the exact product would have too (both steps go the same way). */
+    if (v == 0.0 || frac <= -1025) {
+        *code = 0;
+        return 1;
+    }
+    if (frac >= 1136) return 0;
+    s = v * pow2(frac / 2) * pow2(frac - frac / 2);
+    lim = pow2((int)width - (is_signed ? 1 : 0));
+    if (!finite(s)) return 0;
     if (!(s >= (is_signed ? -lim - 0.5 : -0.5) && s <= lim)) return 0; /* the cast below is defined */
     c = (int64_t)s;   /* toward zero */
     t = (double)c;    /* exact: |s| <= 2^62 */

@@ -35,13 +35,25 @@ unsigned kh_out_words(const kh_core *c) { return words_of(c->out_bits, c->n_out)
 
 static uint64_t mask_of(unsigned bits) { return bits >= 64 ? ~(uint64_t)0 : ((uint64_t)1 << bits) - 1u; }
 
+/* A layout the item words can hold: at most KH_MAX_FIELDS fields of 1 to 64 bits in at most
+   KH_MAX_WORDS words. Outside 1..64 a field's words (words_of) and the item layout's (one word,
+   or two above 32 bits) would disagree, and more words than that overrun a KH_MAX_WORDS buffer. */
+static int layout_ok(const uint8_t *bits, unsigned n)
+{
+    unsigned i;
+    if (!bits || n > KH_MAX_FIELDS) return 0;
+    for (i = 0; i < n; i++)
+        if (bits[i] < 1u || bits[i] > 64u) return 0;
+    return words_of(bits, n) <= KH_MAX_WORDS;
+}
+
 /* the item layout is kh_items.h's (the HLS tops use it too); it walks up to KH_ITEM_MAX_FIELDS */
 typedef char kh_fields_fit_the_item_layout[KH_MAX_FIELDS <= KH_ITEM_MAX_FIELDS ? 1 : -1];
 
 int kh_pack(const uint8_t *bits, unsigned n, const uint64_t *fields, uint32_t *words)
 {
     unsigned i;
-    if (n > KH_MAX_FIELDS) return KH_E_ARG;
+    if (!layout_ok(bits, n) || !fields || !words) return KH_E_ARG;
     for (i = 0; i < n; i++)
         if (fields[i] & ~mask_of(bits[i])) return KH_E_RANGE;
     kh_item_to_words(bits, n, fields, words);
@@ -52,7 +64,7 @@ int kh_unpack(const uint8_t *bits, unsigned n, const uint32_t *words, uint64_t *
 {
     uint32_t back[KH_MAX_WORDS];
     unsigned i;
-    if (n > KH_MAX_FIELDS || words_of(bits, n) > KH_MAX_WORDS) return KH_E_ARG;
+    if (!layout_ok(bits, n) || !words || !fields) return KH_E_ARG;
     /* the fields keep each one's low bits; packed again, they give the words back only if no
        word had bits above its field */
     kh_item_from_words(bits, n, words, fields);
@@ -74,8 +86,7 @@ int64_t kh_signed_of(uint64_t field, unsigned bits) { return kh_item_signed(fiel
 
 static int core_ok(const kh_core *c)
 {
-    return c && c->n_in && c->n_out && c->n_in <= KH_MAX_FIELDS && c->n_out <= KH_MAX_FIELDS &&
-           kh_in_words(c) <= KH_MAX_WORDS && kh_out_words(c) <= KH_MAX_WORDS;
+    return c && c->n_in && c->n_out && layout_ok(c->in_bits, c->n_in) && layout_ok(c->out_bits, c->n_out);
 }
 
 static void clear(kh_dev *d, const kh_core *c)

@@ -94,7 +94,9 @@ typedef struct {
 } kh_counters;
 int kh_read_counters(kh_dev *d, kh_counters *k);
 
-/* fields (raw, each below 2^bits) -> the item's words; KH_E_RANGE if one has bits above */
+/* fields (raw, each below 2^bits) -> the item's words; KH_E_RANGE if one has bits above.
+   Both: KH_E_ARG for more than KH_MAX_FIELDS fields, a width outside 1..64, more than
+   KH_MAX_WORDS words, or a null pointer (nothing written). */
 int kh_pack(const uint8_t *bits, unsigned n, const uint64_t *fields, uint32_t *words);
 /* words -> fields; KH_E_RANGE if a word has bits above its field (never from a wrapper) */
 int kh_unpack(const uint8_t *bits, unsigned n, const uint32_t *words, uint64_t *fields);

@@ -42,6 +42,37 @@ TEST(Driver, PackPutsEachFieldInItsWordsAndRefusesBitsAboveItsWidth)
     EXPECT_EQ(kh_unpack(bits, 4, w, back), KH_E_RANGE);
 }
 
+TEST(Driver, PackAndUnpackRefuseLayoutsTheWordsCannotHoldAndWriteNothing)
+{
+    uint8_t bits[KH_MAX_FIELDS + 1];
+    uint64_t f[KH_MAX_FIELDS + 1] = {0}, back[KH_MAX_FIELDS + 1];
+    uint32_t w[2 * KH_MAX_FIELDS + 2];
+    const auto refused = [&](unsigned n, const char* what) {
+        for (uint32_t& x : w) x = 0xa5a5a5a5u;
+        EXPECT_EQ(kh_pack(bits, n, f, w), KH_E_ARG) << what;
+        for (uint32_t x : w) EXPECT_EQ(x, 0xa5a5a5a5u) << what << ": kh_pack wrote a word";
+        for (uint64_t& x : back) x = 7;
+        EXPECT_EQ(kh_unpack(bits, n, w, back), KH_E_ARG) << what;
+        for (uint64_t x : back) EXPECT_EQ(x, 7u) << what << ": kh_unpack wrote a field";
+    };
+    for (uint8_t& b : bits) b = 8;
+    refused(KH_MAX_FIELDS + 1, "25 fields");
+    for (uint8_t& b : bits) b = 64;
+    refused(KH_MAX_FIELDS, "24 fields of 64 bits: 48 words");
+    refused(KH_MAX_WORDS / 2 + 1, "17 fields of 64 bits: 34 words");
+    EXPECT_EQ(kh_pack(bits, KH_MAX_WORDS / 2, f, w), KH_OK) << "16 fields of 64 bits: 32 words";
+    bits[0] = 0;
+    refused(1, "a 0-bit field");
+    bits[0] = 65;
+    refused(1, "a 65-bit field");
+    bits[0] = 8;
+    EXPECT_EQ(kh_pack(nullptr, 1, f, w), KH_E_ARG);
+    EXPECT_EQ(kh_pack(bits, 1, nullptr, w), KH_E_ARG);
+    EXPECT_EQ(kh_pack(bits, 1, f, nullptr), KH_E_ARG);
+    EXPECT_EQ(kh_unpack(bits, 1, nullptr, back), KH_E_ARG);
+    EXPECT_EQ(kh_unpack(bits, 1, w, nullptr), KH_E_ARG);
+}
+
 TEST(Driver, SignedFieldsRoundTripAtTheirEdgesAndSayWhenTheyDoNotFit)
 {
     int fits = 0;
@@ -169,6 +200,28 @@ TEST(Driver, OpenChecksTheIdentityResetsTheDeviceAndSelectsRegisterData)
     EXPECT_EQ(kh_open_bus(&d, &kOne, &bus), KH_E_BUS);
     EXPECT_EQ(kh_open_bus(&d, nullptr, &bus), KH_E_ARG);
     EXPECT_EQ(kh_open_model(&d, &kOne), KH_E_ARG);  // no model
+}
+
+TEST(Driver, OpenRefusesACoreWhoseFieldsTheWordsCannotHold)
+{
+    Scripted s;
+    kh_bus bus = s.bus();
+    kh_dev d;
+    for (uint8_t width : {0, 65}) {
+        for (int out : {0, 1}) {
+            kh_core c = kOne;
+            (out ? c.out_bits : c.in_bits)[0] = width;
+            s.written.clear();
+            EXPECT_EQ(kh_open_bus(&d, &c, &bus), KH_E_ARG) << int(width) << (out ? " out" : " in");
+            EXPECT_TRUE(s.written.empty()) << "a refused open wrote to the device";
+        }
+    }
+    kh_core wide = kOne;  // 17 fields of 64 bits: 34 words
+    wide.n_in = KH_MAX_WORDS / 2 + 1;
+    for (unsigned i = 0; i < wide.n_in; i++) wide.in_bits[i] = 64;
+    EXPECT_EQ(kh_open_bus(&d, &wide, &bus), KH_E_ARG);
+    wide.n_in = KH_MAX_WORDS / 2;  // 32 words: the most there is room for
+    EXPECT_EQ(kh_open_bus(&d, &wide, &bus), KH_OK);
 }
 
 TEST(Driver, ADeviceThatFailedToOpenRefusesEveryCall)

@@ -5,6 +5,7 @@
 // simulated device are in tests/cosim/test_axi.cpp. Runs in the sanitizer and cross builds.
 #include <gtest/gtest.h>
 
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -267,6 +268,39 @@ TEST(KernelsDouble, CodesRoundToNearestEvenAndRefuseWhatDoesNotFit)
     EXPECT_EQ(kh_code_of(NAN, 0, 8, 1, &code), 0);
     EXPECT_EQ(kh_code_of(INFINITY, 0, 8, 1, &code), 0);
     EXPECT_EQ(kh_code_of(-INFINITY, 0, 8, 1, &code), 0);
+}
+
+TEST(KernelsDouble, CodeOfIsExactAtEveryScaleAndRefusesWidthsOutside1To62)
+{
+    // expected codes by hand: v 2^frac is a power of two (or 3/4, 3/8) in each case
+    struct Case {
+        double v;
+        int frac;
+        unsigned width;
+        int is_signed, fits;
+        int64_t code;
+    };
+    const Case cases[] = {
+        {0x1p-1074, 1100, 32, 1, 1, (int64_t)1 << 26},  // 2^1100 alone is not a double
+        {0x1p-1074, 1135, 62, 0, 1, (int64_t)1 << 61},  {0x1p-1074, 1135, 62, 1, 0, 0},  // 2^61
+        {0x1p-1074, 1136, 62, 0, 0, 0},                // 2^62
+        {0x1.8p1023, -1024, 8, 1, 1, 1},               // 0.75
+        {0x1.8p1023, -1025, 8, 1, 1, 0},               // 0.375
+        {-0x1.8p1023, -1024, 8, 1, 1, -1},             // -0.75
+        {0x1p1023, -1024, 8, 1, 1, 0},                 // 0.5: ties to even
+        {0.0, INT_MAX, 8, 1, 1, 0},                    {-0.0, INT_MIN, 8, 0, 1, 0},
+        {1.0, INT_MIN, 8, 1, 1, 0},                    {-3.0, INT_MIN, 8, 0, 1, 0},
+        {1.0, INT_MAX, 62, 0, 0, 0},                   {-1.0, INT_MAX, 62, 1, 0, 0},
+        {1.0, 0, 62, 1, 1, 1},                         {1.0, 0, 1, 0, 1, 1},
+        {1.0, 0, 0, 0, 0, 0},                          {1.0, 0, 63, 1, 0, 0},  // widths outside 1..62
+        {0.0, 0, 0, 1, 0, 0},                          {0.0, 0, 63, 0, 0, 0},
+    };
+    for (const Case& c : cases) {
+        int64_t code = 12345;
+        EXPECT_EQ(kh_code_of(c.v, c.frac, c.width, c.is_signed, &code), c.fits)
+            << c.v << " * 2^" << c.frac << " in " << c.width << (c.is_signed ? " signed" : " unsigned");
+        EXPECT_EQ(code, c.fits ? c.code : 12345) << c.v << " * 2^" << c.frac;  // untouched when refused
+    }
 }
 
 TEST(KernelsDouble, DhPosesAreTheCodesExactValuesAndLimitsGiveOutOfRange)
