@@ -159,6 +159,7 @@ TEST(Driver, ModelBackendEqualsTheCordicModelCalledDirectly)
 struct Scripted {
     uint32_t id = 0x1234u, status = KH_AXI_STATUS_TX_SPACE, ctrl = KH_AXI_CTRL_AP_IDLE, results = 0;
     int fail_at = -1;  // this offset's accesses give KH_E_BUS
+    int rx_avail_for = -1;  // if >= 0: STATUS shows RX_AVAIL for that many more reads, then not
     std::map<uint32_t, int> reads, writes;
     std::vector<std::pair<uint32_t, uint32_t>> written;
     static int rd(void* c, uint32_t off, uint32_t* v)
@@ -169,6 +170,8 @@ struct Scripted {
         *v = off == KH_AXI_ID ? s->id : off == KH_AXI_STATUS ? s->status : off == KH_AXI_CTRL ? s->ctrl
              : off == KH_AXI_RESULTS                     ? s->results
                                                          : 0u;
+        if (off == KH_AXI_STATUS && s->rx_avail_for >= 0)
+            *v = s->rx_avail_for-- > 0 ? *v | KH_AXI_STATUS_RX_AVAIL : *v & ~(uint32_t)KH_AXI_STATUS_RX_AVAIL;
         return KH_OK;
     }
     static int wr(void* c, uint32_t off, uint32_t v)
@@ -307,6 +310,54 @@ TEST(Driver, ABusErrorInTheMiddleOfABatchIsReturned)
     s.fail_at = -1;
     EXPECT_EQ(kh_reset(&d), KH_OK);
     EXPECT_EQ(kh_submit(&d, &in, 1, &out), KH_OK);
+}
+
+TEST(Driver, AFailedResetOrModeWriteIsABusErrorAndAFailedOpenLeavesTheDeviceClosed)
+{
+    for (int off : {KH_AXI_CTRL, KH_AXI_MODE}) {
+        Scripted s;
+        kh_bus bus = s.bus();
+        kh_dev d;
+        s.fail_at = off;
+        EXPECT_EQ(kh_open_bus(&d, &kOne, &bus), KH_E_BUS) << off;
+        s.fail_at = -1;
+        uint32_t in = 5, out = 0;
+        EXPECT_EQ(kh_submit(&d, &in, 1, &out), KH_E_ARG) << off;  // not open
+        ASSERT_EQ(kh_open_bus(&d, &kOne, &bus), KH_OK);
+        s.fail_at = off;
+        EXPECT_EQ(kh_reset(&d), KH_E_BUS) << off;
+    }
+}
+
+TEST(Driver, AResultStillWaitingWhenTheWrapperSaysDoneIsAProtocolError)
+{
+    for (int waiting : {0, 1}) {
+        Scripted s;
+        kh_bus bus = s.bus();
+        kh_dev d;
+        ASSERT_EQ(kh_open_bus(&d, &kOne, &bus), KH_OK);
+        uint32_t in = 5, out = 0;
+        ASSERT_EQ(kh_submit(&d, &in, 1, &out), KH_OK);
+        s.ctrl = KH_AXI_CTRL_AP_DONE | KH_AXI_CTRL_AP_IDLE;
+        s.results = 1;
+        // the first STATUS read lets the one item in and its result out; the second, after done,
+        // shows whether another result is waiting
+        s.rx_avail_for = 1 + waiting;
+        EXPECT_EQ(kh_poll(&d), waiting ? KH_E_PROTOCOL : KH_OK) << waiting;
+        EXPECT_EQ(s.reads[KH_AXI_RXDATA], 1) << waiting;
+    }
+}
+
+TEST(Driver, ModelBackendRefusesAResultWiderThanItsField)
+{
+    kh_core c = kOne;
+    c.model = [](const void*, const uint64_t* in, uint64_t* out) { out[0] = in[0] << 1; };  // 8 bits in, 9 out
+    kh_dev d;
+    ASSERT_EQ(kh_open_model(&d, &c), KH_OK);
+    uint32_t in[2] = {0x7f, 0x80}, out[2] = {0, 0};
+    EXPECT_EQ(kh_run(&d, in, 1, out, 0), KH_OK);  // 0xfe fits
+    EXPECT_EQ(out[0], 0xfeu);
+    EXPECT_EQ(kh_run(&d, in, 2, out, 0), KH_E_RANGE);  // 0x100 does not
 }
 
 TEST(Driver, ErrorCodesHaveNames)
