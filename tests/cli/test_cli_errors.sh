@@ -101,4 +101,23 @@ run "0 0 -100 0 0 -100
 [ $rc -eq 0 ] && [ "$(field 1 11)" = singular ] && [ "$(field 1 12)" = singular ] && [ "$(field 1 5)" = nan ] \
     && [ "$(field 1 10)" = nan ] && pass "ik --l1 0: a reachable foot is singular, side angles nan" \
     || fail "ik --l1 0 (rc $rc)"
+# floating point: joint values within the limits but outside the sin/cos units' |q| < 2^10
+cat > "$T/wide.yaml" <<'EOF2'
+name: wide
+convention: standard
+angle_unit: rad
+length_unit: m
+links:
+  - {joint: revolute, a: 1, alpha: 0, d: 0, limits: [-2000, 2000]}
+EOF2
+run "1024
+1023.9
+-1024
+0.5
+" fk --robot "$T/wide.yaml" --arith fp32
+[ $rc -eq 0 ] && [ "$(rows)" = 4 ] && [ "$(field 1 13)" = out_of_range ] && [ "$(field 1 1)" = nan ] \
+    && [ "$(field 3 13)" = out_of_range ] && [ "$(field 3 12)" = nan ] && [ "$(field 2 13)" = ok ] \
+    && [ "$(field 4 13)" = ok ] && near "$(field 4 1)" 0.8775825618903728 1e-6 \
+    && pass "fk --arith fp32: |q| >= 2^10 within the limits is out_of_range (12 x nan), below it ok" \
+    || fail "fk fp32 beyond the sin/cos domain (rc $rc)"
 echo "all $n checks passed"
