@@ -71,7 +71,10 @@ class StallPipe:
 def _mult18(name: str, width: int, a: str, aw: int, b: str, bw: int) -> list[str]:
     """One MULT18X18D, unsigned, product in its output register (TN1267's REG_OUTPUT on CLK0,
     CE0; no reset, like the fabric register it stands for; GSR off for the same reason). The
-    outputs other than P (cascade and register read-back) stay open."""
+    outputs other than P (cascade and register read-back) stay open, and so do the inputs of the
+    other clocks and the cascade inputs SRIA/SRIB: those have no route from the fabric, so
+    nextpnr cannot tie them to 0 (a run with them tied failed to route $PACKER_GND_NET, as in
+    nextpnr issue 208), and Yosys's own ECP5 multiplier map leaves them open too."""
     def pad(x, w):
         return f"{{{MULT18_W - w}'d0, {x}}}" if w < MULT18_W else x
     L = [f"    wire [{MULT18_W - 1}:0] {name}_ma = {pad(a, aw)};",
@@ -80,6 +83,7 @@ def _mult18(name: str, width: int, a: str, aw: int, b: str, bw: int) -> list[str
          f"    wire [{2 * MULT18_W - 1}:0] {name}_mp;",
          "    /* verilator lint_on UNUSEDSIGNAL */",
          f"    assign {name} = {name}_mp[{width - 1}:0];",
+         "    /* verilator lint_off PINMISSING */  // the other clocks and the cascade inputs: open",
          "    MULT18X18D #(.REG_OUTPUT_CLK(\"CLK0\"), .REG_OUTPUT_CE(\"CE0\"), .REG_OUTPUT_RST(\"RST0\"),",
          f"                 .GSR(\"DISABLED\")) {name}_m ("]
     pins = [f".A{i}({name}_ma[{i}])" for i in range(MULT18_W)] + \
@@ -87,11 +91,10 @@ def _mult18(name: str, width: int, a: str, aw: int, b: str, bw: int) -> list[str
            [f".C{i}(1'b0)" for i in range(MULT18_W)] + \
            [".SIGNEDA(1'b0)", ".SIGNEDB(1'b0)", ".SOURCEA(1'b0)", ".SOURCEB(1'b0)",
             ".CLK0(clk)", ".CE0(en)", ".RST0(1'b0)"] + \
-           [f".{p}{i}(1'b0)" for p in ("CLK", "CE", "RST") for i in (1, 2, 3)] + \
-           [f".SRI{p}{i}(1'b0)" for p in "AB" for i in range(MULT18_W)] + \
            [f".P{i}({name}_mp[{i}])" for i in range(2 * MULT18_W)]
     for i in range(0, len(pins), 9):
         L.append("        " + ", ".join(pins[i:i + 9]) + ("," if i + 9 < len(pins) else ");"))
+    L.append("    /* verilator lint_on PINMISSING */")
     return L
 
 
