@@ -16,6 +16,7 @@ import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
+import report_cosim  # noqa: E402
 import synth_results  # noqa: E402
 from report_run import run  # noqa: E402
 
@@ -90,9 +91,8 @@ def main():
     for v in ("pipe", "fold"):
         p = sh([os.path.join(b, "bin", f"cosim_biped_ik8_{v}")])
         ok &= p.returncode == 0
-        m = re.search(r"measured latency (\d+) cycles", p.stdout)
-        ii = re.search(r"II ([\d.]+) cycles", p.stdout)
-        lat[v] = (int(m.group(1)) if m else None, float(ii.group(1)) if ii else (1.0 if v == "pipe" else None))
+        c = report_cosim.parse(p.stdout)
+        lat[v] = (c["latency"], c["ii"])
     # results that stand for the sources as they are (build/synth or kept in results/synth)
     syn = {v: synth_results.current(os.path.abspath(args.build), "ik8", v) for v in ("pipe", "fold")}
     print("\n## Table 2: latency (us); ours measured in Verilator, in ns at our ECP5 Fmax\n")

@@ -19,6 +19,7 @@ import sys
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 import synth_results  # noqa: E402
+import report_cosim  # noqa: E402
 from report_run import run  # noqa: E402
 GAINS = [("cv32_none", "none"), ("cv32_binomial", "binomial (seed 000)"), ("cv32", "csd constant"),
          ("cv32_mult", "multiplier")]
@@ -46,14 +47,9 @@ def cosim(build, vectors):
         name = os.path.basename(exe)[len("cosim_cordic_"):]
         core, variant = name.rsplit("_", 1)
         p = run([exe] + (["--vectors", str(vectors)] if vectors else []))
-        runs = re.findall(r"(\d+) vectors, (\d+) cycles, (\d+) mismatches, (\d+) vectors/s", p.stdout)
-        lat = re.search(r"measured latency (\d+) cycles", p.stdout)
-        ii = re.search(r"II ([\d.]+) cycles per result", p.stdout)
-        res[(core, variant)] = {
-            "passed": p.returncode == 0,
-            "vectors": sum(int(r[0]) for r in runs), "mismatches": sum(int(r[2]) for r in runs) if runs else None,
-            "rate": int(runs[0][3]) if runs else 0, "latency": int(lat.group(1)) if lat else None,
-            "ii": (float(ii.group(1)) if ii else 1.0) if p.returncode == 0 else None}
+        c = report_cosim.parse(p.stdout)
+        res[(core, variant)] = dict(c, passed=p.returncode == 0,
+                                    ii=c["ii"] if p.returncode == 0 else None)
     return res
 
 

@@ -18,21 +18,36 @@ import sys
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 from report_run import run as run_once  # noqa: E402
-VEC = re.compile(r"^\[cosim\] .*?(\d+) (?:vectors|transactions), \d+ cycles, (\d+) mismatches", re.M)
-LAT = re.compile(r"measured latency (\d+) cycles.*?\(II = ([\d.]+)\)")
+# The lines tests/cosim/cosim.h and the programs print; every report table that shows cosimulation
+# counts reads them through parse() alone.
+VEC = re.compile(r"^\[cosim\] .*?(\d+) vectors, \d+ cycles, (\d+) mismatches, (\d+) vectors/s", re.M)
+LAT = re.compile(r"^\[cosim\] measured latency (\d+) cycles, (?:.*\(II = ([\d.]+)\)|II ([\d.]+) cycles per)", re.M)
 AXI = re.compile(r"^\[axi\] .*?(\d+) (?:results|words) equal", re.M)
 GT = re.compile(r"^\[==========\] (\d+) tests? from .* ran", re.M)
 
 
+def parse(stdout):
+    """Counts from one cosimulation program's output: vectors and mismatches summed over its runs,
+    the first random run's vectors/s, the measured latency and II (None where not printed)."""
+    runs = VEC.findall(stdout)
+    axi = AXI.findall(stdout)  # a bus mismatch fails its test, so equal words are the vectors
+    lat = LAT.search(stdout)
+    n = GT.search(stdout)
+    return {"tests": int(n.group(1)) if n else 0, "runs": len(runs) + len(axi),
+            "vectors": sum(int(v) for v, _, _ in runs) + sum(int(v) for v in axi),
+            "mismatches": sum(int(m) for _, m, _ in runs),
+            "rate": int(runs[0][2]) if runs else None,
+            "latency": int(lat.group(1)) if lat else None,
+            "ii": float(lat.group(2) or lat.group(3)) if lat else None}
+
+
 def run(exe):
     p = run_once([exe])
-    vec = VEC.findall(p.stdout) + [(n, "0") for n in AXI.findall(p.stdout)]  # a bus mismatch fails its test
-    lat = LAT.search(p.stdout)
-    n = GT.search(p.stdout)
-    return {"name": os.path.basename(exe)[len("cosim_"):], "ok": p.returncode == 0,
-            "tests": int(n.group(1)) if n else 0, "runs": len(vec),
-            "vectors": sum(int(v) for v, _ in vec), "mismatches": sum(int(m) for _, m in vec),
-            "latency": int(lat.group(1)) if lat else None, "ii": lat.group(2) if lat else None}
+    return dict(parse(p.stdout), name=os.path.basename(exe)[len("cosim_"):], ok=p.returncode == 0)
+
+
+def fmt_ii(ii):
+    return "-" if ii is None else f"{ii:g}"
 
 
 def main():
@@ -53,7 +68,7 @@ def main():
     print("|---|---|---|---|---|---|---|")
     for r in res:
         print(f"| {r['name']} | {r['tests']} | {'yes' if r['ok'] else '**no**'} | {r['vectors']:,} | "
-              f"{r['mismatches']} | {r['latency'] if r['latency'] is not None else '-'} | {r['ii'] or '-'} |")
+              f"{r['mismatches']} | {r['latency'] if r['latency'] is not None else '-'} | {fmt_ii(r['ii'])} |")
     tot = sum(r["vectors"] for r in res)
     bad = sum(r["mismatches"] for r in res)
     print(f"\n{len(res)} programs, {sum(r['ok'] for r in res)} passed; {tot:,} vectors compared, {bad} mismatches.\n")

@@ -335,6 +335,10 @@ if(KH_WITH_RTL)
   find_program(KH_YOSYS yosys REQUIRED)
   add_test(NAME rtl_addsub_equiv COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/addsub_equiv.sh ${KH_GEN_DIR}/dh)
   set_tests_properties(rtl_addsub_equiv PROPERTIES LABELS "cosim")
+  # make report's one parser of the cosimulations' output reads every program's lines
+  add_test(NAME report_reads_every_cosim_programs_counts_latency_and_ii
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/cosim/check_report_parse.py ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(report_reads_every_cosim_programs_counts_latency_and_ii PROPERTIES LABELS "cosim")
 endif()
 # the HLS-subset checker of make lint: each planted violation found, hls/ clean
 add_test(NAME lint_hls_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/test_hls_check.py

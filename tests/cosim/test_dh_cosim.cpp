@@ -177,7 +177,7 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
 #else
     // without stalls and with every joint in range, each pose takes the generator's count
     const double ii = (double)r.cycles / (double)n;
-    std::printf("[cosim] measured latency %llu cycles, %.2f clocks per pose (generator: %d, %d)\n",
+    std::printf("[cosim] measured latency %llu cycles, II %.2f cycles per pose (generator: %d, %d)\n",
                 (unsigned long long)r.first_latency, ii, KH_FOLD_LATENCY, KH_CYCLES);
     EXPECT_EQ(r.first_latency, (uint64_t)KH_FOLD_LATENCY);
     EXPECT_EQ(r.cycles, n * KH_CYCLES) << "n poses in n times the clocks per pose";
