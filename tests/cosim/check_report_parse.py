@@ -45,7 +45,7 @@ def check(exe):
         bad.append(f"{name}: no latency ({c})")
     pipelined = not {"fold", "serial", "sched"} & set(name.split("_"))
     if c["ii"] is None or (pipelined and c["ii"] != 1.0) or (not pipelined and c["ii"] <= 1.0):
-        bad.append(f"{name}: II {c['ii']} for a {'pipelined' if pipelined else 'folded or scheduled'} core")
+        bad.append(f"{name}: II {c['ii']} for a {'pipelined' if pipelined else 'folded, serial or scheduled'} core")
     return bad
 
 
