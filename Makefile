@@ -127,7 +127,7 @@ bench: build
 
 # the measured report (issue 7, in progress): the seed tables side by side, make bench's results
 # and plots, in $(BUILD)/report/REPORT.md; matplotlib from the build venv
-report: bench
+report: bench rtl
 	$(BUILD)/venv/bin/python scripts/report.py --build $(BUILD)
 
 synth-all: rtl

@@ -4,11 +4,15 @@ results that stand for its sources as they are (scripts/synth_results.py).
 
     scripts/report_synth.py [--build build] [--jobs 2] [--no-run]
 
-It first synthesizes, --jobs at a time, every core of the quick set (the CORDIC cores, both
-variants: under three minutes each) that has no current result in build/synth, so a clean
-build measures them in this run. The kernels take from ten minutes to two hours each (the fp32
-kernel's place and route alone 96 minutes), past make report's budget; their rows show the
-result kept under results/synth/ when its fingerprint still matches, with its date, and say so.
+It first synthesizes, --jobs at a time and the longest first, every core of the quick set (the
+CORDIC cores, both variants, but for the three pipelined gain-compensation alternatives) that has
+no current result in build/synth, so a clean build measures them in this run. The kernels take
+from ten minutes to two hours each (the fp32 kernel's place and route alone 96 minutes), past
+make report's budget; their rows show the result kept under results/synth/ when its
+fingerprint still matches, with its date, and say so. So do the three gain-compensation
+pipelines (cv32_none, cv32_mult, cv32_binomial): with them the report took 29m45s after a clean
+build on 2 cores (2026-12-21; their synthesis 250 to 380 s each), at the 30 minutes it must
+stay under; without them about 8 minutes less.
 Prints the Markdown table; writes build/report/synth_table.json for the plots.
 """
 import argparse
@@ -23,6 +27,17 @@ sys.path.insert(0, os.path.join(TOP, "scripts"))
 import synth_results  # noqa: E402
 
 QUICK = ("cordic",)
+# quick-set cores shown from results/synth/ instead (the docstring says why)
+KEPT_ONLY = {("cv32_none", "pipe"), ("cv32_mult", "pipe"), ("cv32_binomial", "pipe")}
+
+
+def longest_first(cv):
+    """Order of the quick set: pipelined and wider cores take longest (32-bit pipelines 3 to 6
+    minutes, the folded and narrow ones under one), so they start first and the two jobs end
+    together."""
+    core, variant = cv
+    width = int("".join(ch for ch in core.split("_")[0] if ch.isdigit()) or 0)
+    return (variant != "pipe", -width, core)
 
 
 def run_one(build, core, variant):
@@ -47,7 +62,8 @@ def main():
     build = os.path.abspath(a.build)
     cores = synth_results.every_core(build)
     if not a.no_run:
-        todo = [(c, v) for k, c, v in cores if k in QUICK and not placed_here(build, c, v)]
+        todo = sorted(((c, v) for k, c, v in cores if k in QUICK and (c, v) not in KEPT_ONLY
+                       and not placed_here(build, c, v)), key=longest_first)
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
             list(ex.map(lambda cv: run_one(build, *cv), todo))
     rows, kept, missing = [], set(), []
