@@ -65,7 +65,8 @@ def synth(build, cores):
 def fmt(v, nd=0):
     if v is None:
         return "-"
-    return f"{v:,.{nd}f}" if isinstance(v, float) else f"{v:,}"
+    # nd places for a measured float; nextpnr reports a round Fmax (160 MHz) as an integer
+    return f"{float(v):,.{nd}f}" if nd or isinstance(v, float) else f"{v:,}"
 
 
 def main():
