@@ -259,9 +259,13 @@ def main():
              "Written by `make report` (scripts/report.py). Every number of ours below was measured "
              "by that run; the seeds' and the peers' numbers are quoted from the papers, as each "
              "table says.\n"]
-    for s in ("report_cores.py", "report_biped.py", "report_dh.py", "report_fp.py", "report_synth.py",
-              "report_cosim.py"):
+    # the synthesis runs first: the seed tables show its results (build/synth) in their own
+    # columns, and before it a clean build has none to show
+    synth_table = run_script("report_synth.py", build)
+    for s in ("report_cores.py", "report_biped.py", "report_dh.py", "report_fp.py"):
         parts.append(run_script(s, build))
+    parts.append(synth_table)
+    parts.append(run_script("report_cosim.py", build))
     bench = os.path.join(build, "bench", "BENCH.md")
     if os.path.exists(bench):
         parts.append(open(bench).read().replace("# make bench", "## make bench", 1))
