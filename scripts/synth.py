@@ -168,8 +168,9 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
     log = os.path.join(d, "nextpnr.log")
     # nextpnr runs in d with paths relative to it: YoWASP mounts a temporary directory of its own
     # at /tmp, so an absolute path to a tree under /tmp names a file it cannot see
-    cmd = [npr, "--85k", "--package", "CABGA381", "--json", "ecp5.json", "--freq", str(freq), "--speed", str(speed),
-           "--seed", str(seed), "--router", router, "--timing-allow-fail", "--report", "nextpnr_report.json"]
+    cmd = [npr, "--85k", "--package", "CABGA381", "--json", os.path.relpath(js, d), "--freq", str(freq),
+           "--speed", str(speed), "--seed", str(seed), "--router", router, "--timing-allow-fail",
+           "--report", os.path.relpath(rep, d)]
     s2, (rc,) = run_all([(cmd, log)], d, check=False)
     if rc != 0:
         # a design larger than the device is a result (its cell counts above), not a failure
