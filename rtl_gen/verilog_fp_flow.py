@@ -59,17 +59,34 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict) -> t
     timed += [ready[f"D{t}"] for t in trig]
     t_out = max(timed) if timed else 0
     P = vpipe.StallPipe()
-    taps: dict = {}            # value -> delays needed
+    taps: dict = {}            # value -> (width, delays needed by the shared chain)
+    # Units that take one value at one delay each get their own copy of its last register
+    # (vpipe.kept_reg): one shared register and the operand decode built on it drove units on
+    # both sides of the device, the placed kernel's critical path (docs/fp.md). A value taken
+    # straight from a unit's output (delay 0) has no register of ours to copy.
+    takers: dict = {}          # (value, delay) -> units that take it there
+    for res, _, a, b in flow.nodes:
+        for x in {_name(y) for y in (a, b) if y is not None}:
+            if ready[x] is not None and start[res] > ready[x]:
+                takers.setdefault((x, start[res] - ready[x]), []).append(res)
+    copies: list = []          # (copy, value, delay)
 
-    def use(x: str, at: int, width: int = N) -> str:
+    def use(x: str, at: int, width: int = N, unit: str | None = None) -> str:
         neg, x = x.startswith("-"), _name(x)
         if ready[x] is None:
             w = f"k_{x}"
         else:
             d = at - ready[x]
             assert d >= 0, (x, at, ready[x])
-            taps.setdefault(x, (width, set()))[1].add(d)
-            w = f"y_{x}" if d == 0 else f"y_{x}_d{d - 1}"
+            if unit is not None and len(takers.get((x, d), ())) > 1:
+                w = f"y_{x}_d{d - 1}_{unit}"
+                if (w, x, d) not in copies:
+                    copies.append((w, x, d))
+                if d > 1:
+                    taps.setdefault(x, (width, set()))[1].add(d - 1)
+            else:
+                taps.setdefault(x, (width, set()))[1].add(d)
+                w = f"y_{x}" if d == 0 else f"y_{x}_d{d - 1}"
         return f"{{~{w}[{N - 1}], {w}[{N - 2}:0]}}" if neg else w
 
     nan = f"{{1'b0, {{{E}{{1'b1}}}}, 1'b1, {M - 1}'d0}}"
@@ -82,14 +99,14 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict) -> t
             units.append(f"vu_sc{res}")
             inst.append(f"    wire [{N - 1}:0] y_S{res}, y_C{res};")
             inst.append(f"    kh_fp_{f.name}_sincos_core sc{res} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), "
-                        f".i_x({use(a, at)}), .o_valid(vu_sc{res}), .o_s(y_S{res}), .o_c(y_C{res}));")
+                        f".i_x({use(a, at, unit=res)}), .o_valid(vu_sc{res}), .o_s(y_S{res}), .o_c(y_C{res}));")
             # an argument outside the domain (the unit's NaN) makes the whole pose NaN
             inst.append(f"    wire y_D{res} = y_S{res} == {nan};")
         else:
             units.append(f"vu_{res}")
             inst.append(f"    wire [{N - 1}:0] y_{res};")
             inst.append(f"    kh_fp_{f.name}_{op}_core u_{res} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), "
-                        f".i_a({use(a, at)}), .i_b({use(b, at)}), .o_valid(vu_{res}), .o_y(y_{res}));")
+                        f".i_a({use(a, at, unit=res)}), .i_b({use(b, at, unit=res)}), .o_valid(vu_{res}), .o_y(y_{res}));")
     outs = [use(x, t_out) for _, x in flow.outs]
     doms = [use(f"D{t}", t_out, 1) for t in trig]
     dom = " || ".join(doms) if doms else "1'b0"
@@ -97,6 +114,8 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict) -> t
     for x, (w, ds) in sorted(taps.items()):
         if max(ds) > 0:
             P.delay(f"y_{x}", w, f"y_{x}", max(ds))
+    for w, x, d in copies:
+        P.kept_reg(w, N, f"y_{x}" if d == 1 else f"y_{x}_d{d - 2}")
     inst.append(f"    wire dom = {dom};")
     for (o, _), v in zip(flow.outs, outs):
         P.reg(f"f_{o}", N, f"dom ? {nan} : {v}")

@@ -17,6 +17,7 @@ class StallPipe:
         self.regs: list[tuple[str, int, bool]] = []
         self.assigns: list[str] = []     # nonblocking, under en
         self.prods: list[tuple[str, int, str, int, str, int]] = []
+        self.kept: list[str] = []        # nonblocking, under en, in the kept block
         self.stages = 0
 
     def wire(self, line: str):
@@ -25,6 +26,14 @@ class StallPipe:
     def reg(self, name: str, width: int, src: str, signed: bool = False):
         self.regs.append((name, width, signed))
         self.assigns.append(f"            {name} <= {src};")
+
+    def kept_reg(self, name: str, width: int, src: str):
+        """A register that synthesis keeps as it is, though another holds the same value: each
+        unit's own copy of a shared operand, so that the copy (and the decode the unit builds
+        on it) can be placed next to that unit. In Yosys 0.23 a keep on the reg itself does not
+        hold (opt_merge still merges equal flip-flops); a keep on the always block does."""
+        self.regs.append((name, width, False))
+        self.kept.append(f"            {name} <= {src};")
 
     def delay(self, name: str, width: int, src: str, n: int, signed: bool = False) -> str:
         """src delayed by n enabled cycles; returns the name of the last register."""
@@ -58,6 +67,9 @@ class StallPipe:
     def always(self) -> list[str]:
         out = ["    always @(posedge clk) begin", "        if (en) begin", *self.assigns,
                "        end", "    end"]
+        if self.kept:
+            out += ["    (* keep *)", "    always @(posedge clk) begin", "        if (en) begin", *self.kept,
+                    "        end", "    end"]
         if self.prods:
             out.append(f"`ifdef {MULT18_DEFINE}")
             for p in self.prods:
