@@ -24,6 +24,7 @@ import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
+import synth  # noqa: E402
 import synth_results  # noqa: E402
 
 QUICK = ("cordic",)
@@ -31,13 +32,14 @@ QUICK = ("cordic",)
 KEPT_ONLY = {("cv32_none", "pipe"), ("cv32_mult", "pipe"), ("cv32_binomial", "pipe")}
 
 
-def longest_first(cv):
+def longest_first(build):
     """Order of the quick set: pipelined and wider cores take longest (32-bit pipelines 3 to 6
     minutes, the folded and narrow ones under one), so they start first and the two jobs end
-    together."""
-    core, variant = cv
-    width = int("".join(ch for ch in core.split("_")[0] if ch.isdigit()) or 0)
-    return (variant != "pipe", -width, core)
+    together. The width is the generator's (the core's description)."""
+    def key(cv):
+        core, variant = cv
+        return (variant != "pipe", -synth.find_meta(build, core)[1].get("width", 0), core)
+    return key
 
 
 def run_one(build, core, variant):
@@ -63,7 +65,7 @@ def main():
     cores = synth_results.every_core(build)
     if not a.no_run:
         todo = sorted(((c, v) for k, c, v in cores if k in QUICK and (c, v) not in KEPT_ONLY
-                       and not placed_here(build, c, v)), key=longest_first)
+                       and not placed_here(build, c, v)), key=longest_first(build))
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
             list(ex.map(lambda cv: run_one(build, *cv), todo))
     rows, kept, missing = [], set(), []
