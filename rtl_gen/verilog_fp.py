@@ -34,6 +34,7 @@ class FpFormat:
     fk5_robot: str | None = None   # the seed 002 kernels for this robot (kh_fp_fk5.h), if any
     round_stages: int = 1          # add/sub/mul: round and pack in 1 stage, or 2 (for the clock)
     sincos_sum_stages: int = 1     # sin/cos: a product's partial products summed where used, or in a stage of their own
+    operand_copies: bool = False   # kernels: each unit its own copy of an operand register it shares
 
     @property
     def n(self) -> int:
@@ -50,20 +51,24 @@ class SpecError(ValueError):
 
 def from_file(path: str) -> FpFormat:
     """A format spec: {"name": ..., "e": 2..11, "m": 4..52, "ftz": bool, "fk5_robot": name,
-    "round_stages": 1 | 2, "sincos_sum_stages": 1 | 2} (the bounds of kh_fp_fmt_ok, so that every value is exactly a double;
+    "round_stages": 1 | 2, "sincos_sum_stages": 1 | 2, "operand_copies": bool} (the bounds of kh_fp_fmt_ok, so that every value is exactly a double;
     fk5_robot, optional: generate seed 002's kernels for that robot in this format;
     round_stages, optional, default 1: add/sub/mul round and pack in one stage, or in two, one
     cycle more each for a shorter path to the clock;
     sincos_sum_stages, optional, default 1: in sin/cos, a product made of several partial
     products (a Horner step's z acc, r S) is summed in the stage that uses the sum (1), or
-    summed in a stage of its own (2), one cycle more for each such product.)"""
+    summed in a stage of its own (2), one cycle more for each such product;
+    operand_copies, optional, default false: in the pipelined kernels, units that take one value
+    at one delay each get their own copy of its last register, kept through synthesis
+    (verilog_fp_flow), for placement; more flip-flops, the same cycles.)"""
     import json
     with open(path) as fh:
         try:
             d = json.load(fh)
         except json.JSONDecodeError as ex:
             raise SpecError(f"{path}: not JSON: {ex}") from ex
-    extra = set(d) - {"name", "e", "m", "ftz", "fk5_robot", "round_stages", "sincos_sum_stages"}
+    extra = set(d) - {"name", "e", "m", "ftz", "fk5_robot", "round_stages", "sincos_sum_stages",
+                   "operand_copies"}
     if extra:
         raise SpecError(f"{path}: unknown keys {sorted(extra)}")
     name, e, m, ftz = d.get("name"), d.get("e"), d.get("m"), d.get("ftz", False)
@@ -84,13 +89,16 @@ def from_file(path: str) -> FpFormat:
     ss = d.get("sincos_sum_stages", 1)
     if ss not in (1, 2) or isinstance(ss, bool):
         raise SpecError(f"{path}: 'sincos_sum_stages' must be 1 or 2, not {ss!r}")
-    return FpFormat(name, e, m, ftz, rb, rs, ss)
+    oc = d.get("operand_copies", False)
+    if not isinstance(oc, bool):
+        raise SpecError(f"{path}: 'operand_copies' must be true or false, not {oc!r}")
+    return FpFormat(name, e, m, ftz, rb, rs, ss, oc)
 
 
 def spec_dict(f: FpFormat) -> dict:
     """The format as its spec file gives it (for the banners), fk5_robot aside."""
     return {"name": f.name, "e": f.e, "m": f.m, "ftz": f.ftz, "round_stages": f.round_stages,
-            "sincos_sum_stages": f.sincos_sum_stages}
+            "sincos_sum_stages": f.sincos_sum_stages, "operand_copies": f.operand_copies}
 
 
 def header(f: FpFormat, banner: str, latencies: dict, extra: list | None = None) -> str:

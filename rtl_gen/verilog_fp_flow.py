@@ -60,12 +60,12 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict) -> t
     t_out = max(timed) if timed else 0
     P = vpipe.StallPipe()
     taps: dict = {}            # value -> (width, delays needed by the shared chain)
-    # Units that take one value at one delay each get their own copy of its last register
-    # (vpipe.kept_reg): one shared register and the operand decode built on it drove units on
-    # both sides of the device, the placed kernel's critical path (docs/fp.md). A value taken
-    # straight from a unit's output (delay 0) has no register of ours to copy.
+    # With f.operand_copies, units that take one value at one delay each get their own copy of
+    # its last register (vpipe.kept_reg): one shared register and the operand decode built on it
+    # drove units on both sides of the device, a placed kernel's critical path (docs/fp.md). A
+    # value taken straight from a unit's output (delay 0) has no register of ours to copy.
     takers: dict = {}          # (value, delay) -> units that take it there
-    for res, _, a, b in flow.nodes:
+    for res, _, a, b in flow.nodes if f.operand_copies else ():
         for x in {_name(y) for y in (a, b) if y is not None}:
             if ready[x] is not None and start[res] > ready[x]:
                 takers.setdefault((x, start[res] - ready[x]), []).append(res)

@@ -1,17 +1,20 @@
 #!/usr/bin/env python3
-"""Proves that units of a floating-point dataflow pipeline (rtl_gen/verilog_fp_flow.py) which take
-one value at one delay each have a register of their own after synthesis, not one shared flip-flop
-(Yosys's opt_merge merges equal flip-flops unless they are kept).
+"""Proves that, with a format's operand_copies on, units of a floating-point dataflow pipeline
+(rtl_gen/verilog_fp_flow.py) which take one value at one delay each have a register of their own
+after synthesis, not one shared flip-flop (Yosys's opt_merge merges equal flip-flops unless they
+are kept).
 
-1. Every generated pipeline under GEN_DIRS: no delay register y_<value>_d<k> is an operand of two
-   unit instances (the generator gives each its own copy, y_<value>_d<k>_<unit>).
+1. fp32ftz with operand_copies on, its seed-002 pipeline and a DH chain (PUMA 560) generated
+   here: no delay register y_<value>_d<k> is an operand of two unit instances (each has its own
+   copy, y_<value>_d<k>_<unit>). The shipped specs' pipelines under GEN_DIRS (operand_copies
+   off) must show such shared registers, so the check is known to find one.
 2. A small graph in a 16-bit format, synthesized by Yosys (synth -flatten): two units take input c
    at the same delay, and their two copies are driven by different flip-flops on all 16 bits. The
    same text with the keep attribute removed must come out merged (0 of 16 bits apart), so the
    check is known to see a merge when there is one.
 
-usage: check_fp_flow_copies.py YOSYS GEN_DIR...   (run from the source tree's root or with it on
-PYTHONPATH)"""
+usage: check_fp_flow_copies.py YOSYS GEN_DIR...
+"""
 from __future__ import annotations
 
 import glob
@@ -54,22 +57,41 @@ def bits_apart(yosys: str, files: list[str], top: str, a: str, b: str, work: str
     return sum(1 for x, y in zip(nets[a]["bits"], nets[b]["bits"]) if x != y)
 
 
+def pipelines(dirs: list[str]) -> list[str]:
+    out = [p for d in dirs for p in glob.glob(os.path.join(d, "**", "*_pipe_core.v"), recursive=True)]
+    return sorted(p for p in out if "kh_fp_" in open(p).read())
+
+
 def main() -> int:
     yosys, gen_dirs = sys.argv[1], sys.argv[2:]
+    src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
     fails = 0
-    cores = [p for d in gen_dirs for p in glob.glob(os.path.join(d, "**", "*_pipe_core.v"), recursive=True)]
-    cores = [p for p in cores if "kh_fp_" in open(p).read()]
-    if not cores:
-        print(f"FAIL: no floating-point pipelines under {gen_dirs}")
-        return 1
-    for p in sorted(cores):
-        shared = shared_delay_registers(p)
-        if shared:
-            print(f"FAIL {os.path.basename(p)}: delay registers taken by several units: {shared}")
-            fails += 1
-    print(f"{len(cores)} generated pipelines: checked for delay registers shared between units")
+    with tempfile.TemporaryDirectory() as work:
+        spec = json.load(open(os.path.join(src, "specs", "fp", "fp32ftz.json")))
+        spec.update(name="t_oc", operand_copies=True)
+        sp = os.path.join(work, "t_oc.json")
+        json.dump(spec, open(sp, "w"))
+        for cmd in (["fp", sp, "--out", os.path.join(work, "fp")],
+                    ["fpdh", "--rtl", "--fmt", sp, "--robot", "puma560", "--out", os.path.join(work, "fpdh")]):
+            subprocess.run([sys.executable, "-m", "rtl_gen"] + cmd, cwd=src, check=True, stdout=subprocess.DEVNULL)
+        with_copies = pipelines([work])
+        if len(with_copies) != 2:
+            print(f"FAIL: expected 2 pipelines with operand_copies, found {with_copies}")
+            return 1
+        for p in with_copies:
+            shared = shared_delay_registers(p)
+            if shared:
+                print(f"FAIL {os.path.basename(p)}: delay registers taken by several units: {shared}")
+                fails += 1
+    shipped = pipelines(gen_dirs)
+    n_shared = sum(1 for p in shipped if shared_delay_registers(p))
+    print(f"operand_copies on: {len(with_copies)} pipelines without a delay register shared between units; "
+          f"off: {n_shared} of {len(shipped)} shipped pipelines have one")
+    if n_shared == 0:
+        print("FAIL: no shipped pipeline shares a delay register, so check 1 cannot be seen to fail")
+        fails += 1
 
-    f = verilog_fp.FpFormat(name="t16", e=5, m=10, ftz=True)
+    f = verilog_fp.FpFormat(name="t16", e=5, m=10, ftz=True, operand_copies=True)
     lat, files = {}, []
     with tempfile.TemporaryDirectory() as work:
         for op in ("mul", "add"):

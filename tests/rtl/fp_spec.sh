@@ -32,6 +32,8 @@ refuse '{"name": "t_c", "e": 8, "m": 23, "round_stages": "2"}' round_stages c
 refuse '{"name": "t_d", "e": 8, "m": 23, "round_stages": 0}' round_stages d
 refuse '{"name": "t_g", "e": 8, "m": 23, "sincos_sum_stages": 3}' sincos_sum_stages g
 refuse '{"name": "t_h", "e": 8, "m": 23, "sincos_sum_stages": true}' sincos_sum_stages h
+refuse '{"name": "t_i", "e": 8, "m": 23, "operand_copies": 1}' operand_copies i
+refuse '{"name": "t_j", "e": 8, "m": 23, "operand_copies": "yes"}' operand_copies j
 refuse '{"name": "t_e", "e": 1, "m": 23}' e e
 refuse '{"name": "t_f", "e": 8, "m": 53}' m f
 
