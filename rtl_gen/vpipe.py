@@ -65,19 +65,22 @@ class StallPipe:
         return out
 
     def always(self) -> list[str]:
-        out = ["    always @(posedge clk) begin", "        if (en) begin", *self.assigns,
-               "        end", "    end"]
+        out = _enabled_block(self.assigns)
         if self.kept:
-            out += ["    (* keep *)", "    always @(posedge clk) begin", "        if (en) begin", *self.kept,
-                    "        end", "    end"]
+            out += ["    (* keep *)"] + _enabled_block(self.kept)
         if self.prods:
             out.append(f"`ifdef {MULT18_DEFINE}")
             for p in self.prods:
                 out += _mult18(*p)
-            out += ["`else", "    always @(posedge clk) begin", "        if (en) begin"]
-            out += [f"            {name} <= {a} * {b};" for name, _, a, _, b, _ in self.prods]
-            out += ["        end", "    end", "`endif"]
+            out.append("`else")
+            out += _enabled_block([f"            {name} <= {a} * {b};" for name, _, a, _, b, _ in self.prods])
+            out.append("`endif")
         return out
+
+
+def _enabled_block(assigns: list[str]) -> list[str]:
+    """An always block whose nonblocking assignments take effect under en."""
+    return ["    always @(posedge clk) begin", "        if (en) begin", *assigns, "        end", "    end"]
 
 
 def _mult18(name: str, width: int, a: str, aw: int, b: str, bw: int) -> list[str]:
