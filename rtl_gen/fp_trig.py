@@ -11,7 +11,10 @@ Contract of the unit, for a format (E, M), with q = M + QG working fraction bits
              coefficients 1/n! rounded to Q62, then half up to q bits (coef_at). The step
              acc_i = c_i - z acc_(i+1) drops z's d lowest bits first (horner_drop: acc_(i+1) <=
              c_(i+1) has b bits, d = q - b) and truncates the product at q - d bits, so that it
-             multiplies two b-bit words. sin r = r S(z), cos r = C(z).
+             multiplies two b-bit words. sin r = r S(z), cos r = C(z). z and the Horner products
+             are truncated products (vmul.partial_products drop_below): their operands are cut
+             into PIECE_W-bit pieces from the top, and a pair of pieces whose value lies wholly
+             below the kept bits is left out.
   terms      the least N per M whose first omitted term is below 2^-(M + TERM_GUARD) for
              |r| <= pi/4 + 2^-20 (a k one off at a rounding boundary leaves |r| just above pi/4).
   quadrant   k mod 4 picks (+-sin r, +-cos r); one rounding at the end (kh_fp_round_pack).
@@ -33,6 +36,8 @@ k, the two values of M + 1 bits around k pi/2).
 from __future__ import annotations
 
 from fractions import Fraction
+
+from . import vmul
 
 Q = 62             # fraction bits of the Q62 tables (the widest working precision)
 QG = 10            # working precision of a format: q(M) = M + QG fraction bits (<= Q)
@@ -211,6 +216,8 @@ def emit_header(banner: str) -> str:
     L.append(f"#define KH_FP_TRIG_DOMAIN_LOG2 {DOMAIN_LOG2} /* |x| < 2^this */")
     L.append(f"#define KH_FP_SERIES_LEN {SERIES_LEN}  /* entries of every coefficient table */")
     L.append(f"#define KH_FP_TRIG_M_MIN {M_MIN}")
+    L.append(f"#define KH_FP_TRIG_PIECE_W {vmul.DSP_W}      /* bits of a multiplier piece (rtl_gen/vmul.py) */")
+    L.append(f"#define KH_FP_TRIG_PIECES {-(-Q // vmul.DSP_W)}        /* pieces of a word of up to Q bits */")
     L.append("")
     L.append("/* 1/(2n+1)! and 1/(2n)!, n = 0.., in Q62, rounded to nearest */")
     L.append(f"static const uint64_t KH_FP_SIN_COEF[KH_FP_SERIES_LEN] = {arr(k['sin'])};")

@@ -250,9 +250,10 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     P.drop("shc")
     P.end()
 
-    # 12, 13: z = rq^2 >> q
+    # 12, 13: z = rq^2 >> q, a truncated product (fp_trig's contract) whose two equal cross
+    # products of pieces are formed once
     P.begin()
-    parts = mul_pieces(P, "zz", v("rq"), q, v("rq"), q)
+    parts = mul_pieces(P, "zz", v("rq"), q, v("rq"), q, drop_below=q, square=True)
     P.drop("rq")
     P.end()
     P.begin()
@@ -279,7 +280,7 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
             assert b == co[i + 1].bit_length() and fp_trig.horner_drop(co[i + 1], q) == q - b
             step[nm] = (co, i, b)
         P.begin()
-        pp = {nm: mul_pieces(P, f"h{nm}", v("z"), b, v(nm), b, a_off=q - b)
+        pp = {nm: mul_pieces(P, f"h{nm}", v("z"), b, v(nm), b, a_off=q - b, drop_below=b)
               for nm, (co, i, b) in step.items()}
         for nm, _ in active:
             P.drop(nm)

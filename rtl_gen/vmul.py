@@ -6,8 +6,10 @@ the top, leaving a narrower piece at the bottom. A partial product whose narrowe
 most LUT_MAX bits is written as a shift-and-add over that piece's bits, so that Yosys builds it
 from LUTs and carry chains instead of spending a whole block on it (24 x 24 = one block and
 three LUT products instead of four blocks). A product by a constant may also be asked for in
-LUTs as a whole (lut=True), where a ROM-like shift-and-add is cheaper than a column of blocks.. Every partial product is exact, so their sum is the
-exact product whatever the split.
+LUTs as a whole (lut=True), where a ROM-like shift-and-add is cheaper than a column of blocks.
+Every partial product is exact, so their sum is the exact product whatever the split, unless
+the caller asks for a truncated product (drop_below): then the partial products that lie
+wholly below the bits it keeps are not formed, and the C model leaves out the same ones.
 """
 from __future__ import annotations
 
@@ -43,21 +45,37 @@ def _lut_product(x: str, wx: int, bit, wt: int) -> str:
     return " + ".join(terms)
 
 
+def kept(ahi: int, bhi: int, drop_below: int) -> bool:
+    """Whether the partial product of pieces with tops ahi and bhi is formed: it is below
+    2^(ahi + bhi), so with ahi + bhi <= drop_below it cannot reach the kept bits on its own."""
+    return ahi + bhi > drop_below
+
+
 def partial_products(a: str, aw: int, b: str, bw: int, a_off: int = 0, b_off: int = 0,
-                     lut: bool = False) -> list[tuple[str, int, int, tuple | None]]:
+                     lut: bool = False, drop_below: int = 0,
+                     square: bool = False) -> list[tuple[str, int, int, tuple | None]]:
     """The partial products of unsigned a[a_off +: aw] and b[b_off +: bw] (a and b names, so
     that they can be indexed): (expression, width, shift, dsp) for each, the expression to be
     registered as it is; dsp is None for a product in LUTs, else its operands (xa, wa, xb, wb)
     for one MULT18X18D (vpipe.StallPipe.product). lut: one shift-and-add over the narrower
-    operand's bits, no block."""
+    operand's bits, no block. drop_below: the caller keeps only the sum's bits from
+    drop_below up, and the pairs of pieces that kept() turns down are left out (a truncated
+    product: the sum's bits from drop_below up are then at most dropped(aw, bw, drop_below)
+    units below the exact product's). square: a and b are one word, so the two equal products of
+    two different pieces are formed once and counted twice (shift one more); still exact."""
+    if square:
+        assert (a, aw, a_off) == (b, bw, b_off), "square: a and b must be the same bits"
     out = []
     if lut:
         xa, xb = _slice(a, a_off, aw, 0, aw), _slice(b, b_off, bw, 0, bw)
         if bw <= aw:
             return [(_lut_product(xa, aw, lambda i: f"{b}[{b_off + i}]", bw), aw + bw, 0, None)]
         return [(_lut_product(xb, bw, lambda i: f"{a}[{a_off + i}]", aw), aw + bw, 0, None)]
-    for alo, ahi in pieces(aw):
-        for blo, bhi in pieces(bw):
+    for ia, (alo, ahi) in enumerate(pieces(aw)):
+        for ib, (blo, bhi) in enumerate(pieces(bw)):
+            if not kept(ahi, bhi, drop_below) or (square and ib < ia):
+                continue
+            twice = 1 if square and ib > ia else 0
             wa, wb = ahi - alo, bhi - blo
             xa, xb = _slice(a, a_off, aw, alo, ahi), _slice(b, b_off, bw, blo, bhi)
             if min(wa, wb) <= LUT_MAX:
@@ -65,9 +83,9 @@ def partial_products(a: str, aw: int, b: str, bw: int, a_off: int = 0, b_off: in
                     expr = _lut_product(xa, wa, lambda i: f"{b}[{b_off + blo + i}]", wb)
                 else:
                     expr = _lut_product(xb, wb, lambda i: f"{a}[{a_off + alo + i}]", wa)
-                out.append((expr, wa + wb, alo + blo, None))
+                out.append((expr, wa + wb, alo + blo + twice, None))
             else:
-                out.append((f"{xa} * {xb}", wa + wb, alo + blo, (xa, wa, xb, wb)))
+                out.append((f"{xa} * {xb}", wa + wb, alo + blo + twice, (xa, wa, xb, wb)))
     return out
 
 
@@ -83,6 +101,14 @@ def sum_expr(parts: list[tuple[str, int, int]], width: int) -> str:
     return " + ".join(terms)
 
 
-def dsp_count(aw: int, bw: int) -> int:
+def dropped(aw: int, bw: int, drop_below: int) -> int:
+    """The number of pairs of pieces that a truncated product leaves out. Each is below
+    2^drop_below, so for any a < 2^aw and b < 2^bw the kept bits lie at most this many units of
+    2^drop_below below floor(a b 2^-drop_below)."""
+    return sum(1 for _, ahi in pieces(aw) for _, bhi in pieces(bw) if not kept(ahi, bhi, drop_below))
+
+
+def dsp_count(aw: int, bw: int, drop_below: int = 0, square: bool = False) -> int:
     """MULT18X18D blocks of one aw x bw product split as above."""
-    return sum(1 for *_, d in partial_products("a", aw, "b", bw) if d is not None)
+    return sum(1 for *_, d in partial_products("a", aw, "a" if square else "b", bw, drop_below=drop_below,
+                                               square=square) if d is not None)

@@ -82,11 +82,14 @@ class Stages:
 
 
 def mul_pieces(P: Stages, name: str, a: str, aw: int, b: str, bw: int, a_off: int = 0,
-               b_off: int = 0, lut: bool = False) -> list[tuple[str, int, int]]:
+               b_off: int = 0, lut: bool = False, drop_below: int = 0,
+               square: bool = False) -> list[tuple[str, int, int]]:
     """Registers of this stage: the partial products of unsigned a[a_off +: aw] and
-    b[b_off +: bw] (vmul.partial_products). Returns (value name, width, shift) for mul_sum."""
+    b[b_off +: bw] (vmul.partial_products, also for drop_below and square). Returns (value
+    name, width, shift) for mul_sum."""
     out = []
-    for k, (expr, w, sh, dsp) in enumerate(vmul.partial_products(a, aw, b, bw, a_off, b_off, lut)):
+    for k, (expr, w, sh, dsp) in enumerate(vmul.partial_products(a, aw, b, bw, a_off, b_off, lut,
+                                                                 drop_below, square)):
         nm = f"{name}_p{k}"
         if dsp is None:
             P.set(nm, w, expr)

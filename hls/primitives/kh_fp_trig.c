@@ -31,6 +31,42 @@ static uint64_t mulq(uint64_t a, uint64_t b, unsigned q)
     return (hi << (64u - q)) | (lo >> q);
 }
 
+/* p 2^sh added to the 128-bit hi:lo (p < 2^36, sh < 92: no part of it is shifted out) */
+static void add_at(uint64_t *hi, uint64_t *lo, uint64_t p, unsigned sh)
+{
+    const uint64_t l = sh >= 64u ? 0 : p << sh;
+    const uint64_t h = sh >= 64u ? p << (sh - 64u) : (sh ? p >> (64u - sh) : 0);
+    *lo += l;
+    *hi += h + (*lo < l);
+}
+
+/* (a * b) >> s for a, b < 2^w (w <= 62), as a truncated product: each operand is cut into
+   PIECE_W-bit pieces from the top, and a pair of pieces [alo, ahi) x [blo, bhi) with
+   ahi + bhi <= s, whose product is below 2^s, is left out, so that the unit needs no multiplier
+   for it (rtl_gen/vmul.py partial_products, drop_below). The result is at most (left-out pairs)
+   units below (a * b) >> s. */
+static uint64_t mul_trunc(uint64_t a, uint64_t b, unsigned w, unsigned s)
+{
+    uint64_t hi = 0, lo = 0;
+piece_a:
+    for (unsigned i = 0; i < KH_FP_TRIG_PIECES; i++) {
+#pragma HLS unroll
+    piece_b:
+        for (unsigned j = 0; j < KH_FP_TRIG_PIECES; j++) {
+#pragma HLS unroll
+            const unsigned da = i * KH_FP_TRIG_PIECE_W, db = j * KH_FP_TRIG_PIECE_W; /* below the top */
+            if (da < w && db < w && 2u * w - da - db > s) {
+                const unsigned ahi = w - da, bhi = w - db;
+                const unsigned alo = ahi > KH_FP_TRIG_PIECE_W ? ahi - KH_FP_TRIG_PIECE_W : 0u;
+                const unsigned blo = bhi > KH_FP_TRIG_PIECE_W ? bhi - KH_FP_TRIG_PIECE_W : 0u;
+                add_at(&hi, &lo, ((a >> alo) & kh_low_mask(ahi - alo)) * ((b >> blo) & kh_low_mask(bhi - blo)),
+                       alo + blo);
+            }
+        }
+    }
+    return (hi << (64u - s)) | (lo >> s);
+}
+
 /* Horner over the first n coefficients at q bits: c0 - z (c1 - z (c2 - ...)), every product
    truncated. */
 static uint64_t series(const uint64_t coef[KH_FP_SERIES_LEN], unsigned n, uint64_t z, unsigned q)
@@ -47,7 +83,7 @@ horner:
 /* The same for sin and cos, whose accumulators shrink fast: acc_i <= c_i, so acc_(i+1) has
    only b = bits(c_(i+1) at q) bits, and z's q - b lowest bits are dropped before the product
    (an error below 1 unit of 2^-q, as the truncation of the product): the step multiplies b-bit
-   words instead of q-bit ones (rtl_gen/fp_trig.py horner_drop). */
+   words instead of q-bit ones (rtl_gen/fp_trig.py horner_drop), as a truncated product. */
 static uint64_t series_narrow(const uint64_t coef[KH_FP_SERIES_LEN], unsigned n, uint64_t z, unsigned q)
 {
     uint64_t acc = at_q(coef[n - 1u], q);
@@ -56,7 +92,7 @@ horner:
 #pragma HLS unroll
         if ((unsigned)i + 1u < n) {
             const unsigned d = q - 1u - kh_msb64(at_q(coef[i + 1], q));
-            acc = at_q(coef[i], q) - mulq(z >> d, acc, q - d);
+            acc = at_q(coef[i], q) - mul_trunc(z >> d, acc, q - d, q - d);
         }
     }
     return acc;
@@ -196,7 +232,7 @@ void kh_fp_sincos(kh_fp_fmt f, uint64_t x, uint64_t *s, uint64_t *c)
     {
         const int32_t sh = -er; /* r 2^q = rs >> -er, er <= -1 */
         const uint64_t rq = sh >= 64 ? 0 : rs >> sh;
-        zq = mulq(rq, rq, q);
+        zq = mul_trunc(rq, rq, q, q);
     }
     S = series_narrow(KH_FP_SIN_COEF, KH_FP_SIN_TERMS[m - KH_FP_TRIG_M_MIN], zq, q);
     C = series_narrow(KH_FP_COS_COEF, KH_FP_COS_TERMS[m - KH_FP_TRIG_M_MIN], zq, q);
