@@ -140,18 +140,22 @@ def main():
         print(f"| seed: {f} | Virtex5 XC5VLX110T | {luts} | {mult} DSP48E | {fm} | 67 cycles |")
     where = []
     for core, var in (("fp32", "fk5_sched"), ("fp32", "fk5_pipe"), ("fp32ftz", "fk5_pipe")):
-        # the result that stands for the sources as they are (build/synth or kept in results/synth)
-        res = synth_results.current(os.path.abspath(b), core, var)
-        e = res["ecp5"]
-        if not e:
-            print(f"| kinhls {core} {var} | no result for these sources: make synth CORE={core} VARIANT={var} | | | | |")
-            continue
-        rate = (f"II = 1, latency {res['latency_cycles']} cycles" if var == "fk5_pipe"
-                else f"{res['latency_cycles']} cycles")
-        fm = e.get("fmax_mhz")
-        print(f"| **kinhls {core} {var}** | ECP5 LFE5U-85F-{e.get('speed_grade', '?')} | {e.get('lut4_total')} LUT4 "
-              f"| {e.get('mult18')} MULT18 | {fm if fm else 'not placed: ' + str(e.get('error', 'does not fit'))} | {rate} |")
-        where.append(f"{core} {var}: {synth_results.where(res, os.path.abspath(b))}")
+        # the results that stand for the sources as they are (build/synth or kept in results/synth):
+        # placer seed 1, then every other seed that placed the same netlist again
+        bb = os.path.abspath(b)
+        for seed in [1] + [s for s in synth_results.seeds(bb, core, var) if s != 1]:
+            res = synth_results.current(bb, core, var, seed=seed)
+            e = res["ecp5"]
+            name = f"kinhls {core} {var}" + (f", placer seed {seed}" if seed != 1 else "")
+            if not e:
+                print(f"| {name} | no result for these sources: make synth CORE={core} VARIANT={var} | | | | |")
+                continue
+            rate = (f"II = 1, latency {res['latency_cycles']} cycles" if var == "fk5_pipe"
+                    else f"{res['latency_cycles']} cycles")
+            fm = e.get("fmax_mhz")
+            print(f"| **{name}** | ECP5 LFE5U-85F-{e.get('speed_grade', '?')} | {e.get('lut4_total')} LUT4 "
+                  f"| {e.get('mult18')} MULT18 | {fm if fm else 'not placed: ' + str(e.get('error', 'does not fit'))} | {rate} |")
+            where.append(f"{name}: {synth_results.where(res, bb)}")
     if where:
         print("\nSynthesis results: " + "; ".join(where) + ".")
     print("\nOur LUT4 count is LUT4 cells plus two per carry cell (CCU2C); a Virtex LUT has 4 (Virtex2)")

@@ -98,6 +98,21 @@ def main():
               f"{'* ' if star else ''}{', '.join(when)} |")
         rows.append({"kind": kind, "core": core, "variant": variant, "generic": g, "ecp5": e,
                      "latency_cycles": r["latency_cycles"], "ii_cycles": ii, "kept": star})
+    others = [(kind, core, variant, seed) for kind, core, variant in cores
+              for seed in synth_results.seeds(build, core, variant) if seed != 1]
+    if others:
+        print("\nThe same netlists placed again with other placer seeds (kept results whose fingerprints "
+              "match; the table above is seed 1 throughout, and the spread between seeds is the "
+              "placer's, not the design's):\n")
+        print("| core | variant | placer seed | Fmax (MHz) | target | LUT4 slots | seed 1's Fmax | measured |")
+        print("|---|---|---|---|---|---|---|---|")
+        for kind, core, variant, seed in others:
+            r = synth_results.current(build, core, variant, seed=seed)
+            e, e1 = r["ecp5"], synth_results.current(build, core, variant)["ecp5"] or {}
+            fm = "%.2f" % e["fmax_mhz"] if e.get("fmax_mhz") else "not placed"
+            f1 = "%.2f" % e1["fmax_mhz"] if e1.get("fmax_mhz") else "-"
+            print(f"| {core} | {variant} | {seed} | {fm} | {e.get('target_mhz', 0):.0f} | {e.get('lut4_total')} | "
+                  f"{f1} | {r['from']['ecp5'][1]} |")
     if missing:
         print(f"\nNot placed by this run and no current kept result ({len(missing)} of {len(cores)}; each is "
               "`make synth CORE=<core> VARIANT=<variant>`, ten minutes to two hours):\n")

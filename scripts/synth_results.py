@@ -7,6 +7,7 @@ wrapper, the tools' versions and options) equals the one the current sources giv
 
     current(build, core, variant) -> {"generic": {...} | None, "ecp5": {...} | None,
                                       "from": {"generic": (path, measured), "ecp5": (...)}}
+    seeds(build, core, variant) -> [1, 2, ...]: the placer seeds with a current ECP5 result
 """
 import glob
 import json
@@ -55,6 +56,16 @@ def current(build, core, variant, speed=8, seed=1):
                 best["from"][part] = (p, j["measured"])
                 best["latency_cycles"], best["ii_cycles"] = j["latency_cycles"], j["ii_cycles"]
     return best
+
+
+def seeds(build, core, variant, speed=8):
+    """The placer seeds that have a current ECP5 result for this core, in order (seed 1 is what
+    the tables show; another seed places the same netlist again, and its Fmax says how much of a
+    result is the placer's luck)."""
+    top = synth.sources(build, core, variant)[1]
+    found = {j["options"].get("seed") for _, j in _candidates(build, core)
+             if j.get("module") == top and j["options"].get("speed") == speed and "ecp5" in j}
+    return sorted(s for s in found if s is not None and current(build, core, variant, speed, s)["ecp5"])
 
 
 def where(r, build):
