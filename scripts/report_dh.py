@@ -85,7 +85,7 @@ def main() -> int:
         rate = fmax * 1e6 / cyc[v] if fmax and cyc[v] else None
         print(f"| {name} | {fmt(cyc[v])} | {fmt(lat[v])} | {fmt(g.get('logic_depth_gates'))} | "
               f"{fmt(g.get('ge'), '{:,.0f}')} | {fmt(g.get('transistors_est'), '{:,.0f}')} | {fmt(g.get('ff'))} | "
-              f"{fmt(fmax)} | {fmt(rate, '{:,.3g}')} |")
+              f"{synth_results.fmax_cell(e, '%s')} | {fmt(rate, '{:,.3g}')} |")
     r = load(a.build, "puma560_d32", "pipe")
     e = r.get("ecp5", {})
     print(f"\n32-bit pipelined PUMA 560 core (d32, the default configuration): ECP5 Fmax {fmt(e.get('fmax_mhz'))} MHz, "

@@ -139,7 +139,7 @@ def main():
     for f, luts, mult, fm in SEED_T5:
         print(f"| seed: {f} | Virtex5 XC5VLX110T | {luts} | {mult} DSP48E | {fm} | 67 cycles |")
     where = []
-    for core, var in (("fp32", "fk5_sched"), ("fp32", "fk5_pipe"), ("fp32ftz", "fk5_pipe")):
+    for core, var in (("fp32", "fk5_sched"), ("fp32ftz", "fk5_sched"), ("fp32", "fk5_pipe"), ("fp32ftz", "fk5_pipe")):
         # the results that stand for the sources as they are (build/synth or kept in results/synth):
         # placer seed 1, then every other seed that placed the same netlist again
         bb = os.path.abspath(b)
@@ -152,9 +152,8 @@ def main():
                 continue
             rate = (f"II = 1, latency {res['latency_cycles']} cycles" if var == "fk5_pipe"
                     else f"{res['latency_cycles']} cycles")
-            fm = e.get("fmax_mhz")
             print(f"| **{name}** | ECP5 LFE5U-85F-{e.get('speed_grade', '?')} | {e.get('lut4_total')} LUT4 "
-                  f"| {e.get('mult18')} MULT18 | {fm if fm else 'not placed: ' + str(e.get('error', 'does not fit'))} | {rate} |")
+                  f"| {e.get('mult18')} MULT18 | {synth_results.fmax_cell(e, '%s')} | {rate} |")
             where.append(f"{name}: {synth_results.where(res, bb)}")
     if where:
         print("\nSynthesis results: " + "; ".join(where) + ".")

@@ -93,7 +93,7 @@ def main():
         rate = "%.3g" % (fmax * 1e6 / ii) if fmax else "-"
         cell = lambda d, k, f="%s": (f % d[k]) if d and d.get(k) is not None else "-"  # noqa: E731
         print(f"| {kind} | {core} | {variant} | {cell(g, 'ge', '%.0f')} | {cell(e, 'lut4_total')} | "
-              f"{cell(e, 'ff')} | {cell(e, 'mult18')} | {cell(e, 'fmax_mhz', '%.2f')} | "
+              f"{cell(e, 'ff')} | {cell(e, 'mult18')} | {synth_results.fmax_cell(e)} | "
               f"{cell(e, 'target_mhz', '%.0f')} | {r['latency_cycles']} | {ii} | {rate} | "
               f"{'* ' if star else ''}{', '.join(when)} |")
         rows.append({"kind": kind, "core": core, "variant": variant, "generic": g, "ecp5": e,
@@ -109,8 +109,7 @@ def main():
         for kind, core, variant, seed in others:
             r = synth_results.current(build, core, variant, seed=seed)
             e, e1 = r["ecp5"], synth_results.current(build, core, variant)["ecp5"] or {}
-            fm = "%.2f" % e["fmax_mhz"] if e.get("fmax_mhz") else "not placed"
-            f1 = "%.2f" % e1["fmax_mhz"] if e1.get("fmax_mhz") else "-"
+            fm, f1 = synth_results.fmax_cell(e), synth_results.fmax_cell(e1)
             print(f"| {core} | {variant} | {seed} | {fm} | {e.get('target_mhz', 0):.0f} | {e.get('lut4_total')} | "
                   f"{f1} | {r['from']['ecp5'][1]} |")
     if missing:

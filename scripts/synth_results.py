@@ -68,6 +68,17 @@ def seeds(build, core, variant, speed=8):
     return sorted(s for s in found if s is not None and current(build, core, variant, speed, s)["ecp5"])
 
 
+def fmax_cell(e, f="%.2f"):
+    """A table's Fmax cell: the achieved MHz, or why there is none (a core larger than the
+    device is a result too: its cell counts stand, nextpnr's refusal is quoted in the JSON)."""
+    if not e:
+        return "-"
+    if e.get("fmax_mhz"):
+        return f % e["fmax_mhz"]
+    err = e.get("error", "")
+    return "does not fit the LFE5U-85F" if ("no BELs remaining" in err or "exceeds" in err) else "not placed"
+
+
 def where(r, build):
     """Where a result's numbers come from, for a table's note."""
     out = []
