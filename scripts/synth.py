@@ -173,8 +173,10 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
            "--report", os.path.relpath(rep, d)]
     s2, (rc,) = run_all([(cmd, log)], d, check=False)
     if rc != 0:
-        # a design larger than the device is a result (its cell counts above), not a failure
-        over = re.search(r"ERROR: (Design utilisation exceeds|Unable to place).*", open(log).read())
+        # a design larger than the device is a result (its cell counts above), not a failure; so
+        # is one the analytical placer cannot legalise at this seed (a near-full device)
+        over = re.search(r"ERROR: (Design utilisation exceeds|Unable to place|Unable to find legal placement).*",
+                         open(log).read())
         if not over:
             sys.exit(f"synth: nextpnr failed ({rc}); see {log}")
         r = {"utilization": {}}

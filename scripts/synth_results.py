@@ -76,7 +76,9 @@ def fmax_cell(e, f="%.2f"):
     if e.get("fmax_mhz"):
         return f % e["fmax_mhz"]
     err = e.get("error", "")
-    return "does not fit the LFE5U-85F" if ("no BELs remaining" in err or "exceeds" in err) else "not placed"
+    if "no BELs remaining" in err or "exceeds" in err:
+        return "does not fit the LFE5U-85F"
+    return "no legal placement at this seed" if "legal placement" in err else "not placed"
 
 
 def where(r, build):
