@@ -179,7 +179,9 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
                          open(log).read())
         if not over:
             sys.exit(f"synth: nextpnr failed ({rc}); see {log}")
-        r = {"utilization": {}}
+        # nextpnr printed the device's use before it gave up: keep the logic cells it needed
+        use = re.search(r"TRELLIS_COMB:\s*(\d+)/\s*(\d+)", open(log).read())
+        r = {"utilization": {"TRELLIS_COMB": {"used": int(use.group(1)), "available": int(use.group(2))}} if use else {}}
         fit_error = over.group(0)[len("ERROR: "):]
     else:
         r, fit_error = json.load(open(rep)), None
@@ -189,6 +191,7 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
             "lut4_total": c.get("LUT4", 0) + 2 * c.get("CCU2C", 0),
             "ff": c.get("TRELLIS_FF", 0), "mult18": c.get("MULT18X18D", 0),
             "placed_comb": util.get("TRELLIS_COMB", {}).get("used"),
+            "comb_available": util.get("TRELLIS_COMB", {}).get("available"),
             "fmax_mhz": round(fmax, 2) if fmax else None, "target_mhz": freq, "seed": seed, "router": router,
             "device": f"LFE5U-85F-{speed} CABGA381", "speed_grade": speed, "ooc_wrapper": True, "seconds": round(s0 + s1 + s2, 1),
             **({"error": fit_error} if fit_error else {})}

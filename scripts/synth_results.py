@@ -76,8 +76,9 @@ def fmax_cell(e, f="%.2f"):
     if e.get("fmax_mhz"):
         return f % e["fmax_mhz"]
     err = e.get("error", "")
-    if "no BELs remaining" in err or "exceeds" in err:
-        return "does not fit the LFE5U-85F"
+    used, avail = e.get("placed_comb"), e.get("comb_available")
+    if "no BELs remaining" in err or "exceeds" in err or (used and avail and used > avail):
+        return "does not fit the LFE5U-85F" + (f" ({100 * used // avail}% of its logic cells)" if used and avail else "")
     return "no legal placement at this seed" if "legal placement" in err else "not placed"
 
 
