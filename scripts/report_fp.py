@@ -138,11 +138,10 @@ def main():
         print(f"| seed: {f} | Virtex2 XC2VP30 | {luts} | {mult} MULT18 | {fm} | 67 cycles |")
     for f, luts, mult, fm in SEED_T5:
         print(f"| seed: {f} | Virtex5 XC5VLX110T | {luts} | {mult} DSP48E | {fm} | 67 cycles |")
-    where = []
+    where, bb = [], os.path.abspath(b)
     for core, var in (("fp32", "fk5_sched"), ("fp32ftz", "fk5_sched"), ("fp32", "fk5_pipe"), ("fp32ftz", "fk5_pipe")):
         # the results that stand for the sources as they are (build/synth or kept in results/synth):
         # placer seed 1, then every other seed that placed the same netlist again
-        bb = os.path.abspath(b)
         for seed in [1] + [s for s in synth_results.seeds(bb, core, var) if s != 1]:
             res = synth_results.current(bb, core, var, seed=seed)
             e = res["ecp5"]

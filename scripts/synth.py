@@ -175,12 +175,12 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
     if rc != 0:
         # a design larger than the device is a result (its cell counts above), not a failure; so
         # is one the analytical placer cannot legalise at this seed (a near-full device)
-        over = re.search(r"ERROR: (Design utilisation exceeds|Unable to place|Unable to find legal placement).*",
-                         open(log).read())
+        text = open(log).read()
+        over = re.search(r"ERROR: (Design utilisation exceeds|Unable to place|Unable to find legal placement).*", text)
         if not over:
             sys.exit(f"synth: nextpnr failed ({rc}); see {log}")
         # nextpnr printed the device's use before it gave up: keep the logic cells it needed
-        use = re.search(r"TRELLIS_COMB:\s*(\d+)/\s*(\d+)", open(log).read())
+        use = re.search(r"TRELLIS_COMB:\s*(\d+)/\s*(\d+)", text)
         r = {"utilization": {"TRELLIS_COMB": {"used": int(use.group(1)), "available": int(use.group(2))}} if use else {}}
         fit_error = over.group(0)[len("ERROR: "):]
     else:
