@@ -179,9 +179,11 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
         over = re.search(r"ERROR: (Design utilisation exceeds|Unable to place|Unable to find legal placement).*", text)
         if not over:
             sys.exit(f"synth: nextpnr failed ({rc}); see {log}")
-        # nextpnr printed the device's use before it gave up: keep the logic cells it needed
-        use = re.search(r"TRELLIS_COMB:\s*(\d+)/\s*(\d+)", text)
-        r = {"utilization": {"TRELLIS_COMB": {"used": int(use.group(1)), "available": int(use.group(2))}} if use else {}}
+        # nextpnr printed the device's use before it gave up: keep what it needed of each kind
+        # of cell (the logic cells, and whichever kind ran out: a design can fit in logic and
+        # still need more multiplier blocks than the device has)
+        r = {"utilization": {t: {"used": int(u), "available": int(a)}
+                             for t, u, a in re.findall(r"Info:\s+(\w+):\s*(\d+)/\s*(\d+)\s+\d+%", text)}}
         fit_error = over.group(0)[len("ERROR: "):]
     else:
         r, fit_error = json.load(open(rep)), None
@@ -192,6 +194,7 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
             "ff": c.get("TRELLIS_FF", 0), "mult18": c.get("MULT18X18D", 0),
             "placed_comb": util.get("TRELLIS_COMB", {}).get("used"),
             "comb_available": util.get("TRELLIS_COMB", {}).get("available"),
+            **({"overflow": {t: u for t, u in util.items() if u["used"] > u["available"]}} if fit_error else {}),
             "fmax_mhz": round(fmax, 2) if fmax else None, "target_mhz": freq, "seed": seed, "router": router,
             "device": f"LFE5U-85F-{speed} CABGA381", "speed_grade": speed, "ooc_wrapper": True, "seconds": round(s0 + s1 + s2, 1),
             **({"error": fit_error} if fit_error else {})}

@@ -68,6 +68,10 @@ def seeds(build, core, variant, speed=8):
     return sorted(s for s in found if s is not None and current(build, core, variant, speed, s)["ecp5"])
 
 
+_BLOCK = {"MULT18X18D": "MULT18 blocks", "DP16KD": "block RAMs", "ALU54B": "ALU54 blocks",
+          "TRELLIS_FF": "flip-flops", "TRELLIS_IO": "pins"}
+
+
 def fmax_cell(e, f="%.2f"):
     """A table's Fmax cell: the achieved MHz, or why there is none (a core larger than the
     device is a result too: its cell counts stand, nextpnr's refusal is quoted in the JSON)."""
@@ -77,6 +81,12 @@ def fmax_cell(e, f="%.2f"):
         return f % e["fmax_mhz"]
     err = e.get("error", "")
     used, avail = e.get("placed_comb"), e.get("comb_available")
+    over = {t: u for t, u in (e.get("overflow") or {}).items() if t != "TRELLIS_COMB"}
+    if over:
+        # not the logic: the device has too few of a hard block (fp43 kernel: MULT18X18D)
+        return "does not fit the LFE5U-85F (" + ", ".join(
+            f"{u['used']:,} {_BLOCK.get(t, t)} of its {u['available']:,}" for t, u in sorted(over.items())) + \
+            (f"; {100 * used // avail}% of its logic cells" if used and avail else "") + ")"
     if "no BELs remaining" in err or "exceeds" in err or (used and avail and used > avail):
         return "does not fit the LFE5U-85F" + (f" ({100 * used // avail}% of its logic cells)" if used and avail else "")
     return "no legal placement at this seed" if "legal placement" in err else "not placed"
