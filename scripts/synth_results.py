@@ -81,12 +81,17 @@ def fmax_cell(e, f="%.2f"):
         return f % e["fmax_mhz"]
     err = e.get("error", "")
     used, avail = e.get("placed_comb"), e.get("comb_available")
-    over = {t: u for t, u in (e.get("overflow") or {}).items() if t != "TRELLIS_COMB"}
-    if over:
-        # not the logic: the device has too few of a hard block (fp43 kernel: MULT18X18D)
-        return "does not fit the LFE5U-85F (" + ", ".join(
-            f"{u['used']:,} {_BLOCK.get(t, t)} of its {u['available']:,}" for t, u in sorted(over.items())) + \
-            (f"; {100 * used // avail}% of its logic cells" if used and avail else "") + ")"
+    over = dict(e.get("overflow") or {})
+    if "TRELLIS_COMB" in over and not used:
+        # found from synth_ecp5's counts (synth.py --fit-first): a lower bound of the logic cells
+        used, avail = over["TRELLIS_COMB"]["used"], over["TRELLIS_COMB"]["available"]
+    over.pop("TRELLIS_COMB", None)
+    if over or e.get("checked_by"):
+        # a hard block the device has too few of (fp43 kernel: MULT18X18D), or counts from Yosys
+        return "does not fit the LFE5U-85F (" + "; ".join(
+            [f"{u['used']:,} {_BLOCK.get(t, t)} of its {u['available']:,}" for t, u in sorted(over.items())]
+            + ([f"{'at least ' if e.get('checked_by') else ''}{100 * used // avail}% of its logic cells"]
+               if used and avail else [])) + ")"
     if "no BELs remaining" in err or "exceeds" in err or (used and avail and used > avail):
         return "does not fit the LFE5U-85F" + (f" ({100 * used // avail}% of its logic cells)" if used and avail else "")
     return "no legal placement at this seed" if "legal placement" in err else "not placed"
