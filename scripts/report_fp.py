@@ -131,7 +131,7 @@ def main():
     print()
 
     # --- Tables 4 and 5: synthesis ----------------------------------------------------------------
-    print("## Tables 4 and 5: synthesis, binary32\n")
+    print("## Tables 4 and 5: synthesis of the kernel\n")
     print("| design | device | LUTs | multipliers | Fmax (MHz) | a pose |")
     print("|---|---|---|---|---|---|")
     for f, luts, mult, fm in SEED_T4:
@@ -139,7 +139,9 @@ def main():
     for f, luts, mult, fm in SEED_T5:
         print(f"| seed: {f} | Virtex5 XC5VLX110T | {luts} | {mult} DSP48E | {fm} | 67 cycles |")
     where, bb = [], os.path.abspath(b)
-    for core, var in (("fp32", "fk5_sched"), ("fp32ftz", "fk5_sched"), ("fp32", "fk5_pipe"), ("fp32ftz", "fk5_pipe")):
+    # the seed's three formats (binary32 also without subnormals), each scheduled and pipelined
+    for core, var in (("fp32", "fk5_sched"), ("fp32ftz", "fk5_sched"), ("fp32", "fk5_pipe"), ("fp32ftz", "fk5_pipe"),
+                      ("fp43", "fk5_sched"), ("fp43", "fk5_pipe"), ("fp64", "fk5_sched"), ("fp64", "fk5_pipe")):
         # the results that stand for the sources as they are (build/synth or kept in results/synth):
         # placer seed 1, then every other seed that placed the same netlist again
         for seed in [1] + [s for s in synth_results.seeds(bb, core, var) if s != 1]:
@@ -147,7 +149,8 @@ def main():
             e = res["ecp5"]
             name = f"kinhls {core} {var}" + (f", placer seed {seed}" if seed != 1 else "")
             if not e:
-                print(f"| {name} | no result for these sources: make synth CORE={core} VARIANT={var} | | | | |")
+                print(f"| {name} | no result for these sources: python3 scripts/synth.py --core {core} "
+                      f"--variant {var} --no-generic --freq 100 | | | | |")
                 continue
             rate = (f"II = 1, latency {res['latency_cycles']} cycles" if var == "fk5_pipe"
                     else f"{res['latency_cycles']} cycles")

@@ -171,12 +171,18 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
     wrap = os.path.join(d, "kh_ooc_wrap.v")
     bare = (["yosys", "-q", "-p", f"read_verilog {ECP5_READ} {verilog}; synth_ecp5 -top {top}; tee -o {stat} stat"],
             os.path.join(d, "synth_ecp5_core.log"))
-    if fit_first and not reuse:
-        # a core expected to be larger than the device: its bare synthesis first, and the wrapped
-        # one (as long again) and place and route only if its cells can fit
-        with open(wrap, "w") as f:
-            f.write(wrapper(meta, top))
-        s0 = run_all([bare], d)[0]
+    newest = max(os.path.getmtime(f) for f in verilog.split())
+    bare_current = os.path.exists(stat) and os.path.getmtime(stat) > newest
+    if fit_first and (not reuse or bare_current):
+        # a core expected to be larger than the device: its bare synthesis first (or, with
+        # --reuse-netlist, that of an earlier run, when it is newer than every source), and the
+        # wrapped one (as long again) and place and route only if its cells can fit
+        if reuse:
+            s0 = 0.0
+        else:
+            with open(wrap, "w") as f:
+                f.write(wrapper(meta, top))
+            s0 = run_all([bare], d)[0]
         c = cells(open(stat).read())
         over = yosys_overflow(c, device_capacity(build, d))
         if over:
@@ -188,7 +194,7 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
                     "speed_grade": speed, "ooc_wrapper": True, "seconds": round(s0, 1),
                     "error": "the bare core's cells from synth_ecp5 exceed the device's; not placed",
                     "overflow": over, "checked_by": "synth_ecp5 cell counts"}
-        reuse_bare = True
+        reuse_bare = not reuse
     else:
         reuse_bare = False
     if reuse:
