@@ -82,9 +82,12 @@ def main():
     for kind, core, variant in cores:
         r = synth_results.current(build, core, variant)
         g, e = r["generic"], r["ecp5"]
-        if not g and not e:
+        if not e:
+            # place and route is what every row needs (the kernels have no generic count); a
+            # row with only its gate count so far is shown, and listed below as not placed
             missing.append((kind, core, variant))
-            continue
+            if not g:
+                continue
         when = sorted({t for _, t in r["from"].values()})
         star = any(not p.startswith(os.path.join(build, "synth")) for p, _ in r["from"].values())
         if star:
