@@ -117,7 +117,10 @@ def main():
                   f"{f1} | {r['from']['ecp5'][1]} |")
     if missing:
         print(f"\nNot placed by this run and no current kept result ({len(missing)} of {len(cores)}; each is "
-              "`make synth CORE=<core> VARIANT=<variant>`, ten minutes to two hours):\n")
+              "`make synth CORE=<core> VARIANT=<variant>`, ten minutes to two hours; the floating-point "
+              "rows were measured at a 100 MHz target, `python3 scripts/synth.py --core <core> --variant "
+              "<variant> --freq 100`, and the kernels (fk5_pipe, fk5_sched, the fp32 DH chains) without "
+              "the generic count (`--no-generic`)):\n")
         by = {}
         for kind, core, variant in missing:
             by.setdefault((kind, core), []).append(variant)
