@@ -194,9 +194,9 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
                     "speed_grade": speed, "ooc_wrapper": True, "seconds": round(s0, 1),
                     "error": "the bare core's cells from synth_ecp5 exceed the device's; not placed",
                     "overflow": over, "checked_by": "synth_ecp5 cell counts"}
-        reuse_bare = not reuse
+        bare_done = not reuse  # only the wrapped synthesis is left to run
     else:
-        reuse_bare = False
+        bare_done = False
     if reuse:
         ok, why = netlist_current(verilog, d, meta, top)
         if not ok:
@@ -209,7 +209,7 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
             f.write(wrapper(meta, top))
         wrapped = (["yosys", "-q", "-p", f"read_verilog {ECP5_READ} {verilog} {wrap}; synth_ecp5 -top kh_ooc_wrap -json {js}"],
                    os.path.join(d, "synth_ecp5.log"))
-        if reuse_bare:
+        if bare_done:
             s1 = run_all([wrapped], d)[0]
         else:
             s0, s1 = run_all([bare, wrapped], d)[0], 0.0
