@@ -54,6 +54,32 @@ def run(cmd, log, cwd):
     return run_all([(cmd, log)], cwd)[0]
 
 
+def place_and_route(cmd, log, cwd):
+    """nextpnr, watched: (wall time, exit code, the kinds of cell its packed design has more of
+    than the device, or None). nextpnr prints the device's use after packing and then places
+    even when a kind is over (the panda d32 pipeline: 91,778 logic cells of 83,640, and HeAP
+    was still searching 40 minutes later); a packed cell needs a cell of the device, so such a
+    run can only end in a refusal, and it is stopped here instead."""
+    t0 = time.time()
+    with open(log, "w") as f:
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+        over = None
+        while p.poll() is None:
+            time.sleep(2)
+            if over is not None:
+                continue
+            text = open(log).read()
+            # the utilisation block is complete once the placer's first line follows it
+            m = re.search(r"Device utilisation:(.*?)\nInfo: Placed ", text, re.S)
+            if not m:
+                continue
+            over = {k: u for k, u in utilisation(m.group(1)).items() if u["used"] > u["available"]}
+            if over:
+                p.terminate()
+        rc = p.wait()
+    return time.time() - t0, rc, (over or None)
+
+
 def cells(stat_text):
     out = {}
     for m in re.finditer(r"^\s+(\S+)\s+(\d+)\s*$", stat_text, re.M):
@@ -237,8 +263,13 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
     cmd = [npr, *NEXTPNR_DEVICE, "--json", os.path.relpath(js, d), "--freq", str(freq),
            "--speed", str(speed), "--seed", str(seed), "--router", router, "--timing-allow-fail",
            "--report", os.path.relpath(rep, d)]
-    s2, (rc,) = run_all([(cmd, log)], d, check=False)
-    if rc != 0:
+    s2, rc, packed_over = place_and_route(cmd, log, d)
+    if packed_over:
+        r = {"utilization": utilisation(open(log).read())}
+        fit_error = ("the packed design exceeds the device (" + ", ".join(
+            f"{t} {u['used']}/{u['available']}" for t, u in sorted(packed_over.items()))
+            + "); nextpnr stopped by synth.py after packing")
+    elif rc != 0:
         # a design larger than the device is a result (its cell counts above), not a failure; so
         # is one the analytical placer cannot legalise at this seed (a near-full device)
         text = open(log).read()
