@@ -55,29 +55,26 @@ def run(cmd, log, cwd):
 
 
 def place_and_route(cmd, log, cwd):
-    """nextpnr, watched: (wall time, exit code, the kinds of cell its packed design has more of
-    than the device, or None). nextpnr prints the device's use after packing and then places
-    even when a kind is over (the panda d32 pipeline: 91,778 logic cells of 83,640, and HeAP
-    was still searching 40 minutes later); a packed cell needs a cell of the device, so such a
-    run can only end in a refusal, and it is stopped here instead."""
+    """nextpnr, watched: (wall time, exit code, the device's use after packing if a kind of cell
+    was over and nextpnr was stopped there, else None). nextpnr places even when a kind is over
+    (the panda d32 pipeline: 91,778 logic cells of 83,640, and HeAP was still searching 40
+    minutes later); a packed cell needs a cell of the device, so such a run can only end in a
+    refusal."""
     t0 = time.time()
     with open(log, "w") as f:
         p = subprocess.Popen(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
-        over = None
+        packed, stopped = None, None
         while p.poll() is None:
             time.sleep(2)
-            if over is not None:
-                continue
-            text = open(log).read()
-            # the utilisation block is complete once the placer's first line follows it
-            m = re.search(r"Device utilisation:(.*?)\nInfo: Placed ", text, re.S)
-            if not m:
-                continue
-            over = {k: u for k, u in utilisation(m.group(1)).items() if u["used"] > u["available"]}
-            if over:
-                p.terminate()
+            if packed is None:
+                # the utilisation block is complete once the placer's first line follows it
+                m = re.search(r"Device utilisation:(.*?)\nInfo: Placed ", open(log).read(), re.S)
+                packed = utilisation(m.group(1)) if m else None
+                if packed and any(u["used"] > u["available"] for u in packed.values()):
+                    stopped = packed
+                    p.terminate()
         rc = p.wait()
-    return time.time() - t0, rc, (over or None)
+    return time.time() - t0, rc, stopped
 
 
 def cells(stat_text):
@@ -263,11 +260,11 @@ def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="r
     cmd = [npr, *NEXTPNR_DEVICE, "--json", os.path.relpath(js, d), "--freq", str(freq),
            "--speed", str(speed), "--seed", str(seed), "--router", router, "--timing-allow-fail",
            "--report", os.path.relpath(rep, d)]
-    s2, rc, packed_over = place_and_route(cmd, log, d)
-    if packed_over:
-        r = {"utilization": utilisation(open(log).read())}
+    s2, rc, packed = place_and_route(cmd, log, d)
+    if packed:
+        r = {"utilization": packed}
         fit_error = ("the packed design exceeds the device (" + ", ".join(
-            f"{t} {u['used']}/{u['available']}" for t, u in sorted(packed_over.items()))
+            f"{t} {u['used']}/{u['available']}" for t, u in sorted(packed.items()) if u["used"] > u["available"])
             + "); nextpnr stopped by synth.py after packing")
     elif rc != 0:
         # a design larger than the device is a result (its cell counts above), not a failure; so
