@@ -125,7 +125,7 @@ bench: build
 	$(PY) scripts/insn_count.py --build $(BUILD)
 	$(PY) scripts/bench_summary.py --build $(BUILD)
 
-# the measured report (issue 7, in progress): the seed tables side by side, make bench's results
+# the measured report: the seed tables side by side, make bench's results
 # and plots, in $(BUILD)/report/REPORT.md; matplotlib from the build venv
 report: bench rtl
 	$(BUILD)/venv/bin/python scripts/report.py --build $(BUILD)
