@@ -87,8 +87,11 @@ def main():
                     "-o", exe], check=True)
     out = subprocess.run([exe, str(a.inputs)], check=True, capture_output=True, text=True).stdout
     acc = {j["name"]: j for j in map(json.loads, out.splitlines())}
+    # the largest cores first (Yosys's time grows with width x iterations), so that the last
+    # running is a small one and no core of the machine waits long on another
+    order = sorted(pts, key=lambda p: -p["width"] * p["iterations"])
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
-        area = dict(ex.map(lambda p: generic_one(gen, p["name"]), pts))
+        area = dict(ex.map(lambda p: generic_one(gen, p["name"]), order))
     res = [{**acc[p["name"]], **area[p["name"]]} for p in pts]
     for r in res:
         if r["status_errors"]:
