@@ -14,8 +14,8 @@ the four took 9 CPU minutes, 4.5 of the report's 33 from an empty build director
 import argparse
 import concurrent.futures
 import glob
-import os
 import json
+import os
 import re
 import subprocess
 import sys
@@ -54,7 +54,7 @@ def ctest_args(release):
             for t in json.loads(out)["tests"] if t.get("command")}
 
 
-def run(exe, args=()):
+def run(exe, args):
     p = run_once([exe, *args])
     return dict(parse(p.stdout), name=os.path.basename(exe)[len("cosim_"):], ok=p.returncode == 0,
                 args=list(args))
