@@ -46,7 +46,7 @@ def generate(args) -> int:
             tag = core_name(r.name, c.name)
             d = emit.core_dir(args.out, tag)
             banner = emit.banner(os.path.relpath(sp), spec) + f"\nrobot: {os.path.relpath(r.path)}"
-            sym = f"KH_DH_{tag.upper()}"
+            sym = manifest.c_symbol("dh", tag)
             ins, outs = verilog_pipe.ports(c)
             ports = manifest.ports(ins, outs)
             variants = {}
@@ -72,11 +72,10 @@ def generate(args) -> int:
                 emit.write_files(d, files)
                 variants["cfr"] = manifest.Variant(f"kh_dh_{tag}_cfr", sorted(files), clat, 1, ports)
                 extra += [f"#define {sym}_CFR_LATENCY {clat}"]
-            header = f"kh_dh_{tag}.h"
-            emit.write(os.path.join(d, header), arith.header(c, banner, sym, sym + "_H", extra))
+            emit.write(os.path.join(d, manifest.header_name("dh", tag)), arith.header(c, banner, sym, sym + "_H", extra))
             cfg = arith.meta(c)
             config = f"kh_dh_{tag}.json"
-            desc = manifest.CoreDesc(kind="dh", name=tag, header=header, symbol=sym, params={**cfg, "arith": c.name},
+            desc = manifest.CoreDesc(kind="dh", name=tag, params={**cfg, "arith": c.name},
                                      config=config, generated_by=banner, variants=variants)
             manifest.write(desc, d, emit.write)
             # the configuration alone, for hosts that load a robot at run time (host/dh/kh_dh_config.hpp)

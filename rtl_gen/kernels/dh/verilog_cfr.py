@@ -21,11 +21,11 @@ constants in the Verilog are the pairs the C model has at that point.
 from __future__ import annotations
 
 from . import cfr
-from .arith import DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_JOINT, OP_ROT_QUARTER, program_steps, quarter_turn
+from .arith import DhCore, OP_ADD_CONST, OP_ROT_JOINT
 from ...hdl.signal import lit, mask
 from ...hdl.pipeline import StallPipe, ram_delay_module
 from .verilog_pipe import (RAM_MIN_DELAY, Val, angle_input, angle_stages, joint_inputs, module_text,
-                           output_stage)
+                           output_stage, ProgramWalk)
 
 
 class CsVal:
@@ -154,7 +154,6 @@ def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
     oor0, J = joint_inputs(P, c)
 
     state = [[CsVal(k=(v, 0)) for v in vec] for vec in c.init]
-    stage = 0
 
     def advance(keep: set, d: int):
         """Every signal component not in keep waits d stages."""
@@ -170,35 +169,14 @@ def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
         """A w-bit signed signal sign-extended to CW bits."""
         return f"{{{{{W - w}{{{sig}[{w - 1}]}}}}, {sig}}}" if W > w else sig
 
-    for k, group, op, u, v in program_steps(list(c.ops)):
-        live = c.cfr_live[k]
-        if group is not None:
-            if all(o.kind == OP_ADD_CONST for o in group) and all(state[0][o.axis].is_const() for o in group):
-                for o in group:
-                    state[0][o.axis] = CsVal(k=CS.add_word(state[0][o.axis].k, o.value))
-                continue
-            if any(o.kind == OP_ADD_JOINT for o in group) and stage < 1:
-                advance(set(), 1 - stage)
-                stage = 1
-            new = {}
-            for o in group:
-                cur = state[0][o.axis]
-                if o.kind == OP_ADD_CONST and cur.is_const():
-                    new[o.axis] = CsVal(k=CS.add_word(cur.k, o.value))
-                    continue
-                kw = lit(W, mask(o.value, W)) if o.kind == OP_ADD_CONST else ext(J.length(o.joint, stage), IW)
-                new[o.axis] = P.add_word(cur, kw)
-            advance({(0, a) for a in new if not new[a].is_const()}, 1)
-            for a, v in new.items():
-                state[0][a] = v
-            stage += 1
-            continue
-        a = op.axis
-        if op.kind == OP_ROT_QUARTER:
-            for vec in state:
-                quarter_turn(vec, u, v, op.pre, P.neg)
-            continue
+    def translation(cur: CsVal, o, stage: int) -> CsVal:
+        kw = lit(W, mask(o.value, W)) if o.kind == OP_ADD_CONST else ext(J.length(o.joint, stage), IW)
+        return P.add_word(cur, kw)
 
+    walk = ProgramWalk(c, state, advance, lambda cur, k: CsVal(k=CS.add_word(cur.k, k)), translation, P.neg)
+    for k, op, u, v in walk.rotations():
+        live = c.cfr_live[k]
+        stage = walk.stage
         # ---- a rotation --------------------------------------------------------------------
         turning = [i for i in range(4) if (live >> i) & 1]
         if op.kind == OP_ROT_JOINT:
@@ -321,7 +299,7 @@ def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
             state[i][u], state[i][v] = cur[i]
         depth = M + gstages
         advance({(i, u) for i in turning} | {(i, v) for i in turning}, depth)
-        stage += depth
+        walk.stage = stage + depth
 
     # ---- output: one carry-propagate addition, then the rounding ------------------------------
     vals = [[None] * 3 for _ in range(4)]
@@ -335,8 +313,7 @@ def emit_cfr(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
                 sm = P.uwire("sum", W, f"{xv.s} + {{2'b00, {xv.c}}}")
                 P.body.append("    /* verilator lint_on UNUSEDSIGNAL */")
                 vals[i][kk] = Val(expr=P.new_reg("v", IW, f"{sm}[{IW - 1}:0]"))
-    stage += 1
-    outs, oor_out, stage = output_stage(P, c, vals, oor0, stage)
+    outs, oor_out, stage = output_stage(P, c, vals, oor0, walk.stage + 1)
     nst = stage + 1
     L, latency = module_text(P, c, top, ram_mod, banner, nst, outs, oor_out)
     return {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": ram_delay_module(ram_mod, banner)}, latency

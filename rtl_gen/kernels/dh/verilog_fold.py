@@ -22,6 +22,31 @@ from .verilog_pipe import ports
 
 
 
+COMPS = [[f"c{i}{'xyz'[k]}" for k in range(3)] for i in range(4)]   # the four vectors' x, y, z
+
+
+def state_regs(c: DhCore, comp: str, acc: str, z: str, flags: str) -> list[str]:
+    """The state machine and the words the folded and the bit-serial core hold, declared: the
+    vectors' components (of type comp), the gain accumulators (acc), Z (z), the one-bit flags
+    named in flags, the joint words and their out-of-range bits."""
+    L = ["    localparam [1:0] S_IDLE = 2'd0, S_RUN = 2'd1, S_OUT = 2'd2;", "    reg [1:0] state;"]
+    L += [f"    {comp} {', '.join(vec)};" for vec in COMPS]
+    L.append(f"    {acc} " + ", ".join(f"a{i}u, a{i}v" for i in range(4)) + ";")
+    L.append(f"    {z} z;")
+    L.append(f"    reg {flags};")
+    L += [f"    reg signed [{c.Wi - 1}:0] q{j};" for j in range(c.n_joints)]
+    L.append(f"    reg [{c.n_joints - 1}:0] oor;")
+    return L
+
+
+def result_assigns(outp, oor: str) -> list[str]:
+    """The handshakes and the result words of a core that holds one pose in o_data."""
+    names = [nm for nm, _ in outp[:12]]
+    return ["    assign s_ready = (state == S_IDLE);", "    assign m_valid = o_valid;",
+            f"    assign {{{', '.join(reversed(names))}}} = o_data;", f"    assign m_oor = {oor};",
+            "    assign m_oor_mask = oor;"]
+
+
 def out_state_end() -> list[str]:
     """The end of the S_OUT state (the result held until m_ready, then back to S_IDLE), the
     state machine's default and the module's end, which the folded and bit-serial kernels share."""
@@ -57,29 +82,15 @@ def emit_fold(c: DhCore, tag: str, banner: str) -> tuple[str, int, int]:
     cyc = op_cycles(c)
     total = 1 + sum(cyc) + 2
     L.append(f"    // robot '{c.robot.name}': {nops} operations, latency {total}, {total + 1} clocks per pose")
-    L.append("    localparam [1:0] S_IDLE = 2'd0, S_RUN = 2'd1, S_OUT = 2'd2;")
+    comps = COMPS
+    L += state_regs(c, f"reg signed [{IW - 1}:0]", f"reg signed [{IW - 1}:0]", f"reg signed [{ZW - 1}:0]",
+                    "pre, o_valid")
     L.append("    localparam [2:0] P_START = 3'd0, P_RED = 3'd1, P_PRE = 3'd2, P_ITER = 3'd3, P_GAIN = 3'd4;")
-    L.append("    reg [1:0] state;")
     L.append("    reg [2:0] ph;")
     L.append(f"    reg [{PW - 1}:0] pc;")
     L.append(f"    reg [{CW - 1}:0] cnt;")
-    comps = [[f"c{i}{'xyz'[k]}" for k in range(3)] for i in range(4)]
-    for vec in comps:
-        L.append(f"    reg signed [{IW - 1}:0] {', '.join(vec)};")
-    L.append(f"    reg signed [{IW - 1}:0] " + ", ".join(f"a{i}u, a{i}v" for i in range(4)) + ";")
-    L.append(f"    reg signed [{ZW - 1}:0] z;")
-    L.append("    reg pre;")
-    for j in range(n):
-        L.append(f"    reg signed [{Wi - 1}:0] q{j};")
-    L.append(f"    reg [{n - 1}:0] oor;")
-    L.append("    reg o_valid;")
     L.append(f"    reg [{12 * Wo - 1}:0] o_data;")
-    L.append("    assign s_ready = (state == S_IDLE);")
-    L.append("    assign m_valid = o_valid;")
-    names = [nm for nm, _ in outp[:12]]
-    L.append(f"    assign {{{', '.join(reversed(names))}}} = o_data;")
-    L.append("    assign m_oor = |oor;")
-    L.append("    assign m_oor_mask = oor;")
+    L += result_assigns(outp, "|oor")
 
     # ---- program ROM ------------------------------------------------------------------------
     L.append("    reg [2:0] r_kind;")

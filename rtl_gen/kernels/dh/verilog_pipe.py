@@ -124,6 +124,52 @@ def angle_input(P: StallPipe, c: DhCore, joint: int, q: str) -> tuple[str, str]:
     return pre, zk
 
 
+class ProgramWalk:
+    """The walk over a DH program that the conventional and the carry-save pipeline share: it
+    makes the translations and the quarter turns and yields each rotation for the emitter to
+    build. stage: the pipeline stage at which the next operation starts; the emitter moves it
+    on by the stages of each rotation. state: the four vectors' components (Val or CsVal);
+    advance(keep, d): every component not in keep delayed d stages; fold(cur, k): the constant
+    cur plus the constant k; add(cur, o, stage): a register for cur plus translation o's word
+    at that stage; neg(x): the component x negated."""
+
+    def __init__(self, c: DhCore, state, advance, fold, add, neg):
+        self.c, self.state, self.advance, self.fold, self.add, self.neg = c, state, advance, fold, add, neg
+        self.stage = 0
+
+    def rotations(self):
+        """(k, op, u, v) for each rotation of the program, in order."""
+        for k, group, op, u, v in program_steps(list(self.c.ops)):
+            if group is not None:
+                self.translate(group)
+            elif op.kind == OP_ROT_QUARTER:
+                for vec in self.state:
+                    quarter_turn(vec, u, v, op.pre, self.neg)
+            else:
+                yield k, op, u, v
+
+    def translate(self, group) -> None:
+        """One group of translations of the position column; one stage unless every word
+        involved is a constant."""
+        pos = self.state[0]
+        if all(o.kind == OP_ADD_CONST and pos[o.axis].is_const() for o in group):
+            for o in group:
+                pos[o.axis] = self.fold(pos[o.axis], o.value)
+            return
+        if any(o.kind == OP_ADD_JOINT for o in group) and self.stage < 1:
+            self.advance(set(), 1 - self.stage)   # d = (q << LSH) + offset exists from stage 1
+            self.stage = 1
+        new = {}
+        for o in group:
+            cur = pos[o.axis]
+            new[o.axis] = (self.fold(cur, o.value) if o.kind == OP_ADD_CONST and cur.is_const()
+                           else self.add(cur, o, self.stage))
+        self.advance({(0, a) for a in new if not new[a].is_const()}, 1)
+        for a, v in new.items():
+            pos[a] = v
+        self.stage += 1
+
+
 def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
     """{file name: text} (the core and its delay-line RAM) and the latency in cycles."""
     IW, N = c.IW, c.N
@@ -135,7 +181,6 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
     # ---- stage 0: joint values and limit checks ------------------------------------------
     oor0, J = joint_inputs(P, c)
     state = [[Val(const=v) for v in vec] for vec in c.init]
-    stage = 0
 
     def advance(keep: set, d: int):
         """Every signal component not in keep waits d stages (one RAM / register set)."""
@@ -145,34 +190,13 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
         for (i, k), o in zip(sigs, outs):
             state[i][k] = Val(expr=o)
 
-    for k, group, op, u, v in program_steps(list(c.ops)):
-        if group is not None:
-            if all(o.kind == OP_ADD_CONST for o in group) and all(state[0][o.axis].is_const() for o in group):
-                for o in group:
-                    state[0][o.axis] = Val(const=state[0][o.axis].const + o.value)
-                continue
-            if any(o.kind == OP_ADD_JOINT for o in group) and stage < 1:
-                advance(set(), 1 - stage)   # d = (q << LSH) + offset exists from stage 1
-                stage = 1
-            new = {}
-            for o in group:
-                cur = state[0][o.axis]
-                if o.kind == OP_ADD_CONST and cur.is_const():
-                    new[o.axis] = Val(const=cur.const + o.value)
-                    continue
-                rhs = lit(IW, o.value, signed=True) if o.kind == OP_ADD_CONST else J.length(o.joint, stage)
-                new[o.axis] = Val(expr=P.new_reg("tr", IW, f"{cur.text(IW)} + {rhs}"))
-            advance({(0, a) for a in new if not new[a].is_const()}, 1)
-            for a, v in new.items():
-                state[0][a] = v
-            stage += 1
-            continue
-        a = op.axis
-        if op.kind == OP_ROT_QUARTER:
-            for vec in state:
-                quarter_turn(vec, u, v, op.pre, Val.inv)
-            continue
+    def translation(cur: Val, o, stage: int) -> Val:
+        rhs = lit(IW, o.value, signed=True) if o.kind == OP_ADD_CONST else J.length(o.joint, stage)
+        return Val(expr=P.new_reg("tr", IW, f"{cur.text(IW)} + {rhs}"))
 
+    walk = ProgramWalk(c, state, advance, lambda cur, k: Val(const=cur.const + k), translation, Val.inv)
+    for _, op, u, v in walk.rotations():
+        stage = walk.stage
         # ---- a rotation ----------------------------------------------------------------------
         turning = [i for i in range(4) if (op.live >> i) & 1]   # dh._liveness
         if op.kind == OP_ROT_JOINT:
@@ -264,9 +288,9 @@ def emit_pipe(c: DhCore, tag: str, banner: str) -> tuple[dict[str, str], int]:
             state[i][u if side == 0 else v] = val
         depth = N + levels
         advance({(i, u) for i in turning} | {(i, v) for i in turning}, depth)
-        stage += depth
+        walk.stage = stage + depth
 
-    outs, oor_out, stage = output_stage(P, c, state, oor0, stage)
+    outs, oor_out, stage = output_stage(P, c, state, oor0, walk.stage)
     nst = stage + 1  # register banks 0..stage
     L, latency = module_text(P, c, top, ram_mod, banner, nst, outs, oor_out)
     files = {f"{top}.v": "\n".join(L) + "\n", f"{ram_mod}.v": ram_delay_module(ram_mod, banner),

@@ -63,7 +63,7 @@ from ..cordic.spec import SpecError
 from .arith import (DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_CONST, OP_ROT_JOINT,
                  OP_ROT_QUARTER)
 from .verilog_pipe import ports
-from .verilog_fold import op_cycles, out_state_end
+from .verilog_fold import COMPS, op_cycles, out_state_end, result_assigns, state_regs
 
 AHEAD = 3  # clocks the sequencer runs ahead of the datapath (decode register, stages 2 and 1)
 
@@ -198,36 +198,23 @@ def emit_serial(c: DhCore, tag: str, banner: str) -> tuple[str, int, int]:
     L.append("    // bit-serial datapath (LSB first, 1-bit full adders with carry flip-flops, operands")
     L.append("    // in flip-flops computed one and two clocks ahead, control decoded three clocks")
     L.append("    // ahead); the joint limits are checked and the outputs rounded word-parallel.")
-    L.append("    localparam [1:0] S_IDLE = 2'd0, S_RUN = 2'd1, S_OUT = 2'd2;")
+    L.append("    // Z and the accumulators below hold their words without the current bit: bit 0 is the")
+    L.append("    // next clock's")
+    comps = COMPS
+    L += state_regs(c, f"reg signed [{WT - 1}:0]", f"reg [{WT - 2}:0]", f"reg [{WT - 2}:0]",
+                    "zsgn, gt, lt, o_valid, fin, chk, stop, bad")
     L.append("    // phases (bits of ph): the start of an operation (Z = q + offset for a joint rotation),")
     L.append("    // the 2 pi reductions, the pi pre-rotation, the micro-rotations, the gain terms")
     L.append("    localparam P_START = 0, P_RED = 1, P_PRE = 2, P_ITER = 3, P_GAIN = 4;")
-    L.append("    reg [1:0] state;")
     L.append("    // the sequencer: the program position three clocks ahead, one-hot")
     L.append(f"    reg [{nops}:0] pc;  // bit {nops}: no program")
     L.append("    reg [4:0] ph;")
     L.append(f"    reg [{NCNT - 1}:0] cnt;")
     L.append(f"    reg [{WT - 1}:0] t;  // bit of the word time")
-    comps = [[f"c{i}{'xyz'[k]}" for k in range(3)] for i in range(4)]
-    for vec in comps:
-        L.append(f"    reg signed [{WT - 1}:0] {', '.join(vec)};")
-    L.append("    // Z and the accumulators without their current bit: bit 0 is the next clock's")
-    L.append(f"    reg [{WT - 2}:0] " + ", ".join(f"a{i}u, a{i}v" for i in range(4)) + ";")
-    L.append(f"    reg [{WT - 2}:0] z;")
-    L.append("    reg zsgn, gt, lt;")
-    for j in range(n):
-        L.append(f"    reg signed [{Wi - 1}:0] q{j};")
-    L.append(f"    reg [{n - 1}:0] oor;")
-    L.append("    reg o_valid, fin, chk, stop, bad;")
     L.append(f"    reg [{12 * Wo - 1}:0] o_data;")
     L.append("    reg [11:0] o_cy;  // rounding: the carries into the low bits of the words in o_data")
     L.append(f"    reg [{clog2(NB) - 1}:0] o_blk;  // rounding: blocks of {RB} bits done")
-    L.append("    assign s_ready = (state == S_IDLE);")
-    L.append("    assign m_valid = o_valid;")
-    names = [nm for nm, _ in outp[:12]]
-    L.append(f"    assign {{{', '.join(reversed(names))}}} = o_data;")
-    L.append("    assign m_oor = bad;  // |oor")
-    L.append("    assign m_oor_mask = oor;")
+    L += result_assigns(outp, "bad")   # bad: |oor, registered
 
     # ---- decode of the sequencer's position ---------------------------------------------------
     def P(pred) -> str:
@@ -462,9 +449,7 @@ def emit_serial(c: DhCore, tag: str, banner: str) -> tuple[str, int, int]:
         for k in range(3):
             L.append(f"            {comps[i][k]} <= {lit(WT, mask(_rotl(WT, c.init[i][k], AHEAD), WT))};")
     L.append("        end else begin")
-    for vec in comps:
-        for w in vec:
-            L.append(f"            {w} <= {{{w}_d, {w}[{WT - 1}:1]}};")
+    L += [f"            {w} <= {{{w}_d, {w}[{WT - 1}:1]}};" for vec in comps for w in vec]
     L.append("        end")
     L.append(f"        if (k0_zwe) z <= {{{zs}, z[{WT - 2}:1]}};")
     L.append("        if (k0_gain) begin")
@@ -488,9 +473,7 @@ def emit_serial(c: DhCore, tag: str, banner: str) -> tuple[str, int, int]:
     L.append("        pa <= |(v0_n & k1_ax);")
     L.append(f"        s1 <= {s1n};")
     L.append("        // stage 2")
-    for vec in comps:
-        for w in vec:
-            L.append(f"        {w}_tp <= k2_keep ? {w}_tp : (|({w} & k2_tsel));")
+    L += [f"        {w}_tp <= k2_keep ? {w}_tp : (|({w} & k2_tsel));" for vec in comps for w in vec]
     L.append("    end")
 
     # ---- control: the sequencer ----------------------------------------------------------
