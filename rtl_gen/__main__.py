@@ -115,7 +115,7 @@ def parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="cmd", required=True)
     for fam in registry.FAMILIES:
         p = sub.add_parser(fam.name, help=fam.help)
-        fam.package.add_arguments(p)
+        fam.add_arguments(p)
         p.add_argument("--out", required=True)
         p.set_defaults(func=fam.package.generate)
     p = sub.add_parser("axi", help=wrap.HELP)

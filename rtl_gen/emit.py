@@ -7,6 +7,8 @@ import json
 import os
 import sys
 
+from . import manifest
+
 
 def banner(spec_path: str, spec: dict) -> str:
     cmd = "python3 -m rtl_gen " + " ".join(sys.argv[1:])
@@ -51,6 +53,24 @@ def specs(paths, load, errors=(OSError, ValueError)):
             raise GenError(str(e)) from None
         check_name(path, obj.name)
         yield path, obj
+
+
+def spec_cores(paths, out: str, load, spec_of=lambda obj: obj.spec, errors=(OSError, ValueError)):
+    """For a family with one core per spec file: (spec object, the core's directory under out,
+    its banner) for each of the spec files, loaded as specs() does."""
+    for path, obj in specs(paths, load, errors):
+        yield obj, core_dir(out, obj.name), banner(os.path.relpath(path), spec_of(obj))
+
+
+def per_spec(load, build, spec_of=lambda obj: obj.spec):
+    """generate() of a family with one core per spec file (its command line:
+    spec_files_argument): build(spec object, core directory, banner) writes the core's files and
+    returns its manifest (a manifest.CoreDesc), which is written beside them."""
+    def generate(args) -> int:
+        for obj, d, text in spec_cores(args.specs, args.out, load, spec_of):
+            manifest.write(build(obj, d, text), d, write)
+        return 0
+    return generate
 
 
 def check_name(path: str, name: str) -> None:

@@ -52,17 +52,31 @@ class Variant:
         return [p for p in self.ports if p.dir == "out"]
 
 
+def header_name(kind: str, name: str) -> str:
+    """The C header of a core's constants, in its directory: kh_<kind>_<name>.h."""
+    return f"kh_{kind}_{name}.h"
+
+
+def c_symbol(kind: str, name: str) -> str:
+    """The prefix of the C names a core's header defines: KH_<KIND>_<NAME>."""
+    return f"KH_{kind.upper()}_{name.upper()}"
+
+
 @dataclass
 class CoreDesc:
     kind: str           # the family (rtl_gen/registry.py)
     name: str           # the core's name: its directory, the tag of its modules and C symbols
-    header: str         # the C header of its constants, in the core's directory
-    symbol: str         # the prefix of the C names that header defines (KH_CORDIC_CV8, ...)
     variants: dict[str, Variant]
+    header: str = ""    # the C header of its constants, in the core's directory (header_name)
+    symbol: str = ""    # the prefix of the C names that header defines (c_symbol: KH_CORDIC_CV8, ...)
     params: dict = field(default_factory=dict)
     config: str = ""    # the run-time configuration a host loads (JSON, in the core's directory), if any
     generated_by: str = ""
     schema: str = SCHEMA
+
+    def __post_init__(self):
+        self.header = self.header or header_name(self.kind, self.name)
+        self.symbol = self.symbol or c_symbol(self.kind, self.name)
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=1) + "\n"

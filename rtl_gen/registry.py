@@ -2,8 +2,10 @@
 cosimulation lists and scripts/synth.py iterate. A family is a package under rtl_gen/kernels/ with
 
     HELP, SPECS       its command's help and the arguments `make rtl` and CMake give it
-    add_arguments(p)  its command's options (argparse), besides --out
+    add_arguments(p)  optional: its command's options (argparse), besides --out; without it, one
+                      core per spec file named on the command line (emit.spec_files_argument)
     generate(args)    writes its cores under args.out, one directory and manifest each; 0 or 2
+                      (emit.per_spec(load, build) for one core per spec file)
     hls_item(desc, v) optional: the HLS top's declarations and item call for a core's variant
                       (a family without it gets bus wrappers but no HLS tops)
 
@@ -13,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from types import ModuleType
 
+from . import emit
 from .kernels import arm2, biped, cordic, dh, fp, fpdh
 
 
@@ -29,6 +32,9 @@ class Family:
     @property
     def specs(self) -> list[str]:
         return self.package.SPECS
+
+    def add_arguments(self, p) -> None:
+        getattr(self.package, "add_arguments", emit.spec_files_argument)(p)
 
 
 FAMILIES = [Family("cordic", cordic, "cordic"), Family("biped", biped, "biped"), Family("dh", dh, "dh"),

@@ -15,23 +15,16 @@ HELP = "planar two-link arm forward kinematics from JSON specs"
 SPECS = ["specs/arm2/*.json"]
 
 
-add_arguments = emit.spec_files_argument
+def build(a: arith.Arm2, d: str, banner: str) -> manifest.CoreDesc:
+    files, lat = verilog.emit_pipe(a, banner)
+    emit.write_files(d, files)
+    emit.write(os.path.join(d, manifest.header_name("arm2", a.name)), a.header(banner, lat))
+    ins, outs = verilog.ports(a)
+    return manifest.CoreDesc(
+        kind="arm2", name=a.name, generated_by=banner,
+        params={"angle_frac": a.AF, "frac": a.F, "l1_lsb": a.L1, "l2_lsb": a.L2, "out_width": a.out_width,
+                "rot2_width": a.rot2.W, "rot1_width": a.rot1.W},
+        variants={"pipe": manifest.Variant(f"kh_arm2_{a.name}_pipe", sorted(files), lat, 1, manifest.ports(ins, outs))})
 
 
-def generate(args) -> int:
-    for sp, a in emit.specs(args.specs, arith.from_file):
-        d = emit.core_dir(args.out, a.name)
-        banner = emit.banner(os.path.relpath(sp), a.spec)
-        files, lat = verilog.emit_pipe(a, banner)
-        emit.write_files(d, files)
-        header = f"kh_arm2_{a.name}.h"
-        emit.write(os.path.join(d, header), a.header(banner, lat))
-        ins, outs = verilog.ports(a)
-        desc = manifest.CoreDesc(
-            kind="arm2", name=a.name, header=header, symbol=f"KH_ARM2_{a.name.upper()}", generated_by=banner,
-            params={"angle_frac": a.AF, "frac": a.F, "l1_lsb": a.L1, "l2_lsb": a.L2, "out_width": a.out_width,
-                    "rot2_width": a.rot2.W, "rot1_width": a.rot1.W},
-            variants={"pipe": manifest.Variant(f"kh_arm2_{a.name}_pipe", sorted(files), lat, 1,
-                                               manifest.ports(ins, outs))})
-        manifest.write(desc, d, emit.write)
-    return 0
+generate = emit.per_spec(arith.from_file, build)

@@ -15,28 +15,19 @@ HELP = "biped leg IK kernels from JSON specs"
 SPECS = ["specs/biped/*.json"]
 
 
-add_arguments = emit.spec_files_argument
+def build(b: arith.Biped, d: str, banner: str) -> manifest.CoreDesc:
+    pipe, fold, lat, cyc = verilog.emit_all(b, banner)
+    emit.write_files(d, {**pipe, **fold})
+    emit.write(os.path.join(d, manifest.header_name("biped", b.name)), b.header(banner, lat, cyc))
+    ports = manifest.ports(verilog.top_inputs(b), verilog.top_outputs(b))
+    return manifest.CoreDesc(
+        kind="biped", name=b.name, generated_by=banner,
+        params={"in_width": b.WI, "len_width": b.WL, "angle_frac": b.AF},
+        variants={"pipe": manifest.Variant(f"kh_biped_{b.name}_pipe", sorted(pipe), lat, 1, ports),
+                  "fold": manifest.Variant(f"kh_biped_{b.name}_fold", sorted(fold), cyc, cyc, ports)})
 
 
-def generate(args) -> int:
-    for sp, b in emit.specs(args.specs, arith.from_file):
-        d = emit.core_dir(args.out, b.name)
-        banner = emit.banner(os.path.relpath(sp), b.spec)
-        pipe, fold, lat, cyc = verilog.emit_all(b, banner)
-        emit.write_files(d, {**pipe, **fold})
-        header = f"kh_biped_{b.name}.h"
-        emit.write(os.path.join(d, header), b.header(banner, lat, cyc))
-        ins, outs = verilog.top_inputs(b), verilog.top_outputs(b)
-        ports = manifest.ports(ins, outs)
-        top = {"pipe": f"kh_biped_{b.name}_pipe", "fold": f"kh_biped_{b.name}_fold"}
-        srcs = {"pipe": sorted(pipe), "fold": sorted(fold)}
-        desc = manifest.CoreDesc(
-            kind="biped", name=b.name, header=header, symbol=f"KH_BIPED_{b.name.upper()}", generated_by=banner,
-            params={"in_width": b.WI, "len_width": b.WL, "angle_frac": b.AF},
-            variants={"pipe": manifest.Variant(top["pipe"], srcs["pipe"], lat, 1, ports),
-                      "fold": manifest.Variant(top["fold"], srcs["fold"], cyc, cyc, ports)})
-        manifest.write(desc, d, emit.write)
-    return 0
+generate = emit.per_spec(arith.from_file, build)
 
 
 def hls_item(desc, variant: str) -> tuple[list[str], str]:

@@ -16,31 +16,23 @@ HELP = "CORDIC cores from JSON specs"
 SPECS = ["specs/cordic/*.json"]
 
 
-add_arguments = emit.spec_files_argument
+def build(c: spec.Cordic, d: str, banner: str) -> manifest.CoreDesc:
+    pipe, lat = verilog.emit_pipelined(c, banner)
+    fold, cyc = verilog.emit_folded(c, banner)
+    emit.write(os.path.join(d, manifest.header_name("cordic", c.name)), c_header.emit_header(c, banner, lat, cyc))
+    variants = {}
+    # the folded core takes one vector at a time: the next is accepted once the result is taken
+    for v, text, latency, ii in (("pipe", pipe, lat, 1), ("fold", fold, cyc, cyc)):
+        emit.write(os.path.join(d, f"kh_cordic_{c.name}_{v}.v"), text)
+        variants[v] = manifest.Variant(f"kh_cordic_{c.name}_{v}", [f"kh_cordic_{c.name}_{v}.v"], latency, ii,
+                                       manifest.ports(verilog.Ports.inputs(c), verilog.Ports.outputs(c)))
+    params = {"mode": c.mode, "width": c.W, "iterations": c.N, "guard": c.G, "angle_frac": c.AF,
+              "angle_guard": c.AG, "gain": c.gain, "rounding": c.rounding, "internal_width": c.IW,
+              "out_width": c.out_width, "csd_digits": len(c.csd)}
+    return manifest.CoreDesc(kind="cordic", name=c.name, params=params, generated_by=banner, variants=variants)
 
 
-def generate(args) -> int:
-    for sp, c in emit.specs(args.specs, spec.from_file):
-        banner = emit.banner(os.path.relpath(sp), c.spec)
-        pipe, lat = verilog.emit_pipelined(c, banner)
-        fold, cyc = verilog.emit_folded(c, banner)
-        d = emit.core_dir(args.out, c.name)
-        header = f"kh_cordic_{c.name}.h"
-        emit.write(os.path.join(d, header), c_header.emit_header(c, banner, lat, cyc))
-        emit.write(os.path.join(d, f"kh_cordic_{c.name}_pipe.v"), pipe)
-        emit.write(os.path.join(d, f"kh_cordic_{c.name}_fold.v"), fold)
-        ins, outs = verilog._Ports.inputs(c), verilog._Ports.outputs(c)
-        params = {"mode": c.mode, "width": c.W, "iterations": c.N, "guard": c.G, "angle_frac": c.AF,
-                  "angle_guard": c.AG, "gain": c.gain, "rounding": c.rounding, "internal_width": c.IW,
-                  "out_width": c.out_width, "csd_digits": len(c.csd)}
-        ports = manifest.ports(ins, outs)
-        desc = manifest.CoreDesc(
-            kind="cordic", name=c.name, header=header, symbol=f"KH_CORDIC_{c.name.upper()}", params=params, generated_by=banner,
-            variants={"pipe": manifest.Variant(f"kh_cordic_{c.name}_pipe", [f"kh_cordic_{c.name}_pipe.v"], lat, 1, ports),
-                      # one vector at a time: the next is accepted once the result is taken
-                      "fold": manifest.Variant(f"kh_cordic_{c.name}_fold", [f"kh_cordic_{c.name}_fold.v"], cyc, cyc, ports)})
-        manifest.write(desc, d, emit.write)
-    return 0
+generate = emit.per_spec(spec.from_file, build)
 
 
 def hls_item(desc, variant: str) -> tuple[list[str], str]:

@@ -15,7 +15,7 @@ from .spec import Cordic
 
 
 
-class _Ports:
+class Ports:
     """Port lists per mode: (name, width, signed)."""
 
     @staticmethod
@@ -36,20 +36,20 @@ class _Ports:
 
 
 def _data_ports(c: Cordic) -> tuple[list[str], list[str]]:
-    return ([port("input", n, w) for n, w in _Ports.inputs(c)],
-            [port("output", n, w) for n, w in _Ports.outputs(c)])
+    return ([port("input", n, w) for n, w in Ports.inputs(c)],
+            [port("output", n, w) for n, w in Ports.outputs(c)])
 
 
 def _header(c: Cordic, variant: str, banner: str) -> list[str]:
-    return module_header(f"kh_cordic_{c.name}_{variant}", banner, stream_ports(_Ports.inputs(c), _Ports.outputs(c)))
+    return module_header(f"kh_cordic_{c.name}_{variant}", banner, stream_ports(Ports.inputs(c), Ports.outputs(c)))
 
 
 def _out_bits(c: Cordic) -> int:
-    return sum(w for _, w in _Ports.outputs(c))
+    return sum(w for _, w in Ports.outputs(c))
 
 
 def _out_concat(c: Cordic) -> str:
-    return "{" + ", ".join(n for n, _ in _Ports.outputs(c)) + "}"
+    return "{" + ", ".join(n for n, _ in Ports.outputs(c)) + "}"
 
 
 # ------------------------------------------------------------------------------------------------

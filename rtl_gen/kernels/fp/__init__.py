@@ -41,9 +41,7 @@ def generate(args) -> int:
         raise emit.GenError(f"fp: {e}") from None
     os.makedirs(args.out, exist_ok=True)
     emit.write(os.path.join(args.out, "kh_fp_trig_consts.h"), text)
-    for sp, f in emit.specs(args.specs, units.from_file):
-        banner = emit.banner(os.path.relpath(sp), units.spec_dict(f))
-        d = emit.core_dir(args.out, f.name)
+    for f, d, banner in emit.spec_cores(args.specs, args.out, units.from_file, units.spec_dict):
         lat, modules, sources = {}, {}, {}
         cores = write_cores(f, banner, d)
         for op in units.OPS:
@@ -96,7 +94,7 @@ def generate(args) -> int:
                      f"/* seed 002's robot for the fk5 kernels: {rb.name} (d1, d2, l2 in the format) */",
                      f"#define {sym}_D1 UINT64_C(0x{consts['d1']:x})", f"#define {sym}_D2 UINT64_C(0x{consts['d2']:x})",
                      f"#define {sym}_L2 UINT64_C(0x{consts['l2']:x})"]
-        emit.write(os.path.join(d, f"kh_fp_{f.name}.h"), units.header(f, banner, lat, extra))
+        emit.write(os.path.join(d, manifest.header_name("fp", f.name)), units.header(f, banner, lat, extra))
         N = f.n
         ports = {op: {"inputs": [["s_a", N]] + ([["s_b", N]] if op in units.OPS else []),
                       "outputs": [["m_y", N]]} for op in modules}
@@ -118,7 +116,7 @@ def generate(args) -> int:
                   "core_latency": {op: c for op, (c, t) in lat.items()}}
         if sched_facts:
             params["fk5_sched_outputs"] = sched_facts["outputs"]
-        desc = manifest.CoreDesc(kind="fp", name=f.name, header=f"kh_fp_{f.name}.h", symbol=f"KH_FP_{f.name.upper()}", params=params,
+        desc = manifest.CoreDesc(kind="fp", name=f.name, params=params,
                                  generated_by=banner, variants=variants)
         manifest.write(desc, d, emit.write)
     return 0

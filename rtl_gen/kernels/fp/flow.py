@@ -29,7 +29,7 @@ class Flow:
     counts: dict = field(default_factory=dict)
 
 
-def _name(x: str) -> str:
+def operand_name(x: str) -> str:
     return x[1:] if x.startswith("-") else x
 
 
@@ -40,7 +40,7 @@ def schedule(flow: Flow, lat: dict) -> tuple[dict, dict]:
     ready.update({k: None for k in flow.consts})
     start = {}
     for res, op, a, b in flow.nodes:
-        ts = [ready[_name(x)] for x in (a, b) if x is not None and ready[_name(x)] is not None]
+        ts = [ready[operand_name(x)] for x in (a, b) if x is not None and ready[operand_name(x)] is not None]
         t = max(ts) if ts else 0
         start[res] = t
         if op == "sincos":
@@ -56,7 +56,7 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict) -> t
     N, E, M = f.n, f.e, f.m
     start, ready = schedule(flow, lat)
     trig = [res for res, op, _, _ in flow.nodes if op == "sincos"]
-    timed = [ready[_name(x)] for _, x in flow.outs if ready[_name(x)] is not None]
+    timed = [ready[operand_name(x)] for _, x in flow.outs if ready[operand_name(x)] is not None]
     timed += [ready[f"D{t}"] for t in trig]
     t_out = max(timed) if timed else 0
     P = StallPipe()
@@ -67,13 +67,13 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict) -> t
     # value taken straight from a unit's output (delay 0) has no register of ours to copy.
     takers: dict = {}          # (value, delay) -> units that take it there
     for res, _, a, b in flow.nodes if f.operand_copies else ():
-        for x in {_name(y) for y in (a, b) if y is not None}:
+        for x in {operand_name(y) for y in (a, b) if y is not None}:
             if ready[x] is not None and start[res] > ready[x]:
                 takers.setdefault((x, start[res] - ready[x]), []).append(res)
     copies: list = []          # (copy, value, delay)
 
     def use(x: str, at: int, width: int = N, unit: str | None = None) -> str:
-        neg, x = x.startswith("-"), _name(x)
+        neg, x = x.startswith("-"), operand_name(x)
         if ready[x] is None:
             w = f"k_{x}"
         else:

@@ -21,7 +21,7 @@ from ...hdl.module import end_module, module_header, stream_ports
 from ...hdl.signal import clog2
 
 from .units import FpFormat
-from .flow import Flow, _name, stream_data
+from .flow import Flow, operand_name, stream_data
 
 
 def schedule(flow: Flow, lat: dict, n_mul: int, n_add: int) -> tuple[dict, dict, dict]:
@@ -31,7 +31,7 @@ def schedule(flow: Flow, lat: dict, n_mul: int, n_add: int) -> tuple[dict, dict,
     ready.update({k: None for k in flow.consts})
     kind = {r: ("sincos" if op == "sincos" else "mul" if op == "mul" else "add") for r, op, _, _ in flow.nodes}
     L = {"sincos": lat["sincos"], "mul": lat["mul"], "add": lat["add"]}
-    deps = {r: [_name(x) for x in (a, b) if x is not None] for r, op, a, b in flow.nodes}
+    deps = {r: [operand_name(x) for x in (a, b) if x is not None] for r, op, a, b in flow.nodes}
     made = {}
     for r, op, _, _ in flow.nodes:
         for v in ([f"S{r}", f"C{r}", f"D{r}"] if op == "sincos" else [r]):
@@ -79,7 +79,7 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, n_mu
     issue, unit, ready = schedule(flow, lat, n_mul, n_add)
     kind = {r: op for r, op, _, _ in flow.nodes}
     trig = [r for r, op, _, _ in flow.nodes if op == "sincos"]
-    last = max([ready[_name(x)] for _, x in flow.outs if ready[_name(x)] is not None] +
+    last = max([ready[operand_name(x)] for _, x in flow.outs if ready[operand_name(x)] is not None] +
                [ready[f"D{t}"] for t in trig] + [0])
     TW = clog2(last + 2)
     nan = f"{{1'b0, {{{E}{{1'b1}}}}, 1'b1, {M - 1}'d0}}"
@@ -97,7 +97,7 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, n_mu
 
     def val(x: str, t: int) -> str:
         """Operand x for a unit taking it in cycle t."""
-        neg, v = x.startswith("-"), _name(x)
+        neg, v = x.startswith("-"), operand_name(x)
         if v in flow.consts:
             w = f"k_{v}"
         elif v in flow.inputs:
@@ -117,11 +117,11 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, n_mu
     L += [f"    reg busy, done;", f"    reg [{TW - 1}:0] t;"]
     L += [f"    reg [{N - 1}:0] r_{x};" for x in flow.inputs]
     # a value needs its capture register when it is used after the cycle it leaves its unit
-    need = {f"D{t}" for t in trig} | {_name(x) for _, x in flow.outs if _name(x) in produced_by}
+    need = {f"D{t}" for t in trig} | {operand_name(x) for _, x in flow.outs if operand_name(x) in produced_by}
     for r, op, a, b in flow.nodes:
         for x in (a, b):
-            if x is not None and _name(x) in produced_by and ready[_name(x)] < issue[r]:
-                need.add(_name(x))
+            if x is not None and operand_name(x) in produced_by and ready[operand_name(x)] < issue[r]:
+                need.add(operand_name(x))
     values = [v for v in produced_by if v in need]
     for v in values:
         L.append(f"    reg {'' if v.startswith('D') else f'[{N - 1}:0] '}r_{v};")
@@ -196,13 +196,13 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, n_mu
     dom = " || ".join(f"r_D{t}" for t in trig) or "1'b0"
     L.append(f"    wire dom = {dom};")
     for o, x in flow.outs:
-        v = _name(x)
+        v = operand_name(x)
         w = f"k_{v}" if v in flow.consts else f"r_{v}"
         w = f"{{~{w}[{N - 1}], {w}[{N - 2}:0]}}" if x.startswith("-") else w
         L.append(f"    assign m_{o} = dom ? {nan} : {w};")
     L.append("    assign m_status = dom;")
     L.append("    assign m_valid = done;")
     L += end_module()
-    facts = {"cycles": last + 2, "outputs": {o: ready[_name(x)] for o, x in flow.outs},
+    facts = {"cycles": last + 2, "outputs": {o: ready[operand_name(x)] for o, x in flow.outs},
              "units": {"mul": n_mul, "add": n_add, "sincos": len(trig)}}
     return "\n".join(L) + "\n", facts

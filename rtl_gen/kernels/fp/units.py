@@ -168,7 +168,7 @@ def _unpack(f: FpFormat, U: StallPipe, x: str, neg: str = "") -> None:
     W(f"wire [{E - 1}:0] {x}_e = {x}_ez ? {E}'d1 : {x}_be;")
 
 
-def _round_pack(f: FpFormat, U, s: str, e: str, EW: int, kept: str, rnd: str, stk: str, out: str) -> None:
+def round_pack(f: FpFormat, U, s: str, e: str, EW: int, kept: str, rnd: str, stk: str, out: str) -> None:
     """Wires that round sign s, signed exponent e (EW bits, biased; the exponent of kept's top
     bit) and significand kept (P bits; top bit 0 only for a subnormal with e = 1, or for zero)
     with round bit rnd and sticky stk to nearest even, and pack it into {out} (f.n bits).
@@ -191,7 +191,7 @@ def _round_pack(f: FpFormat, U, s: str, e: str, EW: int, kept: str, rnd: str, st
 
 
 def _round_split(f: FpFormat, U: StallPipe, s: str, e: str, EW: int, kept: str, rnd: str, stk: str, out: str) -> None:
-    """_round_pack over two stages, for the clock (a format's round_stages = 2): in the open
+    """round_pack over two stages, for the clock (a format's round_stages = 2): in the open
     stage the round-up, the increment and the exponent's tests on e and on e + 1, registered as
     {out}_r*; then U.next_stage(), and in the new stage only the choice among them and the
     packing into wire {out}. The caller registers what else the result needs (the specials) in
@@ -334,7 +334,7 @@ def _add_core(f: FpFormat, U: StallPipe, sub: bool) -> str:
         _round_split(f, U, "r5_sx", "r5_e", EW, "kept", "rbit", "sbit", "rp")
         src, st = "r6", 7
     else:
-        _round_pack(f, U, "r5_sx", "r5_e", EW, "kept", "rbit", "sbit", "rp")
+        round_pack(f, U, "r5_sx", "r5_e", EW, "kept", "rbit", "sbit", "rp")
         src, st = "r5", 6
     R(f"r{st}_y", N, f"{src}_sp ? {src}_sv : {src}_zero ? {N}'d0 : rp")
     U.next_stage()
@@ -425,7 +425,7 @@ def _mul_core(f: FpFormat, U: StallPipe) -> str:
         _round_split(f, U, f"{src}_s", f"{src}_e", EW, "kept", "rbit", "sbit", "rp")
         src, st = f"r{st}", st + 1
     else:
-        _round_pack(f, U, f"{src}_s", f"{src}_e", EW, "kept", "rbit", "sbit", "rp")
+        round_pack(f, U, f"{src}_s", f"{src}_e", EW, "kept", "rbit", "sbit", "rp")
     R(f"r{st}_y", N, f"{src}_sp ? {src}_sv : rp")
     U.next_stage()
     return f"r{st}_y"

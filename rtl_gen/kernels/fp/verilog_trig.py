@@ -18,7 +18,7 @@ from ...hdl.mul import mul_pieces, mul_sum
 from ...hdl.pipeline import Stages
 
 from . import trig as fp_trig
-from .units import FpFormat, _round_pack, round_to_format, top
+from .units import FpFormat, round_pack, round_to_format, top
 
 SW = 14  # signed exponent-like values: |x| exponents, r's exponent, result exponents
 
@@ -71,13 +71,13 @@ def _round_window(f: FpFormat, P: Stages, val: str, width: int, e: str, tag: str
     P.wire(f"wire [{f.m}:0] {P.w('k' + tag)} = {val}[{width - 1}:{width - Pb}];")
     P.wire(f"wire {P.w('rb' + tag)} = {val}[{width - Pb - 1}];")
     P.wire(f"wire {P.w('sb' + tag)} = |{val}[{width - Pb - 2}:0];")
-    _round_pack(f, P, "1'b0", e, SW, P.w("k" + tag), P.w("rb" + tag), P.w("sb" + tag), P.w(out))
+    round_pack(f, P, "1'b0", e, SW, P.w("k" + tag), P.w("rb" + tag), P.w("sb" + tag), P.w(out))
 
 
 def _round_bits(f: FpFormat, P: Stages, val: str, width: int, tag: str) -> None:
     """In an open stage: registers k<tag> (the kept bits of the positive width-bit significand
     val, leading one at its top) and i<tag> (round up: round bit and sticky or odd), for a
-    _round_pack in the next stage; val's ride ends."""
+    round_pack in the next stage; val's ride ends."""
     Pb = f.m + 1
     x = P.v(val)
     P.wire(f"wire {P.w('sb' + tag)} = |{x}[{width - Pb - 2}:0];")
@@ -370,9 +370,9 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     P.end()
     P.begin()
     W("/* verilator lint_off UNUSEDSIGNAL */  // |sin r|: its sign is r's")
-    _round_pack(f, P, "1'b0", v("es"), SW, v("ks"), v("is"), "1'b1", P.w("sr"))
+    round_pack(f, P, "1'b0", v("es"), SW, v("ks"), v("is"), "1'b1", P.w("sr"))
     W("/* verilator lint_on UNUSEDSIGNAL */")
-    _round_pack(f, P, "1'b0", v("ec"), SW, v("kc"), v("ic"), "1'b1", P.w("cr"))
+    round_pack(f, P, "1'b0", v("ec"), SW, v("kc"), v("ic"), "1'b1", P.w("cr"))
     q0 = v("q0")
     sr = f"{{{v('rneg')}, {P.w('sr')}[{N - 2}:0]}}"
     cr = P.w("cr")

@@ -57,7 +57,8 @@ def generate(args) -> int:
             d = emit.core_dir(args.out, tag)
             banner = emit.banner(os.path.relpath(sp), units.spec_dict(f)) + \
                 f"\nrobot: {os.path.relpath(r.path)}"
-            emit.write(os.path.join(d, f"kh_fpdh_{tag}.h"), program.header(f, prog, banner, f"KH_FPDH_{tag.upper()}"))
+            emit.write(os.path.join(d, manifest.header_name("fpdh", tag)),
+                       program.header(f, prog, banner, manifest.c_symbol("fpdh", tag)))
             config = f"kh_fpdh_{tag}.json"
             # the program alone, for hosts that load a robot at run time (host/dh/kh_fp_dh_config.hpp)
             cfg = program.to_json(f, prog, r, banner)
@@ -72,8 +73,7 @@ def generate(args) -> int:
             params["robot"] = r.name
             if args.rtl:
                 params["pipe_core_latency"] = rtl["core_latency"]
-            manifest.write(manifest.CoreDesc(kind="fpdh", name=tag, header=f"kh_fpdh_{tag}.h",
-                                             symbol=f"KH_FPDH_{tag.upper()}", params=params, config=config,
+            manifest.write(manifest.CoreDesc(kind="fpdh", name=tag, params=params, config=config,
                                              generated_by=banner, variants=variants), d, emit.write)
     return 0
 
