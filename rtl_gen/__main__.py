@@ -7,8 +7,9 @@ and `all`, every family with the specs the project ships (what `make rtl` and CM
     python3 -m rtl_gen fp [SPEC.json ...] --out DIR
     python3 -m rtl_gen fpdh --fmt SPEC.json [...] --robot FILE|NAME [...] [--rtl] --out DIR
     python3 -m rtl_gen axi MANIFEST|CORE_DIR [...] --out DIR
-    python3 -m rtl_gen all --out DIR      DIR/kh_abi.h, DIR/<family>/... for every family, then DIR/axi
-    python3 -m rtl_gen abi --out DIR      DIR/kh_abi.h: the limits and enums C shares with rtl_gen/abi.py
+    python3 -m rtl_gen all --out DIR      DIR/kh_abi.h and kh_layouts.h, DIR/<family>/... for every family, then DIR/axi
+    python3 -m rtl_gen abi --out DIR      DIR/kh_abi.h: the limits and enums C shares with rtl_gen/abi.py;
+                                          DIR/kh_layouts.h: the item layouts of rtl_gen/layout.py
     python3 -m rtl_gen query MANIFEST|CORE_DIR|OUT_DIR FIELD
                         one field of a core's manifest (variants.pipe.module, params.e); OUT_DIR:
                         a generator run's --out that holds one core
@@ -24,7 +25,7 @@ import json
 import os
 import sys
 
-from . import abi, emit, registry, wrap
+from . import abi, emit, layout, registry, wrap
 from .manifest import CMAKE_FILE, FILE, INDEX, CoreDesc, read_index
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -45,6 +46,7 @@ def _expand(args: list[str]) -> list[str]:
 def cmd_abi(args) -> int:
     os.makedirs(args.out, exist_ok=True)
     emit.write(os.path.join(args.out, "kh_abi.h"), abi.header(emit.banner("(none: rtl_gen/abi.py)", {})))
+    emit.write(os.path.join(args.out, "kh_layouts.h"), layout.header(emit.banner("(none: rtl_gen/layout.py)", {})))
     return 0
 
 
@@ -125,7 +127,7 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("all", help="every family with the project's specs, then their bus wrappers")
     p.add_argument("--out", required=True)
     p.set_defaults(func=lambda a: cmd_all(a, ap))
-    p = sub.add_parser("abi", help="the limits and enums C shares with the generator: DIR/kh_abi.h")
+    p = sub.add_parser("abi", help="the limits, enums and item layouts C shares with the generator: DIR/kh_abi.h, DIR/kh_layouts.h")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_abi)
     p = sub.add_parser("query", help="print one field of a core's manifest")

@@ -23,6 +23,8 @@ LIMITS = {
     "KH_FP_M_MAX": (52, "and at most (binary64's): products fit the C model's 128-bit words"),
     "KH_FP_DH_MAX_JOINTS": (8, "joints of a floating-point DH chain"),
     "KH_FP_DH_MAX_OPS": (32, "operations of its program: four per joint"),
+    "KH_ITEM_MAX_FIELDS": (24, "fields (ports) of one input item or one result"),
+    "KH_ITEM_MAX_WORDS": (32, "32-bit bus words of one input item or one result"),
 }
 
 # C enum name -> [(constant, value, comment)]

@@ -30,6 +30,7 @@ class Port:
     name: str
     dir: str            # "in" (s_<name>, a field of the input item) or "out" (m_<name>)
     width: int
+    signed: bool = False  # two's complement
 
     def __post_init__(self):
         if self.dir not in ("in", "out") or self.width < 1:
@@ -44,6 +45,7 @@ class Variant:
     ii: int
     ports: list[Port]
     operators: dict[str, int] = field(default_factory=dict)  # the generator's own count, if it keeps one
+    layout: str = ""    # the item layout the ports follow (rtl_gen/layout.py; kh_<layout>_layout in C)
 
     def inputs(self) -> list[Port]:
         return [p for p in self.ports if p.dir == "in"]
@@ -119,9 +121,17 @@ class CoreDesc:
         return "\n".join(L) + "\n"
 
 
-def ports(inputs, outputs) -> list[Port]:
-    """Ports from the (name, width) pairs of the inputs and of the outputs."""
-    return [Port(n, "in", w) for n, w in inputs] + [Port(n, "out", w) for n, w in outputs]
+def ports(inputs, outputs, signed=None) -> list[Port]:
+    """Ports from the (name, width) pairs of the inputs and of the outputs; signed: port name ->
+    two's complement (Layout.signed)."""
+    sg = signed or {}
+    return [Port(n, "in", w, sg.get(n, False)) for n, w in inputs] + \
+        [Port(n, "out", w, sg.get(n, False)) for n, w in outputs]
+
+
+def layout_ports(lay, p: dict) -> list[Port]:
+    """The ports of a core whose items follow layout lay (rtl_gen/layout.py), parameters p."""
+    return ports(*lay.ports(p), lay.signed(p))
 
 
 INDEX = "index.json"

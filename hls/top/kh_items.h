@@ -3,7 +3,8 @@
  * subset): the inputs decoded from their widths (two's complement for the signed ports), the C
  * model run, the results encoded into the output fields in port order. The HLS tops
  * (kh_top_body.h) and the driver's model backend (host/driver/kh_models.c) both run these, so
- * the two cannot disagree about what a port holds.
+ * the two cannot disagree about what a port holds. The fields and their order are the generated
+ * kh_layouts.h's (rtl_gen/layout.py, from which the ports are made too), for example
  *
  *   cordic  cv: x, y -> mag, ang;  cr: x, y, theta -> x, y;  hv: a, b -> r, ok
  *   biped   xr yr zr l1r l2r xl yl zl l1l l2l -> th1 .. th10, flags_r, flags_l
@@ -26,8 +27,6 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-#define KH_ITEM_MAX_FIELDS 24
 
 /* v in bits-bit two's complement (its low bits); and a field's value as a signed number */
 static inline uint64_t kh_item_field(int64_t v, unsigned bits)

@@ -1,9 +1,11 @@
 /*
  * kh_kernels.c - the batch engine and the fixed-point kernels' typed batches (kh_kernels.h).
- * The field order is kh_items.h's (the ports'); the layouts are written from the configuration
- * here and checked against every generated kh_axi_<x>.h by tests/driver/test_kernels.cpp.
+ * The field order and widths are kh_layouts.h's (generated with the ports, rtl_gen/layout.py),
+ * checked against every generated kh_axi_<x>.h by tests/driver/test_kernels.cpp.
  */
 #include "kh_kernels.h"
+
+#include "kh_layouts.h"
 
 int kh_same_layout(const kh_core *a, const kh_core *b)
 {
@@ -43,30 +45,24 @@ int kh_run_fields(kh_dev *d, uint32_t n, kh_put_fn put, kh_take_fn take, void *c
     return KH_OK;
 }
 
-static void layout(kh_core *c, const char *name, unsigned n_in, unsigned in_bits, unsigned n_out,
-                   unsigned out_bits)
+void kh_core_init(kh_core *c, const char *name, void (*model)(const void *, const uint64_t *, uint64_t *),
+                  const void *model_ctx)
 {
     unsigned i;
     c->name = name;
     c->id = 0;
-    c->n_in = (uint8_t)n_in;
-    c->n_out = (uint8_t)n_out;
-    for (i = 0; i < KH_MAX_FIELDS; i++) {
-        c->in_bits[i] = (uint8_t)(i < n_in ? in_bits : 0u);
-        c->out_bits[i] = (uint8_t)(i < n_out ? out_bits : 0u);
-    }
+    c->n_in = c->n_out = 0;
+    for (i = 0; i < KH_MAX_FIELDS; i++) c->in_bits[i] = c->out_bits[i] = 0;
+    c->model = model;
+    c->model_ctx = model_ctx;
 }
 
 /* ---- biped ---------------------------------------------------------------------------------- */
 
 void kh_core_biped(kh_core *c, const kh_biped_cfg *cfg)
 {
-    unsigned k;
-    layout(c, "biped", 10, cfg->in_width, 12, cfg->angle_frac + 4u); /* the ports' Q3.angle_frac */
-    for (k = 0; k < 2; k++) c->in_bits[5 * k + 3] = c->in_bits[5 * k + 4] = cfg->len_width;
-    c->out_bits[10] = c->out_bits[11] = 4; /* the flags without EINTERNAL (never expected) */
-    c->model = kh_model_biped;
-    c->model_ctx = cfg;
+    kh_core_init(c, "biped", kh_model_biped, cfg);
+    kh_biped_layout(cfg, c->in_bits, c->out_bits, &c->n_in, &c->n_out);
 }
 
 typedef struct {
@@ -84,15 +80,16 @@ static uint64_t unsigned_field(int64_t v, unsigned bits, int *ok)
 static int biped_put(void *ctx, uint32_t i, uint64_t *f)
 {
     const biped_job *j = (const biped_job *)ctx;
+    const unsigned leg = KH_BIPED_IN_XL - KH_BIPED_IN_XR; /* leg k's fields: the right leg's, k legs on */
     unsigned k;
     int ok = 1, fits;
     for (k = 0; k < 2; k++) {
         const kh_ik_leg_in *l = &j->in[i][k];
-        f[5 * k] = kh_field_of(l->x, j->c->in_width, &fits), ok &= fits;
-        f[5 * k + 1] = kh_field_of(l->y, j->c->in_width, &fits), ok &= fits;
-        f[5 * k + 2] = kh_field_of(l->z, j->c->in_width, &fits), ok &= fits;
-        f[5 * k + 3] = unsigned_field(l->l1, j->c->len_width, &ok);
-        f[5 * k + 4] = unsigned_field(l->l2, j->c->len_width, &ok);
+        f[KH_BIPED_IN_XR + leg * k] = kh_field_of(l->x, j->c->in_width, &fits), ok &= fits;
+        f[KH_BIPED_IN_YR + leg * k] = kh_field_of(l->y, j->c->in_width, &fits), ok &= fits;
+        f[KH_BIPED_IN_ZR + leg * k] = kh_field_of(l->z, j->c->in_width, &fits), ok &= fits;
+        f[KH_BIPED_IN_L1R + leg * k] = unsigned_field(l->l1, j->c->len_width, &ok);
+        f[KH_BIPED_IN_L2R + leg * k] = unsigned_field(l->l2, j->c->len_width, &ok);
     }
     return ok ? KH_OK : KH_E_RANGE;
 }
@@ -102,14 +99,16 @@ static void biped_take(void *ctx, uint32_t i, const uint64_t *f)
     const biped_job *j = (const biped_job *)ctx;
     const unsigned ao = j->c->angle_frac + 4u;
     unsigned k;
+    /* the right leg's angles are theta1, theta2 (front), theta5..7 (side); the left leg's the next */
+    const unsigned front = KH_BIPED_OUT_TH3 - KH_BIPED_OUT_TH1, side = KH_BIPED_OUT_TH8 - KH_BIPED_OUT_TH5;
     for (k = 0; k < 2; k++) {
         kh_ik_leg_out *o = &j->out[i][k];
-        o->front[0] = kh_signed_of(f[2 * k], ao);
-        o->front[1] = kh_signed_of(f[2 * k + 1], ao);
-        o->side[0] = kh_signed_of(f[4 + 3 * k], ao);
-        o->side[1] = kh_signed_of(f[5 + 3 * k], ao);
-        o->side[2] = kh_signed_of(f[6 + 3 * k], ao);
-        o->flags = (unsigned)f[10 + k];
+        o->front[0] = kh_signed_of(f[KH_BIPED_OUT_TH1 + front * k], ao);
+        o->front[1] = kh_signed_of(f[KH_BIPED_OUT_TH2 + front * k], ao);
+        o->side[0] = kh_signed_of(f[KH_BIPED_OUT_TH5 + side * k], ao);
+        o->side[1] = kh_signed_of(f[KH_BIPED_OUT_TH6 + side * k], ao);
+        o->side[2] = kh_signed_of(f[KH_BIPED_OUT_TH7 + side * k], ao);
+        o->flags = (unsigned)f[k ? KH_BIPED_OUT_FLAGS_L : KH_BIPED_OUT_FLAGS_R];
     }
 }
 
@@ -129,19 +128,14 @@ int kh_biped_fx(kh_dev *d, const kh_biped_cfg *cfg, const kh_ik_leg_in (*in)[2],
 
 void kh_core_dh(kh_core *c, const kh_dh_cfg *cfg)
 {
-    layout(c, "dh", cfg->n_joints, cfg->in_width, 14, cfg->out_width);
-    c->out_bits[12] = 1;             /* oor */
-    c->out_bits[13] = cfg->n_joints; /* oor_mask */
-    c->model = kh_model_dh;
-    c->model_ctx = cfg;
+    kh_core_init(c, "dh", kh_model_dh, cfg);
+    kh_dh_layout(cfg, c->in_bits, c->out_bits, &c->n_in, &c->n_out);
 }
 
 void kh_core_dh_cfr(kh_core *c, const kh_model_dh_cfr_ctx *x)
 {
-    kh_core_dh(c, x->dh);
-    c->name = "dh_cfr";
-    c->model = kh_model_dh_cfr;
-    c->model_ctx = x;
+    kh_core_init(c, "dh_cfr", kh_model_dh_cfr, x);
+    kh_dh_layout(x->dh, c->in_bits, c->out_bits, &c->n_in, &c->n_out);
 }
 
 typedef struct {
@@ -155,7 +149,7 @@ static int dh_put(void *ctx, uint32_t i, uint64_t *f)
     const dh_job *j = (const dh_job *)ctx;
     unsigned k;
     int ok = 1, fits;
-    for (k = 0; k < j->c->n_joints; k++) f[k] = kh_field_of(j->q[i][k], j->c->in_width, &fits), ok &= fits;
+    for (k = 0; k < j->c->n_joints; k++) f[KH_DH_IN_Q(k)] = kh_field_of(j->q[i][k], j->c->in_width, &fits), ok &= fits;
     return ok ? KH_OK : KH_E_RANGE;
 }
 
@@ -164,10 +158,12 @@ static void dh_take(void *ctx, uint32_t i, const uint64_t *f)
     const dh_job *j = (const dh_job *)ctx;
     kh_dh_pose_fx *o = &j->out[i];
     unsigned k;
-    for (k = 0; k < 3; k++) o->p[k] = kh_signed_of(f[k], j->c->out_width);
-    for (k = 0; k < 9; k++) o->r[k] = kh_signed_of(f[3 + k], j->c->out_width);
-    o->status = f[12] ? KH_DH_OUT_OF_RANGE : KH_DH_OK;
-    o->oor_joints = (uint32_t)f[13];
+    o->p[0] = kh_signed_of(f[KH_DH_OUT_PX], j->c->out_width);
+    o->p[1] = kh_signed_of(f[KH_DH_OUT_PY], j->c->out_width);
+    o->p[2] = kh_signed_of(f[KH_DH_OUT_PZ], j->c->out_width);
+    for (k = 0; k < 9; k++) o->r[k] = kh_signed_of(f[KH_DH_OUT_R(k)], j->c->out_width);
+    o->status = f[KH_DH_OUT_OOR] ? KH_DH_OUT_OF_RANGE : KH_DH_OK;
+    o->oor_joints = (uint32_t)f[KH_DH_OUT_OOR_MASK];
 }
 
 int kh_dh_fx(kh_dev *d, const kh_dh_cfg *cfg, const int64_t (*q)[KH_DH_MAX_JOINTS], uint32_t n,

@@ -39,6 +39,11 @@ int kh_run_fields(kh_dev *d, uint32_t n, kh_put_fn put, kh_take_fn take, void *c
 /* KH_OK if the device's layout is the expected one's, else KH_E_ARG */
 int kh_same_layout(const kh_core *a, const kh_core *b);
 
+/* for kh_core_<k>: a core named name with its model and no fields, which the generated
+   kh_<layout>_layout (kh_layouts.h) then fills from the configuration */
+void kh_core_init(kh_core *c, const char *name, void (*model)(const void *, const uint64_t *, uint64_t *),
+                  const void *model_ctx);
+
 /* ---- biped IK (seed 000): both legs per item, in[0] / out[0] the right leg ---------------- */
 void kh_core_biped(kh_core *c, const kh_biped_cfg *cfg);
 /* codes as kh_biped_ik.h states them; out flags are KH_IK_* (EINTERNAL is not a port) */

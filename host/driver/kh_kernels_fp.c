@@ -4,50 +4,27 @@
  */
 #include "kh_kernels.h"
 
-static unsigned width_of(kh_fp_fmt f) { return 1u + f.e + f.m; }
+#include "kh_layouts.h"
 
 void kh_core_fp(kh_core *c, const kh_model_fp_ctx *x)
 {
-    unsigned i;
-    const unsigned w = width_of(x->f), n_in = x->op < 3 ? 2u : 1u; /* add, sub, mul take two */
-    c->name = "fp";
-    c->id = 0;
-    c->n_in = (uint8_t)n_in;
-    c->n_out = 1;
-    for (i = 0; i < KH_MAX_FIELDS; i++) {
-        c->in_bits[i] = (uint8_t)(i < n_in ? w : 0u);
-        c->out_bits[i] = (uint8_t)(i < 1 ? w : 0u);
-    }
-    c->model = kh_model_fp;
-    c->model_ctx = x;
-}
-
-/* q0.. -> p0 p1 p2 r0..r8 status: the kernels' ports (kh_items.h) */
-static void pose_layout(kh_core *c, const char *name, unsigned n_joints, unsigned w)
-{
-    unsigned i;
-    c->name = name;
-    c->id = 0;
-    c->n_in = (uint8_t)n_joints;
-    c->n_out = 13;
-    for (i = 0; i < KH_MAX_FIELDS; i++) {
-        c->in_bits[i] = (uint8_t)(i < n_joints ? w : 0u);
-        c->out_bits[i] = (uint8_t)(i < 12 ? w : i == 12 ? 1u : 0u);
-    }
+    kh_core_init(c, "fp", kh_model_fp, x);
+    if (x->op < 3) /* add, sub, mul take two */
+        kh_fp2_layout(&x->f, c->in_bits, c->out_bits, &c->n_in, &c->n_out);
+    else
+        kh_fp1_layout(&x->f, c->in_bits, c->out_bits, &c->n_in, &c->n_out);
 }
 
 void kh_core_fk5(kh_core *c, const kh_fp_fk5_cfg *cfg)
 {
-    pose_layout(c, "fk5", 5, width_of(cfg->f));
-    c->model = kh_model_fk5;
-    c->model_ctx = cfg;
+    kh_core_init(c, "fk5", kh_model_fk5, cfg);
+    kh_fk5_layout(cfg, c->in_bits, c->out_bits, &c->n_in, &c->n_out);
 }
 
 void kh_core_fpdh(kh_core *c, const kh_fp_dh_cfg *cfg)
 {
-    pose_layout(c, "fpdh", cfg->n_joints, width_of(cfg->f));
-    c->model = kh_model_fpdh;
-    c->model_ctx = cfg;
+    kh_core_init(c, "fpdh", kh_model_fpdh, cfg);
+    kh_fpdh_layout(cfg, c->in_bits, c->out_bits, &c->n_in, &c->n_out);
 }
 
 /* rows of bit patterns in (row stride `stride` values), each below 2^w; out: one value per row
@@ -63,23 +40,24 @@ static int fp_put(void *ctx, uint32_t i, uint64_t *f)
 {
     const fp_job *j = (const fp_job *)ctx;
     unsigned k;
-    for (k = 0; k < j->n_in; k++) f[k] = j->in[(uint64_t)i * j->stride + k];
+    for (k = 0; k < j->n_in; k++) f[k] = j->in[(uint64_t)i * j->stride + k]; /* every layout: operands first */
     return KH_OK; /* kh_pack refuses a pattern wider than the format */
 }
 
 void kh_fp_pose_of(const uint64_t *fields, kh_fp_pose_fx *x)
 {
     unsigned k;
-    for (k = 0; k < 3; k++) x->p[k] = fields[k];
-    for (k = 0; k < 9; k++) x->r[k] = fields[3 + k];
-    x->status = (unsigned)fields[12];
+    /* fk5's and fpdh's results are one layout (rtl_gen/layout.py; hls/top/kh_items_fp.c checks it) */
+    for (k = 0; k < 3; k++) x->p[k] = fields[KH_FK5_OUT_P(k)];
+    for (k = 0; k < 9; k++) x->r[k] = fields[KH_FK5_OUT_R(k)];
+    x->status = (unsigned)fields[KH_FK5_OUT_STATUS];
 }
 
 static void fp_take(void *ctx, uint32_t i, const uint64_t *f)
 {
     const fp_job *j = (const fp_job *)ctx;
     if (j->y)
-        j->y[i] = f[0];
+        j->y[i] = f[KH_FP2_OUT_Y];
     else
         kh_fp_pose_of(f, &j->pose[i]);
 }

@@ -47,8 +47,7 @@ static int layout_ok(const uint8_t *bits, unsigned n)
     return words_of(bits, n) <= KH_MAX_WORDS;
 }
 
-/* the item layout is kh_items.h's (the HLS tops use it too); it walks up to KH_ITEM_MAX_FIELDS */
-typedef char kh_fields_fit_the_item_layout[KH_MAX_FIELDS <= KH_ITEM_MAX_FIELDS ? 1 : -1];
+typedef char kh_limits_are_kh_abi_s[KH_MAX_FIELDS == KH_ITEM_MAX_FIELDS && KH_MAX_WORDS == KH_ITEM_MAX_WORDS ? 1 : -1];
 
 int kh_pack(const uint8_t *bits, unsigned n, const uint64_t *fields, uint32_t *words)
 {

@@ -47,6 +47,9 @@ typedef struct kh_bus {
     uint64_t (*now_us)(void *ctx);
 } kh_bus;
 
+/* an item's fields and bus words at most: the generated kh_abi.h's KH_ITEM_MAX_FIELDS and
+   KH_ITEM_MAX_WORDS, for which the generator refuses a wrapper (written out here so that this
+   header stands alone; kinhls.c does not compile if they differ) */
 #define KH_MAX_FIELDS 24
 #define KH_MAX_WORDS 32
 

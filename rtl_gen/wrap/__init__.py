@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import os
 
-from .. import emit, registry
+from .. import abi, emit, registry
 from ..manifest import CoreDesc
 from . import axi, hls_top
 
@@ -42,6 +42,12 @@ def generate(args) -> int:
             top = var.module
             ins = [(p.name, p.width) for p in var.inputs()]
             outs = [(p.name, p.width) for p in var.outputs()]
+            for what, ports in (("input item", ins), ("result", outs)):
+                # the driver's and the HLS tops' buffers are sized by these limits
+                if len(ports) > abi.limit("KH_ITEM_MAX_FIELDS") or axi.item_words(ports) > abi.limit("KH_ITEM_MAX_WORDS"):
+                    raise emit.GenError(f"{mp}: {top}: a {what} of {len(ports)} fields in {axi.item_words(ports)} "
+                                        f"words; a bus wrapper takes at most {abi.limit('KH_ITEM_MAX_FIELDS')} fields "
+                                        f"in {abi.limit('KH_ITEM_MAX_WORDS')} words")
             banner = emit.banner(os.path.relpath(mp), {"core": top, "variant": v,
                                                        "core spec": next((x for x in spec if x.startswith("spec")), "")})
             d = os.path.join(args.out, top)

@@ -33,6 +33,7 @@ CORDIC_SPECS = _specs("specs/cordic/*.json") + _specs("tests/gen/specs/cordic/*.
 BIPED_SPECS = _specs("specs/biped/*.json")
 DH_SPECS = _specs("specs/dh/*.json")
 FP_SPECS = _specs("specs/fp/*.json")
+ARM2_SPECS = _specs("specs/arm2/*.json")
 ROBOTS = _specs("specs/robots/*.yaml") + _specs("tests/gen/robots/*.yaml")
 
 
@@ -57,6 +58,9 @@ def generate(out: str) -> None:
     _run(["dh", "--arith", *DH_SPECS, "--robot", *ROBOTS, "--out", os.path.join(out, "dh")])
     _run(["fp", *FP_SPECS, "--out", os.path.join(out, "fp")])
     _run(["fpdh", "--fmt", *FP_SPECS, "--robot", *ROBOTS, "--out", os.path.join(out, "fpdh")])
+    _run(["fpdh", "--rtl", "--fmt", os.path.join(ROOT, "specs/fp/fp32.json"), "--robot", ROBOTS[0],
+          "--out", os.path.join(out, "fpdh_rtl")])
+    _run(["arm2", *ARM2_SPECS, "--out", os.path.join(out, "arm2")])
 
 
 @pytest.fixture(scope="session")

@@ -3,15 +3,23 @@ and the sum between them, free-running behind the output FIFO with credits (hdl.
 from __future__ import annotations
 
 from ...hdl.module import end_module, module_header, stream_ports
+from ...layout import layout as item_layout
 from ...hdl.pipeline import StallPipe, credit_fifo, valid_chain
 from ...hdl.signal import lit, sext
 from ..cordic import verilog as cordic_verilog
 from .arith import Arm2
 
 
+LAYOUT = item_layout("arm2")
+
+
+def layout_params(a: Arm2) -> dict:
+    return {"angle_frac": a.AF, "out_width": a.out_width}
+
+
 def ports(a: Arm2) -> tuple[list[tuple[str, int]], list[tuple[str, int]]]:
-    """(name, width) of the data ports: the joint angles in, the tool point out."""
-    return [("s_q1", a.AW), ("s_q2", a.AW)], [("m_x", a.out_width), ("m_y", a.out_width)]
+    """(name, width) of the data ports: the joint angles in, the tool point out (rtl_gen/layout.py)."""
+    return LAYOUT.ports(layout_params(a))
 
 
 def emit_pipe(a: Arm2, banner: str) -> tuple[dict[str, str], int]:

@@ -19,12 +19,12 @@ def build(b: arith.Biped, d: str, banner: str) -> manifest.CoreDesc:
     pipe, fold, lat, cyc = verilog.emit_all(b, banner)
     emit.write_files(d, {**pipe, **fold})
     emit.write(os.path.join(d, manifest.header_name("biped", b.name)), b.header(banner, lat, cyc))
-    ports = manifest.ports(verilog.top_inputs(b), verilog.top_outputs(b))
+    ports, lay = manifest.layout_ports(verilog.LAYOUT, verilog.layout_params(b)), verilog.LAYOUT.name
     return manifest.CoreDesc(
         kind="biped", name=b.name, generated_by=banner,
         params={"in_width": b.WI, "len_width": b.WL, "angle_frac": b.AF},
-        variants={"pipe": manifest.Variant(f"kh_biped_{b.name}_pipe", sorted(pipe), lat, 1, ports),
-                  "fold": manifest.Variant(f"kh_biped_{b.name}_fold", sorted(fold), cyc, cyc, ports)})
+        variants={"pipe": manifest.Variant(f"kh_biped_{b.name}_pipe", sorted(pipe), lat, 1, ports, layout=lay),
+                  "fold": manifest.Variant(f"kh_biped_{b.name}_fold", sorted(fold), cyc, cyc, ports, layout=lay)})
 
 
 generate = emit.per_spec(arith.from_file, build)

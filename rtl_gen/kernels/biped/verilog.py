@@ -17,6 +17,7 @@ from __future__ import annotations
 from ...hdl.module import end_module, module_header, priority_function, stream_ports
 from ...hdl.pipeline import StallPipe, credit_fifo, valid_chain
 from ...hdl.signal import clog2, sext, zext
+from ...layout import layout as item_layout
 
 from ..cordic import verilog as verilog_cordic
 from . import isqrt as verilog_isqrt
@@ -281,12 +282,19 @@ def _top_ports(b: Biped) -> tuple[list[str], list[str]]:
     return stream_ports(top_inputs(b), top_outputs(b)), names
 
 
+LAYOUT = item_layout("biped")
+
+
+def layout_params(b: Biped) -> dict:
+    return {"in_width": b.WI, "len_width": b.WL, "angle_frac": b.AF}
+
+
 def top_inputs(b: Biped) -> list:
-    return [(f"s_{n}{s}", b.WI if n in "xyz" else b.WL) for s in "rl" for n in ("x", "y", "z", "l1", "l2")]
+    return LAYOUT.ports(layout_params(b))[0]
 
 
 def top_outputs(b: Biped) -> list:
-    return [(f"m_th{i}", b.AF + 4) for i in range(1, 11)] + [("m_flags_r", 4), ("m_flags_l", 4)]
+    return LAYOUT.ports(layout_params(b))[1]
 
 
 def emit_top(b: Biped, banner: str, leg_latency: int) -> tuple[str, int]:

@@ -24,8 +24,9 @@ def build(c: spec.Cordic, d: str, banner: str) -> manifest.CoreDesc:
     # the folded core takes one vector at a time: the next is accepted once the result is taken
     for v, text, latency, ii in (("pipe", pipe, lat, 1), ("fold", fold, cyc, cyc)):
         emit.write(os.path.join(d, f"kh_cordic_{c.name}_{v}.v"), text)
+        lay = verilog.Ports.layout(c)
         variants[v] = manifest.Variant(f"kh_cordic_{c.name}_{v}", [f"kh_cordic_{c.name}_{v}.v"], latency, ii,
-                                       manifest.ports(verilog.Ports.inputs(c), verilog.Ports.outputs(c)))
+                                       manifest.layout_ports(lay, verilog.Ports.params(c)), layout=lay.name)
     params = {"mode": c.mode, "width": c.W, "iterations": c.N, "guard": c.G, "angle_frac": c.AF,
               "angle_guard": c.AG, "gain": c.gain, "rounding": c.rounding, "internal_width": c.IW,
               "out_width": c.out_width, "csd_digits": len(c.csd)}

@@ -10,29 +10,30 @@ from __future__ import annotations
 from ...hdl.module import clz_function, module_header, port, stream_ports
 from ...hdl.pipeline import StallPipe, credit_fifo, valid_chain
 from ...hdl.signal import clog2, lit, place, rne_up, round_shift, sext
+from ...layout import layout as item_layout
 
 from .spec import Cordic
 
 
 
 class Ports:
-    """Port lists per mode: (name, width, signed)."""
+    """Port lists, (name, width), of the mode's item layout (rtl_gen/layout.py)."""
+
+    @staticmethod
+    def layout(c: Cordic):
+        return item_layout(f"cordic_{c.mode}")
+
+    @staticmethod
+    def params(c: Cordic) -> dict:
+        return {"width": c.W, "out_width": c.out_width, "angle_frac": c.AF}
 
     @staticmethod
     def inputs(c: Cordic):
-        if c.mode == "cv":
-            return [("s_x", c.W), ("s_y", c.W)]
-        if c.mode == "cr":
-            return [("s_x", c.W), ("s_y", c.W), ("s_theta", c.AW)]
-        return [("s_a", c.W), ("s_b", c.W)]
+        return Ports.layout(c).ports(Ports.params(c))[0]
 
     @staticmethod
     def outputs(c: Cordic):
-        if c.mode == "cv":
-            return [("m_mag", c.out_width), ("m_ang", c.AW)]
-        if c.mode == "cr":
-            return [("m_x", c.out_width), ("m_y", c.out_width)]
-        return [("m_r", c.out_width), ("m_ok", 1)]
+        return Ports.layout(c).ports(Ports.params(c))[1]
 
 
 def _data_ports(c: Cordic) -> tuple[list[str], list[str]]:

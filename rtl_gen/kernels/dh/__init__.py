@@ -47,15 +47,15 @@ def generate(args) -> int:
             d = emit.core_dir(args.out, tag)
             banner = emit.banner(os.path.relpath(sp), spec) + f"\nrobot: {os.path.relpath(r.path)}"
             sym = manifest.c_symbol("dh", tag)
-            ins, outs = verilog_pipe.ports(c)
-            ports = manifest.ports(ins, outs)
+            ports = manifest.layout_ports(verilog_pipe.LAYOUT, verilog_pipe.layout_params(c))
+            facts = {"ports": ports, "layout": verilog_pipe.LAYOUT.name}
             variants = {}
             pipe, lat = verilog_pipe.emit_pipe(c, tag, banner)
             emit.write_files(d, pipe)
-            variants["pipe"] = manifest.Variant(f"kh_dh_{tag}_pipe", sorted(pipe), lat, 1, ports)
+            variants["pipe"] = manifest.Variant(f"kh_dh_{tag}_pipe", sorted(pipe), lat, 1, **facts)
             fold, flat, cyc = verilog_fold.emit_fold(c, tag, banner)
             emit.write(os.path.join(d, f"kh_dh_{tag}_fold.v"), fold)
-            variants["fold"] = manifest.Variant(f"kh_dh_{tag}_fold", [f"kh_dh_{tag}_fold.v"], flat, cyc, ports)
+            variants["fold"] = manifest.Variant(f"kh_dh_{tag}_fold", [f"kh_dh_{tag}_fold.v"], flat, cyc, **facts)
             extra = ["/* Measured in cosimulation against these numbers (tests/cosim). */",
                      f"#define {sym}_PIPE_LATENCY {lat}", f"#define {sym}_FOLD_LATENCY {flat}",
                      f"#define {sym}_FOLD_CYCLES {cyc}"]
@@ -65,12 +65,12 @@ def generate(args) -> int:
                 except SpecError as e:
                     raise emit.GenError(f"{sp} with robot {rb}: {e}") from None
                 emit.write(os.path.join(d, f"kh_dh_{tag}_serial.v"), text)
-                variants["serial"] = manifest.Variant(f"kh_dh_{tag}_serial", [f"kh_dh_{tag}_serial.v"], slat, scyc, ports)
+                variants["serial"] = manifest.Variant(f"kh_dh_{tag}_serial", [f"kh_dh_{tag}_serial.v"], slat, scyc, **facts)
                 extra += [f"#define {sym}_SERIAL_LATENCY {slat}", f"#define {sym}_SERIAL_CYCLES {scyc}"]
             if c.cfr is not None:
                 files, clat = verilog_cfr.emit_cfr(c, tag, banner)
                 emit.write_files(d, files)
-                variants["cfr"] = manifest.Variant(f"kh_dh_{tag}_cfr", sorted(files), clat, 1, ports)
+                variants["cfr"] = manifest.Variant(f"kh_dh_{tag}_cfr", sorted(files), clat, 1, **facts)
                 extra += [f"#define {sym}_CFR_LATENCY {clat}"]
             emit.write(os.path.join(d, manifest.header_name("dh", tag)), arith.header(c, banner, sym, sym + "_H", extra))
             cfg = arith.meta(c)

@@ -24,6 +24,7 @@ from ...hdl.addsub import addsub, addsub_module, addsub_module_name
 from ...hdl.module import end_module, module_header, stream_ports
 from ...hdl.pipeline import StallPipe, credit_fifo, ram_delay_module, valid_chain
 from ...hdl.signal import floor_shift, lit, rne, round_shift
+from ...layout import layout as item_layout
 
 from .arith import DhCore, OP_ADD_CONST, OP_ADD_JOINT, OP_ROT_JOINT, OP_ROT_QUARTER, program_steps, quarter_turn
 
@@ -48,13 +49,17 @@ class Val:
         return Val(const=-self.const - 1) if self.is_const() else Val(expr=f"(~{self.expr})")
 
 
+LAYOUT = item_layout("dh")
+
+
+def layout_params(c: DhCore) -> dict:
+    return {"in_width": c.Wi, "out_width": c.Wo, "n_joints": c.n_joints}
+
+
 def ports(c: DhCore) -> tuple[list[tuple[str, int]], list[tuple[str, int]]]:
     """(name, width) of the data ports: joint values in; position, rotation (row-major), the
-    out-of-range flag and the mask of the joints outside their limits out."""
-    ins = [(f"s_q{j}", c.Wi) for j in range(c.n_joints)]
-    outs = [(f"m_p{a}", c.Wo) for a in "xyz"] + [(f"m_r{k}", c.Wo) for k in range(9)] + \
-           [("m_oor", 1), ("m_oor_mask", c.n_joints)]
-    return ins, outs
+    out-of-range flag and the mask of the joints outside their limits out (rtl_gen/layout.py)."""
+    return LAYOUT.ports(layout_params(c))
 
 
 class JointInputs:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 
 from ... import emit, manifest, robot
+from ...layout import layout as item_layout
 from . import fk5, trig, units, verilog_trig
 
 HELP = "floating-point units: constants, and RTL per format spec"
@@ -95,22 +96,17 @@ def generate(args) -> int:
                      f"#define {sym}_D1 UINT64_C(0x{consts['d1']:x})", f"#define {sym}_D2 UINT64_C(0x{consts['d2']:x})",
                      f"#define {sym}_L2 UINT64_C(0x{consts['l2']:x})"]
         emit.write(os.path.join(d, manifest.header_name("fp", f.name)), units.header(f, banner, lat, extra))
-        N = f.n
-        ports = {op: {"inputs": [["s_a", N]] + ([["s_b", N]] if op in units.OPS else []),
-                      "outputs": [["m_y", N]]} for op in modules}
-        if "fk5_pipe" in modules:
-            ports["fk5_pipe"] = {"inputs": [[f"s_q{i}", N] for i in range(5)],
-                                 "outputs": [[f"m_{o}", N] for o in fk5.OUTS] + [["m_status", 1]]}
-            ports["fk5_sched"] = ports["fk5_pipe"]
-        variants = {op: manifest.Variant(modules[op], sources[op], lat[op][1], 1,
-                                         manifest.ports(ports[op]["inputs"], ports[op]["outputs"]))
+        lays = {op: units.unit_layout(2 if op in units.OPS else 1) for op in modules}
+        lays.update({v: item_layout("fk5") for v in ("fk5_pipe", "fk5_sched") if v in modules})
+        facts = {op: {"ports": manifest.layout_ports(x, units.layout_params(f)), "layout": x.name}
+                 for op, x in lays.items()}
+        variants = {op: manifest.Variant(modules[op], sources[op], lat[op][1], 1, **facts[op])
                     for op in modules if op != "fk5_sched"}
         if sched_facts:
             # one pose at a time: the next is accepted once this one's results are taken
             variants["fk5_sched"] = manifest.Variant(
                 modules["fk5_sched"], sources["fk5_sched"], sched_facts["cycles"], sched_facts["cycles"],
-                manifest.ports(ports["fk5_sched"]["inputs"], ports["fk5_sched"]["outputs"]),
-                operators=dict(sched_facts["units"]))
+                operators=dict(sched_facts["units"]), **facts["fk5_sched"])
         params = {"e": f.e, "m": f.m, "ftz": f.ftz, "round_stages": f.round_stages,
                   "sincos_sum_stages": f.sincos_sum_stages,
                   "core_latency": {op: c for op, (c, t) in lat.items()}}

@@ -52,7 +52,7 @@ def flow(consts: dict) -> verilog_fp_flow.Flow:
     nodes = [(s, "sincos", f"q{j}", None) for s, j in TRIG]
     nodes += [(r, op, ren(a), ren(b)) for r, op, a, b in OPS]
     return verilog_fp_flow.Flow(inputs=[f"q{j}" for j in range(5)], consts=dict(consts), nodes=nodes,
-                                outs=[(o, o) for o in OUTS])
+                                outs=[(o, o) for o in OUTS], layout="fk5")
 
 
 def emit_pipe_core(f: FpFormat, banner: str, consts: dict, lat: dict) -> tuple[str, int]:

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 from ...hdl.module import end_module, module_header, stream_ports
 from ...hdl.pipeline import StallPipe, credit_fifo, valid_chain
+from ...layout import layout as item_layout
 from .units import FpFormat
 
 
@@ -25,6 +26,7 @@ class Flow:
     consts: dict                 # name -> bit pattern in the format
     nodes: list                  # (result, op, a, b), in the model's order
     outs: list                   # (port name, operand)
+    layout: str = ""             # the item layout of its streaming top (rtl_gen/layout.py)
     note: str = ""               # one line on what the graph computes
     counts: dict = field(default_factory=dict)
 
@@ -147,9 +149,13 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict) -> t
     return "\n".join(L) + "\n", n
 
 
-def stream_data(flow: Flow, N: int) -> tuple[list, list]:
-    """The data ports of a flow's streaming top: s_<input> in; m_<out> and m_status out."""
-    return [(f"s_{x}", N) for x in flow.inputs], [(f"m_{o}", N) for o, _ in flow.outs] + [("m_status", 1)]
+def stream_data(flow: Flow, f: FpFormat) -> tuple[list, list]:
+    """The data ports of a flow's streaming top, its item layout's: s_<input> in; m_<out> and
+    m_status out (a flow whose names are not its layout's is a generator bug)."""
+    ins, outs = item_layout(flow.layout).ports({"e": f.e, "m": f.m, "n_joints": len(flow.inputs)})
+    assert [n for n, _ in ins] == [f"s_{x}" for x in flow.inputs], (flow.layout, ins)
+    assert [n for n, _ in outs] == [f"m_{o}" for o, _ in flow.outs] + ["m_status"], (flow.layout, outs)
+    return ins, outs
 
 
 def emit_top(f: FpFormat, module: str, core: str, banner: str, flow: Flow, core_latency: int,
@@ -157,7 +163,7 @@ def emit_top(f: FpFormat, module: str, core: str, banner: str, flow: Flow, core_
     """`module`: the pipeline `core` running free behind the output FIFO with credits (full
     backpressure): inputs s_<input>, outputs m_<out> and m_status. Returns (text, latency)."""
     N = f.n
-    L = module_header(module, banner, stream_ports(*stream_data(flow, N)))
+    L = module_header(module, banner, stream_ports(*stream_data(flow, f)))
     L.append(f"    // {what}")
     outs = [o for o, _ in flow.outs]
     W = len(outs) * N + 1

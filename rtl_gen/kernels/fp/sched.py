@@ -109,7 +109,7 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, n_mu
             w = f"r_{v}"
         return f"{{~{w}[{N - 1}], {w}[{N - 2}:0]}}" if neg else w
 
-    L = module_header(module, banner, stream_ports(*stream_data(flow, N)))
+    L = module_header(module, banner, stream_ports(*stream_data(flow, f)))
     cnt = {k: sum(1 for _, o, _, _ in flow.nodes if o == k) for k in ("mul", "add", "sub", "sincos")}
     L.append(f"    // one pose in {last + 2} cycles: {cnt['mul']} multiplications on {n_mul} multipliers, "
              f"{cnt['add'] + cnt['sub']} additions on {n_add} adders, {cnt['sincos']} sin/cos units"

@@ -26,6 +26,7 @@ from ...hdl import mul
 from ...hdl.module import clz_function, end_module, module_header, stream_ports
 from ...hdl.pipeline import StallPipe, credit_fifo
 from ...hdl.signal import clog2, rne, rne_up, signed_bits
+from ...layout import layout as item_layout
 
 
 
@@ -444,13 +445,21 @@ def emit_core(f: FpFormat, op: str, banner: str) -> tuple[str, int]:
                            {"o_y": f.n}, n, U.funcs), n
 
 
+def unit_layout(operands: int):
+    """The item layout of a unit of one or two operands (rtl_gen/layout.py)."""
+    return item_layout(f"fp{operands}")
+
+
+def layout_params(f: FpFormat, **more) -> dict:
+    return {"e": f.e, "m": f.m, **more}
+
+
 def top(f: FpFormat, op: str, banner: str, core_latency: int, operands: int, core: list[str]) -> tuple[str, int]:
     """kh_fp_<fmt>_<op>: a core running free behind the output FIFO; core holds the instance
     (inputs s_a and, for two operands, s_b; outputs c_valid and c_y) and what it needs declared.
     Returns (text, latency from the input handshake to m_valid)."""
     N = f.n
-    ins = [("s_a", N)] + ([("s_b", N)] if operands == 2 else [])
-    L = module_header(f"kh_fp_{f.name}_{op}", banner, stream_ports(ins, [("m_y", N)]))
+    L = module_header(f"kh_fp_{f.name}_{op}", banner, stream_ports(*unit_layout(operands).ports(layout_params(f))))
     fifo, latency = credit_fifo(N, core_latency, "c_valid", "c_y", "m_y")
     L += fifo
     L += ["    wire c_valid;", f"    wire [{N - 1}:0] c_y;"] + core

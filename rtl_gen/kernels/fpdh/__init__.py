@@ -11,6 +11,7 @@ import json
 import os
 
 from ... import emit, manifest, robot
+from ...layout import layout as item_layout
 from ..dh import core_name
 from ..fp import flow, units, write_cores
 from . import program
@@ -37,12 +38,10 @@ def _fpdh_rtl(f, prog: dict, tag: str, d: str, banner: str) -> dict:
                             "the robot's floating-point DH chain, pipelined")
     emit.write(os.path.join(d, f"kh_fpdh_{tag}_pipe_core.v"), core)
     emit.write(os.path.join(d, f"kh_fpdh_{tag}_pipe.v"), top)
-    N = f.n
     return {"module": f"kh_fpdh_{tag}_pipe",
             "sources": [f"kh_fpdh_{tag}_pipe.v", f"kh_fpdh_{tag}_pipe_core.v"] + files,
-            "inputs": [(f"s_{x}", N) for x in fl.inputs],
-            "outputs": [(f"m_{o}", N) for o, _ in fl.outs] + [("m_status", 1)],
-            "latency": tl, "core_latency": cl, "operators": fl.counts}
+            "ports": manifest.layout_ports(item_layout(fl.layout), units.layout_params(f, n_joints=len(fl.inputs))),
+            "layout": fl.layout, "latency": tl, "core_latency": cl, "operators": fl.counts}
 
 
 def generate(args) -> int:
@@ -66,9 +65,8 @@ def generate(args) -> int:
             variants = {}
             if args.rtl:
                 rtl = _fpdh_rtl(f, prog, tag, d, banner)
-                variants["pipe"] = manifest.Variant(rtl["module"], rtl["sources"], rtl["latency"], 1,
-                                                    manifest.ports(rtl["inputs"], rtl["outputs"]),
-                                                    operators=dict(rtl["operators"]))
+                variants["pipe"] = manifest.Variant(rtl["module"], rtl["sources"], rtl["latency"], 1, rtl["ports"],
+                                                    operators=dict(rtl["operators"]), layout=rtl["layout"])
             params = {k: v for k, v in cfg.items() if k not in ("name", "kind", "generated_by")}
             params["robot"] = r.name
             if args.rtl:

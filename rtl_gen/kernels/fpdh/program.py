@@ -212,4 +212,4 @@ def dataflow(prog: dict):
     outs = [(f"p{i}", pos[i]) for i in range(3)] + [(f"r{3 * i + j}", col[j][i]) for i in range(3) for j in range(3)]
     used = {x.lstrip("-") for _, _, a, b in nodes for x in (a, b) if x} | {x.lstrip("-") for _, x in outs}
     return Flow(inputs=[f"q{j}" for j in range(n)], consts={k: v for k, v in consts.items() if k in used},
-                nodes=nodes, outs=outs)
+                nodes=nodes, outs=outs, layout="fpdh")
