@@ -113,6 +113,6 @@ def round_shift(L: list[str], M: str, mw: int, shift, ow: int, out: str, tag: st
         L.append(f"    wire [{mw - 1}:0] {tag}_mask = ~({{{mw}{{1'b1}}}} << ({shift} - 1));")
         L.append(f"    wire {tag}_st = |({M} & {tag}_mask);")
     L.append(f"    wire signed [{mw - 1}:0] {tag}_q = {tag}_t >>> 1;")
-    L.append(f"    wire {tag}_inc = {rne_up(f'{tag}_t[0]', f'{tag}_st', f'{tag}_q[0]')};")
-    L += [lint_off, f"    wire signed [{mw - 1}:0] {tag}_r = {tag}_q + {zext(f'{tag}_inc', 1, mw)};", lint_on,
+    inc = rne_up(f"{tag}_t[0]", f"{tag}_st", f"{tag}_q[0]")
+    L += [lint_off, f"    wire signed [{mw - 1}:0] {tag}_r = {tag}_q + {zext(inc, 1, mw)};", lint_on,
           f"    wire [{ow - 1}:0] {out} = {tag}_r[{ow - 1}:0];"]
