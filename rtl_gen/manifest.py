@@ -135,6 +135,19 @@ def layout_ports(lay, p: dict) -> list[Port]:
 
 
 INDEX = "index.json"
+CORES = "cores.json"   # `rtl_gen all`'s index of every family's cores
+
+
+def read_cores(gen_dir: str) -> dict[str, tuple[str, CoreDesc]]:
+    """Every core `rtl_gen all` wrote into gen_dir: name -> (its directory, its manifest); {} when
+    gen_dir has no index (nothing generated there yet)."""
+    p = os.path.join(gen_dir, CORES)
+    if not os.path.exists(p):
+        return {}
+    with open(p) as f:
+        index = json.load(f)
+    return {name: (os.path.join(gen_dir, x["dir"]), CoreDesc.read(os.path.join(gen_dir, x["dir"])))
+            for name, x in sorted(index.items())}
 
 
 def read_index(out_dir: str) -> dict:

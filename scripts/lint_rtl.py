@@ -13,7 +13,7 @@ import time
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, TOP)
-from rtl_gen.manifest import CoreDesc  # noqa: E402
+from rtl_gen.manifest import read_cores  # noqa: E402
 
 
 def main() -> int:
@@ -21,15 +21,13 @@ def main() -> int:
     ap.add_argument("--build", default=os.path.join(TOP, "build"))
     a = ap.parse_args()
     gen = os.path.join(a.build, "gen")
-    index = os.path.join(gen, "cores.json")
-    if not os.path.exists(index):
-        print(f"lint: no {index}; run make rtl", file=sys.stderr)
+    cores = read_cores(gen)
+    if not cores:
+        print(f"lint: nothing generated in {gen}; run make rtl", file=sys.stderr)
         return 2
     jobs, count = [], {}
     core_dir = {}  # each variant's module -> its core's directory, for the wrappers' -y
-    for name, x in sorted(json.load(open(index)).items()):
-        d = os.path.join(gen, x["dir"])
-        desc = CoreDesc.read(d)
+    for name, (d, desc) in cores.items():
         for v, var in desc.variants.items():
             core_dir[var.module] = d
             jobs.append((f"{desc.kind} {name} {v}", desc.kind,

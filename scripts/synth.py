@@ -33,7 +33,7 @@ import time
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, TOP)
-from rtl_gen.manifest import CoreDesc  # noqa: E402
+from rtl_gen.manifest import CoreDesc, read_cores  # noqa: E402
 
 
 def run_all(jobs, cwd, check=True):
@@ -351,23 +351,18 @@ def options(args, build):
 def core_manifest(build, core):
     """The manifest of a generated core (rtl_gen/manifest.py) from the index of build/gen
     (rtl_gen all), or None when the index does not list it."""
-    index = os.path.join(build, "gen", "cores.json")
-    if not os.path.exists(index):
-        return None
-    x = json.load(open(index)).get(core)
-    return CoreDesc.read(os.path.join(build, "gen", x["dir"])) if x else None
+    x = read_cores(os.path.join(build, "gen")).get(core)
+    return x[1] if x else None
 
 
 def find_core(build, core):
     """(directory, manifest) of a generated core, from the index `make rtl` writes (rtl_gen all)."""
-    index = os.path.join(build, "gen", "cores.json")
-    if not os.path.exists(index):
-        sys.exit(f"synth: no {index}; run make rtl")
-    cores = json.load(open(index))
+    cores = read_cores(os.path.join(build, "gen"))
+    if not cores:
+        sys.exit(f"synth: nothing generated in {os.path.join(build, 'gen')}; run make rtl")
     if core not in cores:
-        sys.exit(f"synth: no generated core or kernel '{core}' in {index} (make rtl writes: {', '.join(sorted(cores))})")
-    d = os.path.join(build, "gen", cores[core]["dir"])
-    return d, CoreDesc.read(d)
+        sys.exit(f"synth: no generated core or kernel '{core}' in {build}/gen (make rtl writes: {', '.join(cores)})")
+    return cores[core]
 
 
 def one(core, variant, args):
@@ -456,10 +451,10 @@ def main():
                 json.dump(res, f, indent=2)
         return
     if args.all:
-        for core, x in sorted(json.load(open(os.path.join(args.build, "gen", "cores.json"))).items()):
-            if x["kind"] in ("fp", "fpdh"):
+        for core, (_, desc) in read_cores(os.path.join(args.build, "gen")).items():
+            if desc.kind in ("fp", "fpdh"):
                 continue  # floating point one at a time (--core fp32 --variant mul, --core puma560_fp32)
-            for v in CoreDesc.read(os.path.join(args.build, "gen", x["dir"])).variants:
+            for v in desc.variants:
                 one(core, v, args)
     elif args.core:
         one(args.core, args.variant, args)

@@ -109,8 +109,6 @@ def where(r, build):
 def every_core(build):
     """(kind, core, variant) of every generated core and kernel, in synth.py --all's order."""
     out = []
-    index = os.path.join(build, "gen", "cores.json")
-    for core, x in sorted(json.load(open(index)).items()) if os.path.exists(index) else []:
-        m = synth.CoreDesc.read(os.path.join(build, "gen", x["dir"]))
+    for core, (_, m) in synth.read_cores(os.path.join(build, "gen")).items():
         out.extend((m.kind, core, v) for v in m.variants)
     return out
