@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from ...hdl.module import end_module, module_header, stream_ports
 from ...hdl.pipeline import StallPipe, credit_fifo, valid_chain
 from ...layout import layout as item_layout
+from ...schedule.modulo import Op
 from .units import FpFormat
 
 
@@ -50,6 +51,24 @@ def schedule(flow: Flow, lat: dict) -> tuple[dict, dict]:
         else:
             ready[res] = t + lat[op]
     return start, ready
+
+
+def modulo_ops(flow: Flow, lat: dict) -> list[Op]:
+    """The flow as operations for the modulo scheduler (schedule/modulo.py): kinds "mul",
+    "add" (a subtraction is an addition of the negated operand, bit for bit, so both share the
+    adders) and "sincos"; a sin/cos node's three values are its result. Constants and negations
+    are wiring, not operands to wait for."""
+    made = {}
+    for res, op, _, _ in flow.nodes:
+        for v in ([f"S{res}", f"C{res}", f"D{res}"] if op == "sincos" else [res]):
+            made[v] = res
+    out = []
+    for res, op, a, b in flow.nodes:
+        reads = tuple(dict.fromkeys(made.get(operand_name(x), operand_name(x)) for x in (a, b)
+                                    if x is not None and operand_name(x) not in flow.consts))
+        kind = "add" if op in ("add", "sub") else op
+        out.append(Op(res, kind, lat[op], reads))
+    return out
 
 
 def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict) -> tuple[str, int]:

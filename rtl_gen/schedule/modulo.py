@@ -1,0 +1,120 @@
+"""Modulo scheduling and binding of an acyclic dataflow graph for a target initiation interval.
+
+A graph is a list of operations, each of a resource kind (a unit type: "mul", "add", a CORDIC
+stage, ...) with a latency in cycles and the values it reads (other operations' results or the
+graph's inputs, ready at cycle 0). Every unit is pipelined: it takes a new operation every cycle.
+With an initiation interval II, a new input item enters every II cycles, so one unit serves up to
+II operations of an item, one in each slot t mod II: the modulo reservation table.
+
+    schedule(ops, ii, units=None) -> Schedule
+
+units: unit count per kind; by default the fewest that II allows, ceil(operations / II). Every
+operation starts once its operands are ready and a unit of its kind has its slot free, taken in
+order of the longest path from the operation to the end (ties: the graph's order). Our kernels'
+graphs have no recurrence (nothing carried from one item to the next), so this list schedule
+always succeeds: a kind with u units and n <= u * II operations has a free slot within II
+cycles of any start. II = 1 with the fewest units gives every operation a unit of its own at its
+earliest cycle (the ASAP pipeline); a large II with one unit per kind, the folded core.
+
+ResMII, the smallest II a unit budget allows, is max over kinds of ceil(n / u) (res_mii)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from math import ceil
+
+
+@dataclass(frozen=True)
+class Op:
+    name: str
+    kind: str
+    latency: int
+    reads: tuple[str, ...] = ()   # operation names or graph inputs
+
+
+@dataclass
+class Schedule:
+    ii: int
+    units: dict[str, int]         # kind -> units
+    start: dict[str, int]         # operation -> cycle it takes its operands
+    unit: dict[str, int]          # operation -> the unit of its kind it runs on
+    ready: dict[str, int]         # operation or input -> cycle its value is ready
+    length: int = 0               # cycles from an item's start to its last result
+    slots: dict = field(default_factory=dict)  # (kind, unit, start mod II) -> operation
+
+    def lifetime(self, ops: list[Op]) -> dict[str, int]:
+        """Cycles each value must be held after it is ready: until its last reader starts."""
+        last = {v: self.ready[v] for v in self.ready}
+        for o in ops:
+            for r in o.reads:
+                last[r] = max(last[r], self.start[o.name])
+        return {v: last[v] - self.ready[v] for v in last}
+
+
+def res_mii(ops: list[Op], units: dict[str, int]) -> int:
+    count = _count(ops)
+    for k in count:
+        if units.get(k, 0) < 1:
+            raise ValueError(f"no unit of kind '{k}' ({count[k]} operations)")
+    return max((ceil(n / units[k]) for k, n in count.items()), default=1)
+
+
+def _count(ops: list[Op]) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for o in ops:
+        out[o.kind] = out.get(o.kind, 0) + 1
+    return out
+
+
+def _check(ops: list[Op], inputs: set[str]) -> None:
+    names = set()
+    for o in ops:
+        if o.name in names or o.name in inputs:
+            raise ValueError(f"operation '{o.name}' defined twice")
+        if o.latency < 0:
+            raise ValueError(f"operation '{o.name}': latency {o.latency}")
+        for r in o.reads:
+            if r not in names and r not in inputs:
+                raise ValueError(f"operation '{o.name}' reads '{r}', which no earlier operation or input gives")
+        names.add(o.name)
+
+
+def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs=()) -> Schedule:
+    """The modulo schedule of ops (in an order where every operand comes first) at interval ii."""
+    inputs = set(inputs)
+    _check(ops, inputs)
+    if ii < 1:
+        raise ValueError(f"II {ii}: at least 1")
+    count = _count(ops)
+    units = dict(units) if units is not None else {k: ceil(n / ii) for k, n in count.items()}
+    if res_mii(ops, units) > ii:
+        raise ValueError(f"II {ii} below the units' ResMII {res_mii(ops, units)} ({units})")
+    readers: dict[str, list[Op]] = {o.name: [] for o in ops}
+    for o in ops:
+        for r in o.reads:
+            if r in readers:
+                readers[r].append(o)
+    height: dict[str, int] = {}
+    for o in reversed(ops):
+        height[o.name] = o.latency + max((height[u.name] for u in readers[o.name]), default=0)
+    order = {o.name: i for i, o in enumerate(ops)}
+    ready = {x: 0 for x in inputs}
+    start, unit, slots = {}, {}, {}
+    pending = sorted(ops, key=lambda o: (-height[o.name], order[o.name]))
+    # an operation waits for its operands: take them in priority order among those whose
+    # operands are all scheduled (the graph's order guarantees one always is)
+    while pending:
+        o = next(p for p in pending if all(r in ready for r in p.reads))
+        pending.remove(o)
+        t = max((ready[r] for r in o.reads), default=0)
+        for _ in range(ii):
+            free = [u for u in range(units[o.kind]) if (o.kind, u, t % ii) not in slots]
+            if free:
+                break
+            t += 1
+        else:
+            raise AssertionError(f"no slot for {o.name}: {count[o.kind]} operations on {units[o.kind]} units at II {ii}")
+        start[o.name], unit[o.name] = t, free[0]
+        slots[(o.kind, free[0], t % ii)] = o.name
+        ready[o.name] = t + o.latency
+    length = max((ready[o.name] for o in ops), default=0)
+    return Schedule(ii, units, start, unit, ready, length, slots)
