@@ -245,6 +245,23 @@ if(KH_WITH_RTL)
       # at -O3 30 s
       target_compile_options(${t} PRIVATE -O3)
     endif()
+    # the same closed form modulo-scheduled at the spec's IIs (fk5_ii), units shared
+    foreach(v ${KH_CORE_${f}_VARIANTS})
+      if(NOT v MATCHES "^fk5_ii[0-9]+$")
+        continue()
+      endif()
+      set(t cosim_fp_${f}_${v})
+      set(top ${KH_CORE_${f}_${v}_MODULE})
+      string(REPLACE "fk5_ii" "Fk5Ii" VN ${v})
+      add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_fk5_cosim.cpp)
+      target_compile_definitions(${t} PRIVATE
+        KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_FMT=${F}_FMT KH_FMT_H="${KH_CORE_${f}_HEADER}" KH_SYM=${F}
+        KH_CYCLES=${KH_CORE_${f}_${v}_LATENCY} KH_II=${KH_CORE_${f}_${v}_II} KH_TEST_NAME=CosimFp${FN}${VN})
+      target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
+      target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
+      kh_cosim(${t} TOP ${top} SOURCES ${KH_CORE_${f}_${v}_SOURCES})
+      target_compile_options(${t} PRIVATE -O3)
+    endforeach()
   endforeach()
   # the floating-point DH chain's pipeline: two small robots with every kind of operation
   # (tests/cosim/robots) in fp32 and fp24, generated here, and seed 002's robot in fp32 (beside

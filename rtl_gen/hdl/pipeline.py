@@ -202,7 +202,8 @@ def valid_chain(n: int, src: str = "i_valid", name: str = "v", en: str | None = 
     return L
 
 
-def credit_fifo(width: int, stages: int, last_valid: str, last_data: str, out_concat: str) -> tuple[list[str], int]:
+def credit_fifo(width: int, stages: int, last_valid: str, last_data: str, out_concat: str,
+                gate: str | None = None) -> tuple[list[str], int]:
     """Output side of a free-running pipeline with full backpressure.
 
     The stages have no enable: a stall never reaches them, so no signal fans out to every
@@ -214,14 +215,15 @@ def credit_fifo(width: int, stages: int, last_valid: str, last_data: str, out_co
     Returns (lines, latency): latency from the accepting cycle to m_valid, stages + 2 (one
     cycle to write the FIFO, one to read it). The FIFO depth is the power of two >= latency + 1,
     the number of credits a result holds at one result per clock, so II = 1 while m_ready is
-    high. The caller feeds `acc` (s_valid && s_ready) into the first stage."""
+    high. The caller feeds `acc` (s_valid && s_ready) into the first stage. gate: a signal that
+    must be high too for an input to be taken (a core that takes one every II cycles)."""
     latency = stages + 2
     depth = 1 << clog2(latency + 1)
     aw = clog2(depth)
     one_a, one_c = f"{{{{{aw - 1}{{1'b0}}}}, 1'b1}}", f"{{{{{aw}{{1'b0}}}}, 1'b1}}"
     L = [f"    // output FIFO, {depth} x {width}: written when {last_valid}, read first-word-fall-through",
          "    reg s_ready_r, o_valid, f_wrd;",
-         "    wire acc = s_valid && s_ready_r;",
+         f"    wire acc = s_valid && s_ready_r{f' && {gate}' if gate else ''};",
          "    wire pop = o_valid && m_ready;",
          f"    reg [{width - 1}:0] f_mem [0:{depth - 1}];",
          f"    reg [{width - 1}:0] o_data;",
@@ -257,7 +259,7 @@ def credit_fifo(width: int, stages: int, last_valid: str, last_data: str, out_co
          f"            f_mem[f_wa] <= {last_data};",
          "        o_data <= f_mem[f_ra_n];",
          "    end",
-         "    assign s_ready = s_ready_r;",
+         f"    assign s_ready = s_ready_r{f' && {gate}' if gate else ''};",
          "    assign m_valid = o_valid;",
          f"    assign {out_concat} = o_data;"]
     return L, latency

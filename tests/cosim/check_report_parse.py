@@ -6,12 +6,13 @@
 Runs each cosim_* of BIN_DIR on a few tests and checks that the report's one parser finds in
 its output what the report's tables show: for a streaming core, the vectors of its random run
 (asked for on the command line, so the expected count is known here), no mismatch, the
-measured latency, and an II of 1 for a pipelined core and above 1 for a folded, serial or
-scheduled one; for a bus wrapper program, the results read back. A program whose printed
+measured latency, and an II of 1 for a pipelined core, above 1 for a folded, serial or
+scheduled one, and the II in the name of a modulo-scheduled one (_ii<II>); for a bus wrapper program, the results read back. A program whose printed
 lines drift from the parser fails here rather than showing "-" in the report.
 """
 import glob
 import os
+import re
 import subprocess
 import sys
 
@@ -43,8 +44,12 @@ def check(exe):
         bad.append(f"{name}: the random run's {VECTORS} vectors not found ({c})")
     if c["latency"] is None or c["latency"] <= 0:
         bad.append(f"{name}: no latency ({c})")
-    pipelined = not {"fold", "serial", "sched"} & set(name.split("_"))
-    if c["ii"] is None or (pipelined and c["ii"] != 1.0) or (not pipelined and c["ii"] <= 1.0):
+    modulo = re.search(r"_ii(\d+)$", name)   # a modulo-scheduled kernel names its II
+    pipelined = not modulo and not {"fold", "serial", "sched"} & set(name.split("_"))
+    if modulo:
+        if c["ii"] != float(modulo.group(1)):
+            bad.append(f"{name}: II {c['ii']} for a kernel scheduled at II {modulo.group(1)}")
+    elif c["ii"] is None or (pipelined and c["ii"] != 1.0) or (not pipelined and c["ii"] <= 1.0):
         bad.append(f"{name}: II {c['ii']} for a {'pipelined' if pipelined else 'folded, serial or scheduled'} core")
     return bad
 

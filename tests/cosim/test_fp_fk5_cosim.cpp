@@ -1,9 +1,10 @@
 // test_fp_fk5_cosim.cpp - the generated seed 002 kernel (kh_fp_<fmt>_fk5_pipe) == the C model
 // kh_fp_fk5 with w = f, bit for bit, pose and status; and so is the scheduled kernel
-// (kh_fp_<fmt>_fk5_sched, one pose at a time). Built once per format spec that names a robot and
+// (kh_fp_<fmt>_fk5_sched, one pose at a time) and the modulo-scheduled ones (kh_fp_<fmt>_fk5_ii<II>,
+// a pose every II cycles on shared units). Built once per format spec that names a robot and
 // kernel, with KH_VTOP / KH_VTOP_H, KH_FMT_H, KH_FMT, KH_SYM (the header's KH_FP_<NAME>),
 // KH_CYCLES (the top's latency), KH_II (cycles per pose: 1 for the pipeline, KH_CYCLES for the
-// scheduled kernel) and KH_TEST_NAME.
+// scheduled kernel, II for a modulo-scheduled one) and KH_TEST_NAME.
 #include <gtest/gtest.h>
 
 #include <array>

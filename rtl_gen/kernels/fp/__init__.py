@@ -11,7 +11,7 @@ import os
 
 from ... import emit, manifest, robot
 from ...layout import layout as item_layout
-from . import fk5, trig, units, verilog_trig
+from . import fk5, flow, modulo, trig, units, verilog_trig
 
 HELP = "floating-point units: constants, and RTL per format spec"
 SPECS = ["specs/fp/*.json"]
@@ -66,7 +66,7 @@ def generate(args) -> int:
         lat["atan"] = (acl, tl)
         modules["atan"] = f"kh_fp_{f.name}_atan"
         sources["atan"] = [f"kh_fp_{f.name}_atan.v", f"kh_fp_{f.name}_atan_core.v"]
-        extra, sched_facts = [], None
+        extra, sched_facts, modulo_facts = [], None, {}
         if f.fk5_robot:
             try:
                 rb = robot.load_any(f.fk5_robot)
@@ -89,6 +89,19 @@ def generate(args) -> int:
             sources["fk5_sched"] = [f"kh_fp_{f.name}_fk5_sched.v", f"kh_fp_{f.name}_sincos_core.v",
                                     f"kh_fp_{f.name}_mul_core.v", f"kh_fp_{f.name}_add_core.v"]
             sched_facts = sf
+            for ii in f.fk5_ii:
+                v = f"fk5_ii{ii}"
+                rbanner = banner + f"\nrobot: {os.path.relpath(rb.path)}"
+                mc, ml, mf = modulo.emit_core(f, f"kh_fp_{f.name}_{v}_core", rbanner, fk5.flow(consts), ul, ii)
+                mt, mtl = flow.emit_top(f, f"kh_fp_{f.name}_{v}", f"kh_fp_{f.name}_{v}_core", banner,
+                                        fk5.flow(consts), ml, f"seed 002's closed form at II {ii}", take=True)
+                emit.write(os.path.join(d, f"kh_fp_{f.name}_{v}_core.v"), mc)
+                emit.write(os.path.join(d, f"kh_fp_{f.name}_{v}.v"), mt)
+                lat[v] = (ml, mtl)
+                modules[v] = f"kh_fp_{f.name}_{v}"
+                sources[v] = [f"kh_fp_{f.name}_{v}.v", f"kh_fp_{f.name}_{v}_core.v",
+                              f"kh_fp_{f.name}_sincos_core.v"] + [f"kh_fp_{f.name}_{op}_core.v" for op in ("mul", "add")]
+                modulo_facts[v] = mf
             sym = f"KH_FP_{f.name.upper()}_FK5"
             extra = [f"/* the scheduled kernel: one pose per {sf['cycles']} cycles from the input handshake */",
                      f"#define KH_FP_{f.name.upper()}_FK5_SCHED_CYCLES {sf['cycles']}",
@@ -97,11 +110,14 @@ def generate(args) -> int:
                      f"#define {sym}_L2 UINT64_C(0x{consts['l2']:x})"]
         emit.write(os.path.join(d, manifest.header_name("fp", f.name)), units.header(f, banner, lat, extra))
         lays = {op: units.unit_layout(2 if op in units.OPS else 1) for op in modules}
-        lays.update({v: item_layout("fk5") for v in ("fk5_pipe", "fk5_sched") if v in modules})
+        lays.update({v: item_layout("fk5") for v in modules if v.startswith("fk5_")})
         facts = {op: {"ports": manifest.layout_ports(x, units.layout_params(f)), "layout": x.name}
                  for op, x in lays.items()}
         variants = {op: manifest.Variant(modules[op], sources[op], lat[op][1], 1, **facts[op])
-                    for op in modules if op != "fk5_sched"}
+                    for op in modules if op != "fk5_sched" and op not in modulo_facts}
+        for v, mf in modulo_facts.items():
+            variants[v] = manifest.Variant(modules[v], sources[v], lat[v][1], mf["ii"],
+                                           operators=dict(mf["units"]), **facts[v])
         if sched_facts:
             # one pose at a time: the next is accepted once this one's results are taken
             variants["fk5_sched"] = manifest.Variant(

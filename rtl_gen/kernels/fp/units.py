@@ -41,6 +41,7 @@ class FpFormat:
     round_stages: int = 1          # add/sub/mul: round and pack in 1 stage, or 2 (for the clock)
     sincos_sum_stages: int = 1     # sin/cos: a product's partial products summed where used, or in a stage of their own
     operand_copies: bool = False   # kernels: each unit its own copy of an operand register it shares
+    fk5_ii: tuple = ()             # seed 002's kernel also modulo-scheduled at these IIs (kernels/fp/modulo.py)
 
     @property
     def n(self) -> int:
@@ -57,7 +58,8 @@ class SpecError(ValueError):
 
 def from_file(path: str) -> FpFormat:
     """A format spec: {"name": ..., "e": 2..11, "m": 4..52, "ftz": bool, "fk5_robot": name,
-    "round_stages": 1 | 2, "sincos_sum_stages": 1 | 2, "operand_copies": bool} (the bounds of kh_fp_fmt_ok, so that every value is exactly a double;
+    "round_stages": 1 | 2, "sincos_sum_stages": 1 | 2, "operand_copies": bool, "fk5_ii": [II, ...]}
+    (the bounds of kh_fp_fmt_ok, so that every value is exactly a double;
     fk5_robot, optional: generate seed 002's kernels for that robot in this format;
     round_stages, optional, default 1: add/sub/mul round and pack in one stage, or in two, one
     cycle more each for a shorter path to the clock;
@@ -66,7 +68,9 @@ def from_file(path: str) -> FpFormat:
     summed in a stage of its own (2), one cycle more for each such product;
     operand_copies, optional, default false: in the pipelined kernels, units that take one value
     at one delay each get their own copy of its last register, kept through synthesis
-    (kernels/fp/flow.py), for placement; more flip-flops, the same cycles.)"""
+    (kernels/fp/flow.py), for placement; more flip-flops, the same cycles;
+    fk5_ii, optional, with fk5_robot: the kernel also at these initiation intervals (2 and up),
+    on shared units (kernels/fp/modulo.py), as variants fk5_ii<II>.)"""
     import json
     with open(path) as fh:
         try:
@@ -74,7 +78,7 @@ def from_file(path: str) -> FpFormat:
         except json.JSONDecodeError as ex:
             raise SpecError(f"{path}: not JSON: {ex}") from ex
     extra = set(d) - {"name", "e", "m", "ftz", "fk5_robot", "round_stages", "sincos_sum_stages",
-                   "operand_copies"}
+                   "operand_copies", "fk5_ii"}
     if extra:
         raise SpecError(f"{path}: unknown keys {sorted(extra)}")
     name, e, m, ftz = d.get("name"), d.get("e"), d.get("m"), d.get("ftz", False)
@@ -99,13 +103,20 @@ def from_file(path: str) -> FpFormat:
     oc = d.get("operand_copies", False)
     if not isinstance(oc, bool):
         raise SpecError(f"{path}: 'operand_copies' must be true or false, not {oc!r}")
-    return FpFormat(name, e, m, ftz, rb, rs, ss, oc)
+    ii = d.get("fk5_ii", [])
+    if not isinstance(ii, list) or any(not isinstance(x, int) or isinstance(x, bool) or x < 2 for x in ii) \
+            or len(set(ii)) != len(ii):
+        raise SpecError(f"{path}: 'fk5_ii' must be a list of distinct integers of at least 2, not {ii!r}")
+    if ii and rb is None:
+        raise SpecError(f"{path}: 'fk5_ii' needs 'fk5_robot'")
+    return FpFormat(name, e, m, ftz, rb, rs, ss, oc, tuple(sorted(ii)))
 
 
 def spec_dict(f: FpFormat) -> dict:
     """The format as its spec file gives it (for the banners), fk5_robot aside."""
     return {"name": f.name, "e": f.e, "m": f.m, "ftz": f.ftz, "round_stages": f.round_stages,
-            "sincos_sum_stages": f.sincos_sum_stages, "operand_copies": f.operand_copies}
+            "sincos_sum_stages": f.sincos_sum_stages, "operand_copies": f.operand_copies,
+            **({"fk5_ii": list(f.fk5_ii)} if f.fk5_ii else {})}
 
 
 def header(f: FpFormat, banner: str, latencies: dict, extra: list | None = None) -> str:
