@@ -265,12 +265,13 @@ if(KH_WITH_RTL)
   endforeach()
   # the floating-point DH chain's pipeline: two small robots with every kind of operation
   # (tests/cosim/robots) in fp32 and fp24, generated here, and seed 002's robot in fp32 (beside
-  # its closed form), as cmake/rtl_gen.cmake generated it
+  # its closed form), as cmake/rtl_gen.cmake generated it; the small robots also at II 2 and 13
+  # on shared units (cosimulated in fp24)
   set(KH_FPDH_RTL_DIR ${KH_GEN_DIR}/fpdh_rtl)
   set(cov ${CMAKE_SOURCE_DIR}/tests/cosim/robots/fpdh_std.yaml ${CMAKE_SOURCE_DIR}/tests/cosim/robots/fpdh_mod.yaml)
   execute_process(
     COMMAND ${Python3_EXECUTABLE} -m rtl_gen fpdh --rtl --fmt ${CMAKE_SOURCE_DIR}/specs/fp/fp32.json
-            ${CMAKE_SOURCE_DIR}/specs/fp/fp24.json --robot ${cov} --out ${KH_FPDH_RTL_DIR}
+            ${CMAKE_SOURCE_DIR}/specs/fp/fp24.json --robot ${cov} --ii 2 13 --out ${KH_FPDH_RTL_DIR}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "rtl_gen fpdh --rtl failed (${rc})")
@@ -285,10 +286,26 @@ if(KH_WITH_RTL)
     set(top ${KH_CORE_${tag}_pipe_MODULE})
     add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_dh_cosim.cpp)
     target_compile_definitions(${t} PRIVATE KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_NJ=${KH_CORE_${tag}_P_n_joints}
-      KH_FPDH_JSON="${d}/${KH_CORE_${tag}_CONFIG}" KH_CYCLES=${KH_CORE_${tag}_pipe_LATENCY} KH_TEST_NAME=CosimFpDh_${tag})
+      KH_FPDH_JSON="${d}/${KH_CORE_${tag}_CONFIG}" KH_CYCLES=${KH_CORE_${tag}_pipe_LATENCY} KH_II=1
+      KH_TEST_NAME=CosimFpDh_${tag})
     target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim)
     target_link_libraries(${t} PRIVATE kh_hls kh_dh_host GTest::gtest)
     kh_cosim(${t} TOP ${top} SOURCES ${KH_CORE_${tag}_pipe_SOURCES})
+  endforeach()
+  foreach(tag fpdh_std_fp24 fpdh_mod_fp24)
+    foreach(v ii2 ii13)
+      set(d ${KH_CORE_${tag}_DIR})
+      set(t cosim_fpdh_${tag}_${v})
+      set(top ${KH_CORE_${tag}_${v}_MODULE})
+      add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_dh_cosim.cpp)
+      target_compile_definitions(${t} PRIVATE KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_NJ=${KH_CORE_${tag}_P_n_joints}
+        KH_FPDH_JSON="${d}/${KH_CORE_${tag}_CONFIG}" KH_CYCLES=${KH_CORE_${tag}_${v}_LATENCY}
+        KH_II=${KH_CORE_${tag}_${v}_II} KH_TEST_NAME=CosimFpDh_${tag}_${v})
+      target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim)
+      target_link_libraries(${t} PRIVATE kh_hls kh_dh_host GTest::gtest)
+      kh_cosim(${t} TOP ${top} SOURCES ${KH_CORE_${tag}_${v}_SOURCES})
+      target_compile_options(${t} PRIVATE -O3)
+    endforeach()
   endforeach()
   # the bus wrappers (rtl_gen/wrap/axi.py) and the driver on the simulated device: one core of
   # every kind (CORDIC cv/cr/hv, floating-point binary and unary operators, seed 002's kernel, the

@@ -1,8 +1,9 @@
 // test_fp_dh_cosim.cpp - the generated floating-point DH chain of a robot (kh_fpdh_<robot>_<fmt>
-// _pipe, python3 -m rtl_gen fpdh --rtl) == the C model kh_fp_dh with the generator's
-// configuration, bit for bit, pose and status. Built once per robot and format, with KH_VTOP /
-// KH_VTOP_H, KH_NJ (joints), KH_FPDH_JSON (the configuration the generator wrote beside the
-// Verilog), KH_CYCLES (the top's latency) and KH_TEST_NAME.
+// _pipe, python3 -m rtl_gen fpdh --rtl, and _ii<II> with --ii: on shared units) == the C model
+// kh_fp_dh with the generator's configuration, bit for bit, pose and status. Built once per robot,
+// format and variant, with KH_VTOP / KH_VTOP_H, KH_NJ (joints), KH_FPDH_JSON (the configuration
+// the generator wrote beside the Verilog), KH_CYCLES (the top's latency), KH_II (cycles per pose)
+// and KH_TEST_NAME.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -148,9 +149,9 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     auto r = h.run(random_inputs(n, 5), o);
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
-    EXPECT_EQ(r.cycles, n + KH_CYCLES) << "II = 1: n poses in n + latency cycles";
-    std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = 1)\n",
-                (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles);
+    EXPECT_EQ(r.cycles, (n - 1) * KH_II + KH_CYCLES + 1) << "a pose every KH_II cycles after the first";
+    std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = %d)\n",
+                (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles, (int)KH_II);
 }
 
 TEST(KH_TEST_NAME, EveryResultOnceAndInOrderThroughResetsAndSeeds)

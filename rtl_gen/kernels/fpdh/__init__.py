@@ -13,7 +13,7 @@ import os
 from ... import emit, manifest, robot
 from ...layout import layout as item_layout
 from ..dh import core_name
-from ..fp import flow, units, write_cores
+from ..fp import flow, modulo, units, write_cores
 from . import program
 
 HELP = "floating-point DH chains: robots x format specs"
@@ -24,6 +24,9 @@ def add_arguments(p) -> None:
     p.add_argument("--fmt", nargs="+", required=True, help="format specs (specs/fp/*.json)")
     p.add_argument("--robot", dest="robots", nargs="+", required=True, help="robot files or built-in names")
     p.add_argument("--rtl", action="store_true", help="also the pipelined chain (Verilog) and its unit cores")
+    p.add_argument("--ii", type=int, nargs="+", default=[], metavar="II",
+                   help="with --rtl, also the chain at these initiation intervals (2 and up) on shared "
+                        "units: variants ii<II> (kernels/fp/modulo.py)")
 
 
 def _fpdh_rtl(f, prog: dict, tag: str, d: str, banner: str) -> dict:
@@ -41,10 +44,30 @@ def _fpdh_rtl(f, prog: dict, tag: str, d: str, banner: str) -> dict:
     return {"module": f"kh_fpdh_{tag}_pipe",
             "sources": [f"kh_fpdh_{tag}_pipe.v", f"kh_fpdh_{tag}_pipe_core.v"] + files,
             "ports": manifest.layout_ports(item_layout(fl.layout), units.layout_params(f, n_joints=len(fl.inputs))),
-            "layout": fl.layout, "latency": tl, "core_latency": cl, "operators": fl.counts}
+            "layout": fl.layout, "latency": tl, "core_latency": cl, "operators": fl.counts, "unit_latency": lat}
+
+
+def _fpdh_modulo(f, prog: dict, tag: str, d: str, banner: str, ii: int, rtl: dict) -> manifest.Variant:
+    """The DH chain at interval ii on shared units (kernels/fp/modulo.py), into d, beside the
+    pipeline rtl (whose unit cores it uses)."""
+    fl = program.dataflow(prog)
+    lat = rtl["unit_latency"]
+    v = f"ii{ii}"
+    core, cl, facts = modulo.emit_core(f, f"kh_fpdh_{tag}_{v}_core", banner, fl, lat, ii)
+    top, tl = flow.emit_top(f, f"kh_fpdh_{tag}_{v}", f"kh_fpdh_{tag}_{v}_core", banner, fl, cl,
+                            f"the robot's floating-point DH chain at II {ii}", take=True)
+    emit.write(os.path.join(d, f"kh_fpdh_{tag}_{v}_core.v"), core)
+    emit.write(os.path.join(d, f"kh_fpdh_{tag}_{v}.v"), top)
+    units_used = [f"kh_fp_{f.name}_{k}_core.v" for k in ("sincos", "mul", "add") if facts["units"].get(k)]
+    return manifest.Variant(f"kh_fpdh_{tag}_{v}", [f"kh_fpdh_{tag}_{v}.v", f"kh_fpdh_{tag}_{v}_core.v"] + units_used,
+                            tl, ii, rtl["ports"], operators=dict(facts["units"]), layout=rtl["layout"])
 
 
 def generate(args) -> int:
+    if args.ii and not args.rtl:
+        raise emit.GenError("fpdh: --ii needs --rtl")
+    if any(ii < 2 for ii in args.ii):
+        raise emit.GenError(f"fpdh: --ii takes intervals of 2 and up (II 1 is the pipeline), not {args.ii}")
     for sp, f in emit.specs(args.fmt, units.from_file):
         for rb in args.robots:
             try:
@@ -67,6 +90,8 @@ def generate(args) -> int:
                 rtl = _fpdh_rtl(f, prog, tag, d, banner)
                 variants["pipe"] = manifest.Variant(rtl["module"], rtl["sources"], rtl["latency"], 1, rtl["ports"],
                                                     operators=dict(rtl["operators"]), layout=rtl["layout"])
+                for ii in args.ii:
+                    variants[f"ii{ii}"] = _fpdh_modulo(f, prog, tag, d, banner, ii, rtl)
             params = {k: v for k, v in cfg.items() if k not in ("name", "kind", "generated_by")}
             params["robot"] = r.name
             if args.rtl:
