@@ -11,7 +11,7 @@ import os
 
 from ... import emit, manifest, robot
 from ...layout import layout as item_layout
-from . import fk5, flow, modulo, trig, units, verilog_trig
+from . import fk5, modulo, trig, units, verilog_trig
 
 HELP = "floating-point units: constants, and RTL per format spec"
 SPECS = ["specs/fp/*.json"]
@@ -66,7 +66,7 @@ def generate(args) -> int:
         lat["atan"] = (acl, tl)
         modules["atan"] = f"kh_fp_{f.name}_atan"
         sources["atan"] = [f"kh_fp_{f.name}_atan.v", f"kh_fp_{f.name}_atan_core.v"]
-        extra, sched_facts, modulo_facts = [], None, {}
+        extra, sched_facts, modulo_units = [], None, {}
         if f.fk5_robot:
             try:
                 rb = robot.load_any(f.fk5_robot)
@@ -91,17 +91,12 @@ def generate(args) -> int:
             sched_facts = sf
             for ii in f.fk5_ii:
                 v = f"fk5_ii{ii}"
-                rbanner = banner + f"\nrobot: {os.path.relpath(rb.path)}"
-                mc, ml, mf = modulo.emit_core(f, f"kh_fp_{f.name}_{v}_core", rbanner, fk5.flow(consts), ul, ii)
-                mt, mtl = flow.emit_top(f, f"kh_fp_{f.name}_{v}", f"kh_fp_{f.name}_{v}_core", banner,
-                                        fk5.flow(consts), ml, f"seed 002's closed form at II {ii}", take=True)
-                emit.write(os.path.join(d, f"kh_fp_{f.name}_{v}_core.v"), mc)
-                emit.write(os.path.join(d, f"kh_fp_{f.name}_{v}.v"), mt)
-                lat[v] = (ml, mtl)
                 modules[v] = f"kh_fp_{f.name}_{v}"
-                sources[v] = [f"kh_fp_{f.name}_{v}.v", f"kh_fp_{f.name}_{v}_core.v",
-                              f"kh_fp_{f.name}_sincos_core.v"] + [f"kh_fp_{f.name}_{op}_core.v" for op in ("mul", "add")]
-                modulo_facts[v] = mf
+                files, sources[v], lat[v], used = modulo.emit(
+                    f, modules[v], banner + f"\nrobot: {os.path.relpath(rb.path)}", fk5.flow(consts), ul, ii,
+                    f"seed 002's closed form at II {ii}")
+                emit.write_files(d, files)
+                modulo_units[v] = (ii, used)
             sym = f"KH_FP_{f.name.upper()}_FK5"
             extra = [f"/* the scheduled kernel: one pose per {sf['cycles']} cycles from the input handshake */",
                      f"#define KH_FP_{f.name.upper()}_FK5_SCHED_CYCLES {sf['cycles']}",
@@ -114,10 +109,9 @@ def generate(args) -> int:
         facts = {op: {"ports": manifest.layout_ports(x, units.layout_params(f)), "layout": x.name}
                  for op, x in lays.items()}
         variants = {op: manifest.Variant(modules[op], sources[op], lat[op][1], 1, **facts[op])
-                    for op in modules if op != "fk5_sched" and op not in modulo_facts}
-        for v, mf in modulo_facts.items():
-            variants[v] = manifest.Variant(modules[v], sources[v], lat[v][1], mf["ii"],
-                                           operators=dict(mf["units"]), **facts[v])
+                    for op in modules if op != "fk5_sched" and op not in modulo_units}
+        for v, (ii, used) in modulo_units.items():
+            variants[v] = manifest.Variant(modules[v], sources[v], lat[v][1], ii, operators=used, **facts[v])
         if sched_facts:
             # one pose at a time: the next is accepted once this one's results are taken
             variants["fk5_sched"] = manifest.Variant(

@@ -19,19 +19,18 @@ from __future__ import annotations
 from ...hdl.module import end_module, module_header
 from ...hdl.signal import clog2
 from ...schedule.modulo import schedule as modulo_schedule
-from .flow import Flow, modulo_ops, operand_name
+from .flow import Flow, emit_top, modulo_ops, operand_name
 from .units import FpFormat
 
 
 def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: int,
-              units: dict | None = None) -> tuple[str, int, dict]:
-    """The bare core `module` at interval ii: (text, latency from i_valid to o_valid, facts: the
-    units per kind and the holding registers). Its ports are flow.emit_core's and o_take, high in
+              units: dict | None = None) -> tuple[str, int, dict[str, int]]:
+    """The bare core `module` at interval ii: (text, latency from i_valid to o_valid, units per
+    kind). Its ports are flow.emit_core's and o_take, high in
     the cycles in which it takes an item (i_valid outside them is ignored)."""
     N, E, M = f.n, f.e, f.m
     ops = modulo_ops(flow, lat)
     s = modulo_schedule(ops, ii, units, inputs=flow.inputs)
-    kind = {o.name: o.kind for o in ops}
     node = {res: (op, a, b) for res, op, a, b in flow.nodes}
     trig = [res for res, op, _, _ in flow.nodes if op == "sincos"]
     ready = {x: 0 for x in flow.inputs}
@@ -120,7 +119,6 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: 
                 L.append(f"    kh_fp_{f.name}_{k}_core u_{name} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), "
                          f".i_a(a_{name}), .i_b(b_{name}), .o_valid(vu_{name}), .o_y(y_{name}));")
     # holding chains
-    regs = 0
     for x in sorted(last, key=lambda v: (ready[v], v)):
         if last[x] <= ready[x]:
             continue
@@ -129,7 +127,6 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: 
         L.append(f"    reg {f'[{w - 1}:0] ' if w > 1 else ''}" + ", ".join(f"h_{x}_{j}" for j in range(K)) + ";")
         load = [f"h_{x}_0 <= {src[x]};"] + [f"h_{x}_{j} <= h_{x}_{j - 1};" for j in range(1, K)]
         seq.append((phase(ready[x] % ii), load))
-        regs += K * w
     # outputs
     dom = " || ".join(use(f"D{t}", t_out) for t in trig) if trig else "1'b0"
     L.append(f"    wire dom = {dom};")
@@ -169,5 +166,16 @@ def emit_core(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: 
     L += [f"    assign o_valid = v[{n - 1}];"] + [f"    assign o_{o} = f_{o};" for o, _ in flow.outs]
     L += ["    assign o_status = f_dom;"]
     L += end_module()
-    facts = {"ii": ii, "units": dict(s.units), "holding_bits": regs, "latency": n}
-    return "\n".join(L) + "\n", n, facts
+    return "\n".join(L) + "\n", n, dict(s.units)
+
+
+def emit(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: int, what: str
+         ) -> tuple[dict[str, str], list[str], tuple[int, int], dict[str, int]]:
+    """`module` (flow.emit_top's top, its input taken in phase 0) and `module`_core at interval
+    ii: ({file name: text}, the sources it needs, the unit cores kh_fp_<fmt>_<kind>_core.v of
+    the kinds it uses among them, (the core's latency, the top's from the input handshake to
+    m_valid), units per kind)."""
+    core, cl, units = emit_core(f, f"{module}_core", banner, flow, lat, ii)
+    top, tl = emit_top(f, module, f"{module}_core", banner, flow, cl, what, take=True)
+    files = {f"{module}.v": top, f"{module}_core.v": core}
+    return files, list(files) + [f"kh_fp_{f.name}_{k}_core.v" for k in sorted(units)], (cl, tl), units

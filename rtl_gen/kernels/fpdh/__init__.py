@@ -50,17 +50,11 @@ def _fpdh_rtl(f, prog: dict, tag: str, d: str, banner: str) -> dict:
 def _fpdh_modulo(f, prog: dict, tag: str, d: str, banner: str, ii: int, rtl: dict) -> manifest.Variant:
     """The DH chain at interval ii on shared units (kernels/fp/modulo.py), into d, beside the
     pipeline rtl (whose unit cores it uses)."""
-    fl = program.dataflow(prog)
-    lat = rtl["unit_latency"]
-    v = f"ii{ii}"
-    core, cl, facts = modulo.emit_core(f, f"kh_fpdh_{tag}_{v}_core", banner, fl, lat, ii)
-    top, tl = flow.emit_top(f, f"kh_fpdh_{tag}_{v}", f"kh_fpdh_{tag}_{v}_core", banner, fl, cl,
-                            f"the robot's floating-point DH chain at II {ii}", take=True)
-    emit.write(os.path.join(d, f"kh_fpdh_{tag}_{v}_core.v"), core)
-    emit.write(os.path.join(d, f"kh_fpdh_{tag}_{v}.v"), top)
-    units_used = [f"kh_fp_{f.name}_{k}_core.v" for k in ("sincos", "mul", "add") if facts["units"].get(k)]
-    return manifest.Variant(f"kh_fpdh_{tag}_{v}", [f"kh_fpdh_{tag}_{v}.v", f"kh_fpdh_{tag}_{v}_core.v"] + units_used,
-                            tl, ii, rtl["ports"], operators=dict(facts["units"]), layout=rtl["layout"])
+    module = f"kh_fpdh_{tag}_ii{ii}"
+    files, sources, (_, tl), used = modulo.emit(f, module, banner, program.dataflow(prog), rtl["unit_latency"], ii,
+                                           f"the robot's floating-point DH chain at II {ii}")
+    emit.write_files(d, files)
+    return manifest.Variant(module, sources, tl, ii, rtl["ports"], operators=used, layout=rtl["layout"])
 
 
 def generate(args) -> int:
