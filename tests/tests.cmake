@@ -65,19 +65,20 @@ if(KH_WITH_RTL)
       set(t cosim_cordic_${core}_${variant})
       set(top ${KH_CORE_${core}_${variant}_MODULE})
       add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_cordic_cosim.cpp)
-      # a pipeline (II 1) is checked for its latency, a folded core for its cycles per vector
-      if(KH_CORE_${core}_${variant}_II EQUAL 1)
-        set(pipe 1)
-        set(cycles ${KH_CORE_${core}_${variant}_LATENCY})
-      else()
+      # a streaming core (the pipeline, a dataflow graph at any II) is checked for its latency
+      # and one result every II cycles, the folded core for its cycles per vector
+      if(variant STREQUAL "fold")
         set(pipe 0)
         set(cycles ${KH_CORE_${core}_${variant}_II})
+      else()
+        set(pipe 1)
+        set(cycles ${KH_CORE_${core}_${variant}_LATENCY})
       endif()
       string(REPLACE "_" "" tname "Cordic_${core}_${variant}")
       target_compile_definitions(${t} PRIVATE
         KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_CFG=${KH_CORE_${core}_SYMBOL}
         KH_CFG_H="${KH_CORE_${core}_HEADER}" KH_MODE=${mode_id} KH_PIPE=${pipe} KH_CYCLES=${cycles}
-        KH_TEST_NAME=${tname})
+        KH_II=${KH_CORE_${core}_${variant}_II} KH_TEST_NAME=${tname})
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       kh_cosim(${t} TOP ${top} SOURCES ${KH_CORE_${core}_${variant}_SOURCES})

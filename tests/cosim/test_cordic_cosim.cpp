@@ -4,8 +4,9 @@
 //   KH_VTOP / KH_VTOP_H     the Verilated class and its header
 //   KH_CFG / KH_CFG_H       the generated configuration and its header
 //   KH_MODE                 0 = cv, 1 = cr, 2 = hv
-//   KH_PIPE                 1 = pipelined (II = 1), 0 = folded
-//   KH_CYCLES               generator's latency (pipelined) or cycles per result (folded)
+//   KH_PIPE                 1 = streaming (the pipeline, or a dataflow graph at II KH_II), 0 = folded
+//   KH_CYCLES               generator's latency (streaming) or cycles per result (folded)
+//   KH_II                   the manifest's initiation interval
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -195,12 +196,12 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     ASSERT_EQ(r.received, n);
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
 #if KH_PIPE
-    // first result after the declared latency, then one result per clock (II = 1)
+    // first result after the declared latency, then one result every II cycles
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
-    EXPECT_EQ(r.cycles, n + KH_CYCLES) << "II = 1 means n results in n + latency cycles";
-    std::printf("[cosim] measured latency %llu cycles, %llu results in %llu cycles (II = 1)\n",
+    EXPECT_EQ(r.cycles, (n - 1) * KH_II + KH_CYCLES + 1) << "n results in (n - 1) II + latency + 1 cycles";
+    std::printf("[cosim] measured latency %llu cycles, %llu results in %llu cycles (II = %d)\n",
                 (unsigned long long)r.first_latency, (unsigned long long)n,
-                (unsigned long long)r.cycles);
+                (unsigned long long)r.cycles, (int)KH_II);
 #else
     const double ii = (double)r.cycles / (double)n;
     EXPECT_NEAR(ii, (double)KH_CYCLES, 0.01) << "cycles per result";

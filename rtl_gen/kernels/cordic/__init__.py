@@ -4,13 +4,16 @@ pipelined (II = 1) and a folded variant.
     DIR/<name>/kh_cordic_<name>.h        constants for the C model (hls/primitives/kh_cordic.h)
     DIR/<name>/kh_cordic_<name>_pipe.v   pipelined core
     DIR/<name>/kh_cordic_<name>_fold.v   folded core, one iteration stage
+    DIR/<name>/kh_cordic_<name>_ii<N>.v  the dataflow graph at II N (graph.py), for each N of the
+                                         spec's "ii", with kh_cordic_<name>_ii<N>_core.v
     DIR/<name>/manifest.json             rtl_gen/manifest.py"""
 from __future__ import annotations
 
 import os
 
 from ... import emit, manifest
-from . import c_header, spec, verilog
+from ...hdl import modulo
+from . import c_header, graph, spec, verilog
 
 HELP = "CORDIC cores from JSON specs"
 SPECS = ["specs/cordic/*.json"]
@@ -27,6 +30,22 @@ def build(c: spec.Cordic, d: str, banner: str) -> manifest.CoreDesc:
         lay = verilog.Ports.layout(c)
         variants[v] = manifest.Variant(f"kh_cordic_{c.name}_{v}", [f"kh_cordic_{c.name}_{v}.v"], latency, ii,
                                        manifest.layout_ports(lay, verilog.Ports.params(c)), layout=lay.name)
+    if c.ii and not graph.supported(c):
+        raise spec.SpecError(f"{c.name}: key 'ii': a {c.mode} core with gain '{c.gain}' has no dataflow description")
+    lay = verilog.Ports.layout(c)
+    for ii in c.ii:
+        v = f"ii{ii}"
+        mod = f"kh_cordic_{c.name}_{v}"
+        g = graph.graph(c)
+        core = modulo.emit_core(g, f"{mod}_core", banner, ii)
+        top, tl = modulo.emit_top(mod, f"{mod}_core", banner, verilog.Ports.inputs(c), verilog.Ports.outputs(c), g,
+                                  core.latency, f"CORDIC {c.name} at II {ii}: units " +
+                                  ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
+        emit.write(os.path.join(d, f"{mod}.v"), top)
+        emit.write(os.path.join(d, f"{mod}_core.v"), core.text)
+        variants[v] = manifest.Variant(mod, [f"{mod}.v", f"{mod}_core.v"], tl, ii,
+                                       manifest.layout_ports(lay, verilog.Ports.params(c)), layout=lay.name,
+                                       operators=dict(core.units))
     params = {"mode": c.mode, "width": c.W, "iterations": c.N, "guard": c.G, "angle_frac": c.AF,
               "angle_guard": c.AG, "gain": c.gain, "rounding": c.rounding, "internal_width": c.IW,
               "out_width": c.out_width, "csd_digits": len(c.csd)}

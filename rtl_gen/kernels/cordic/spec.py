@@ -43,7 +43,7 @@ MAX_CSD = abi.limit("KH_CORDIC_MAX_CSD")
 _SPEC_KEYS = {
     "name": str, "mode": str, "width": int, "iterations": int, "guard": int,
     "angle_frac": int, "angle_guard": int, "gain": str, "rounding": str,
-    "iters_per_stage": int, "doc": str,
+    "iters_per_stage": int, "ii": list, "doc": str,
 }
 
 
@@ -82,6 +82,7 @@ class Cordic:
     csd: list[tuple[int, int]] = field(default_factory=list)  # (shift, sign), shift >= 0
     kmul: int = 0
     kmul_frac: int = 0
+    ii: tuple = ()                                  # also built at these IIs (graph.py)
 
     # ---- derived widths -------------------------------------------------------------------
     @property
@@ -179,6 +180,10 @@ def build(spec: dict) -> Cordic:
         raise SpecError("keys 'angle_frac'/'angle_guard' out of range")
     if not 1 <= c.ips <= c.N:
         raise SpecError("key 'iters_per_stage' must be in 1..iterations")
+    ii = spec.get("ii", [])
+    if any(not isinstance(n, int) or isinstance(n, bool) or n < 1 for n in ii) or len(set(ii)) != len(ii):
+        raise SpecError(f"key 'ii' must be a list of distinct integers of at least 1, not {ii!r}")
+    c.ii = tuple(ii)
 
     c.shifts = hyperbolic_schedule(c.N) if mode == "hv" else list(range(c.N))
     if mode != "hv":

@@ -1,0 +1,364 @@
+"""A dataflow graph of integer operations built at any initiation interval II: the modulo schedule
+of schedule/modulo.py bound to shared units, with the multiplexers, holding registers and phase
+counter it needs.
+
+A graph has inputs, nodes and outputs. A node is one operation of a unit kind: it reads values
+(graph inputs or other nodes' outputs) and makes values, and it may carry integer parameters of
+its own (a shift, a constant). A kind says how one unit is built: its latency, and its logic in
+terms of its operands, its outputs and the parameters of the operation it runs (Unit). At II = 1
+every node has a unit of its own and every parameter is a constant, so the graph is the
+pipeline; at a larger II one unit runs up to II operations, one in each phase of the schedule,
+its operands and parameters multiplexed on the phase counter ph.
+
+Timing (the same contract as kernels/fp/modulo.py): an item is taken in a cycle with ph = 0,
+its cycle 0; the counter waits at 0 while nothing is in flight, so an idle core takes an item at
+once. A unit's output register holds a value during its ready cycle only (the unit may run
+another operation in the next cycle); a value read later comes from its holding chain, loaded in
+phase ready mod II, each register holding the value II cycles. The outputs are read at the cycle
+the last one is ready, which is the cycle o_valid is high: every output is a register.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+from ..schedule.modulo import Op, Schedule, schedule as modulo_schedule
+from .module import end_module, module_header, port
+from .signal import clog2, sext, zext
+
+
+@dataclass(frozen=True)
+class Val:
+    name: str
+    width: int
+    signed: bool = False
+
+
+@dataclass
+class Node:
+    name: str
+    kind: str
+    reads: tuple                  # value name per operand of the kind; None: not read
+    outs: tuple                   # Val per output of the kind; None: not made
+    params: dict = field(default_factory=dict)
+
+
+@dataclass
+class Kind:
+    """A unit type. build(u) writes one unit (Unit). Operand i is extended to the unit's width
+    by the signedness of the value read; ins says which operands the kind reads as signed."""
+    name: str
+    latency: int
+    ins: tuple                    # signedness of each operand
+    outs: tuple                   # signedness of each output
+    build: Callable
+
+
+@dataclass
+class Graph:
+    inputs: list                  # Val
+    nodes: list                   # Node, each after the nodes it reads
+    outputs: list                 # (port name, value name)
+    kinds: dict                   # name -> Kind
+    note: str = ""
+
+
+class Unit:
+    """What a kind's build sees of one unit: its operations by phase, its operands (already
+    multiplexed and extended), parameters by phase, and its output registers."""
+
+    def __init__(self, name: str, kind: Kind, slots: dict, ii: int, phase, lines: list, seq: list,
+                 cleared: list, used: set):
+        self.name, self.kind, self.slots, self.ii = name, kind, slots, ii
+        self._phase, self._lines, self._seq, self._cleared, self._used = phase, lines, seq, cleared, used
+        self.ops = [slots[p] for p in sorted(slots)]
+
+    def t(self, base: str) -> str:
+        """A name private to this unit."""
+        return f"{base}_{self.name}"
+
+    def in_width(self, i: int) -> int:
+        return max(self.read_widths[i])
+
+    def out_width(self, j: int) -> int:
+        return max(o.outs[j].width for o in self.ops if o.outs[j] is not None)
+
+    def used(self, j: int) -> bool:
+        """Some operation of this unit makes output j and a reader takes it."""
+        return j in self._used
+
+    def reads(self, i: int) -> bool:
+        return any(o.reads[i] is not None for o in self.ops)
+
+    def arg(self, i: int) -> str:
+        return self.t(f"a{i}")
+
+    def out(self, j: int) -> str:
+        return self.t(f"y{j}")
+
+    @property
+    def lines(self) -> list:
+        return self._lines
+
+    def wire(self, line: str) -> None:
+        self._lines.append(line)
+
+    def reg(self, j: int, expr: str, clear: bool = False) -> None:
+        """Output j <= expr in every enabled cycle (clear: also reset to 0, a distinct cell that
+        placement keeps next to its reader)."""
+        if clear:
+            self._cleared.append((self.out(j), self.out_width(j), expr))
+        else:
+            self._seq.append(f"{self.out(j)} <= {expr};")
+
+    def by_slot(self, base: str, width: int, fn: Callable[[dict], str], signed: bool = False) -> str:
+        """fn(params) of the operation in each phase as a wire of that width and signedness (so
+        that the expression is evaluated in its own context: inside a wider unsigned expression
+        a >>> would shift in zeros): the expression itself when every operation gives the same
+        text, else multiplexed on the phase."""
+        alts: dict[str, list[int]] = {}
+        for p in sorted(self.slots):
+            alts.setdefault(fn(self.slots[p].params), []).append(p)
+        name = self.t(base)
+        if len(alts) == 1:
+            self._lines.append(f"    wire {'signed ' if signed else ''}[{width - 1}:0] {name} = {next(iter(alts))};")
+        else:
+            mux(self._lines, name, width, signed, alts, self._phase)
+        return name
+
+
+def mux(L: list, name: str, width: int, signed: bool, alts: dict, phase) -> None:
+    """name = the expression of alts ({expression: phases}) for the phase ph; the last
+    expression also covers the phases no operation uses. A case on ph: a balanced multiplexer,
+    where a chain of ?: would put one level of logic per alternative in the path."""
+    exprs = list(alts)
+    if len(exprs) == 2:
+        a, b = exprs
+        cond = " || ".join(phase(p) for p in alts[a])
+        L.append(f"    wire {'signed ' if signed else ''}[{width - 1}:0] {name} = ({cond}) ? {a} : {b};")
+        return
+    L.append(f"    reg {'signed ' if signed else ''}[{width - 1}:0] {name};")
+    L.append("    always @(*) begin")
+    L.append("        case (ph)")
+    pw = phase.width
+    for e in exprs[:-1]:
+        L.append(f"        {', '.join(f'{pw}{chr(39)}d{p}' for p in alts[e])}: {name} = {e};")
+    L.append(f"        default: {name} = {exprs[-1]};")
+    L.append("        endcase")
+    L.append("    end")
+
+
+class _Phase:
+    def __init__(self, ii: int):
+        self.ii, self.width = ii, max(clog2(ii), 1)
+
+    def __call__(self, p: int) -> str:
+        return f"ph == {self.width}'d{p}" if self.ii > 1 else "1'b1"
+
+
+def ops_of(g: Graph) -> tuple[list[Op], dict[str, Val], dict[str, str]]:
+    """The graph as operations for the scheduler, every value by name, and each node-made value's
+    node."""
+    vals = {v.name: v for v in g.inputs}
+    made: dict[str, str] = {}
+    ops = []
+    for n in g.nodes:
+        k = g.kinds[n.kind]
+        assert len(n.reads) == len(k.ins) and len(n.outs) == len(k.outs), n.name
+        for i, r in enumerate(n.reads):
+            if r is None:
+                continue
+            if r not in vals:
+                raise ValueError(f"node '{n.name}' reads '{r}', which nothing before it makes")
+            assert vals[r].signed == k.ins[i] or not vals[r].signed, (n.name, r)
+        for v in n.outs:
+            if v is not None:
+                if v.name in vals:
+                    raise ValueError(f"value '{v.name}' made twice")
+                vals[v.name], made[v.name] = v, n.name
+        reads = tuple(dict.fromkeys(made.get(r, r) for r in n.reads if r is not None))
+        ops.append(Op(n.name, n.kind, k.latency, reads))
+    for _, v in g.outputs:
+        if v not in vals:
+            raise ValueError(f"output reads '{v}', which nothing makes")
+    return ops, vals, made
+
+
+@dataclass
+class Built:
+    text: str
+    latency: int                  # cycles from the taking cycle to o_valid
+    units: dict                   # kind -> units
+    schedule: Schedule
+
+
+def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = None) -> Built:
+    """The bare core `module` at interval ii. Ports: clk, rst, en, i_valid, i_<input>, o_take
+    (high in the cycles in which it takes an item: i_valid outside them is ignored), o_valid,
+    o_<output>."""
+    ops, vals, made = ops_of(g)
+    s = modulo_schedule(ops, ii, units, inputs=[v.name for v in g.inputs])
+    node = {n.name: n for n in g.nodes}
+    ready = {v.name: 0 for v in g.inputs}
+    src = {v.name: f"i_{v.name}" for v in g.inputs}
+    for vn, nn in made.items():
+        ready[vn] = s.ready[nn]
+    t_out = max([ready[v] for _, v in g.outputs])
+    if t_out < 1:
+        raise ValueError("a graph whose outputs are its inputs has nothing to build")
+    last = dict(ready)
+    for n in g.nodes:
+        for r in n.reads:
+            if r is not None:
+                last[r] = max(last[r], s.start[n.name])
+    for _, v in g.outputs:
+        last[v] = max(last[v], t_out)
+    ph = _Phase(ii)
+    # units: which outputs someone takes, and their names
+    slots_of: dict[tuple[str, int], dict[int, Node]] = {}
+    for (k, u, p), nn in s.slots.items():
+        slots_of.setdefault((k, u), {})[p] = node[nn]
+    taken = {r for n in g.nodes for r in n.reads if r is not None} | {v for _, v in g.outputs}
+    used_of: dict[tuple[str, int], set] = {}
+    for (k, u), sl in slots_of.items():
+        used_of[(k, u)] = {j for n in sl.values() for j, v in enumerate(n.outs) if v is not None and v.name in taken}
+
+    def uname(k: str, u: int) -> str:
+        return f"{k}u{u}"
+
+    for (k, u), sl in slots_of.items():
+        widths = {}
+        for n in sl.values():
+            for j, v in enumerate(n.outs):
+                if v is not None:
+                    widths[j] = max(widths.get(j, 0), v.width)
+        for n in sl.values():
+            for j, v in enumerate(n.outs):
+                if v is not None:
+                    y = f"y{j}_{uname(k, u)}"
+                    src[v.name] = y if v.width == widths[j] else f"{y}[{v.width - 1}:0]"
+
+    def use(x: str, at: int) -> str:
+        assert at >= ready[x], (x, at, ready[x])
+        return src[x] if at == ready[x] else f"h_{x}_{(at - ready[x] - 1) // ii}"
+
+    L = module_header(module, banner, ["input  wire clk", "input  wire rst", "input  wire en", "input  wire i_valid"]
+                      + [port("input", f"i_{v.name}", v.width) for v in g.inputs]
+                      + ["output wire o_take", "output wire o_valid"]
+                      + [port("output", f"o_{p}", vals[v].width) for p, v in g.outputs])
+    L.append(f"    // II {ii}, {t_out} cycles from the taking cycle to o_valid; units: "
+             + ", ".join(f"{s.units[k]} {k}" for k in sorted(s.units)) + (f"; {g.note}" if g.note else ""))
+    if ii > 1:
+        L.append(f"    reg [{ph.width - 1}:0] ph;   // the phase of the modulo schedule")
+        L.append(f"    assign o_take = ph == {ph.width}'d0;")
+    else:
+        L.append("    assign o_take = 1'b1;")
+    seq: list = []        # (condition, lines) under en
+    cleared: list = []    # registers also cleared on rst
+    body: list = []
+    decl: list = []
+    for (k, u) in sorted(slots_of):
+        kind, sl, name = g.kinds[k], slots_of[(k, u)], uname(k, u)
+        lines, uq, uc = [], [], []
+        U = Unit(name, kind, sl, ii, ph, lines, uq, uc, used_of[(k, u)])
+        U.read_widths = {}
+        for i, sg in enumerate(kind.ins):
+            alts: dict[str, list[int]] = {}
+            ws = []
+            for p in sorted(sl):
+                r = sl[p].reads[i]
+                if r is not None:
+                    ws.append(vals[r].width)
+            if not ws:
+                continue
+            W = max(ws)
+            U.read_widths[i] = ws
+            for p in sorted(sl):
+                r = sl[p].reads[i]
+                if r is None:
+                    continue
+                v, e = vals[r], use(r, s.start[sl[p].name])
+                ext = e if v.width == W else (sext(e, v.width, W) if v.signed else zext(e, v.width, W))
+                alts.setdefault(ext, []).append(p)
+            if len(alts) == 1:
+                lines.append(f"    wire {'signed ' if sg else ''}[{W - 1}:0] {U.arg(i)} = {next(iter(alts))};")
+            else:
+                mux(lines, U.arg(i), W, sg, alts, ph)
+        kind.build(U)
+        for j, sg in enumerate(kind.outs):
+            if U.used(j):
+                decl.append(f"    reg {'signed ' if sg else ''}[{U.out_width(j) - 1}:0] {U.out(j)};")
+        body += [f"    // {name}: " + ", ".join(f"{sl[p].name}" + (f" (phase {p})" if ii > 1 else "") for p in sorted(sl))]
+        body += lines
+        seq += uq
+        cleared += uc
+    hold = []
+    for x in sorted(last, key=lambda v: (ready[v], v)):
+        if last[x] <= ready[x]:
+            continue
+        K = (last[x] - ready[x] - 1) // ii + 1
+        w = vals[x].width
+        decl.append(f"    reg {'signed ' if vals[x].signed else ''}{f'[{w - 1}:0] ' if w > 1 else ''}"
+                    + ", ".join(f"h_{x}_{j}" for j in range(K)) + ";")
+        hold.append((ph(ready[x] % ii), [f"h_{x}_0 <= {src[x]};"] + [f"h_{x}_{j} <= h_{x}_{j - 1};" for j in range(1, K)]))
+    n = t_out
+    L += decl
+    L.append(f"    reg [{n - 1}:0] v;   // item valid, cycle by cycle")
+    L.append("    /* verilator lint_off UNUSEDSIGNAL */  // a shared unit makes every bit of its kind; an operation may use fewer")
+    L += body
+    L.append("    /* verilator lint_on UNUSEDSIGNAL */")
+    take = "i_valid && o_take" if ii > 1 else "i_valid"
+    nxt = f"{{v[{n - 2}:0], {take}}}" if n > 1 else take
+    L.append("    always @(posedge clk) begin")
+    L.append("        if (rst) begin")
+    L.append(f"            v <= {n}'d0;")
+    if ii > 1:
+        L.append(f"            ph <= {ph.width}'d0;")
+    L += [f"            {r} <= {w}'d0;" for r, w, _ in cleared]
+    L.append("        end else if (en) begin")
+    L.append(f"            v <= {nxt};")
+    if ii > 1:
+        L.append(f"            ph <= {nxt} == {n}'d0 || ph == {ph.width}'d{ii - 1} ? {ph.width}'d0 : ph + {ph.width}'d1;")
+    L += [f"            {r} <= {e};" for r, _, e in cleared]
+    L.append("        end")
+    L.append("    end")
+    L.append("    always @(posedge clk) begin")
+    L.append("        if (en) begin")
+    L += [f"            {x}" for x in seq]
+    for cond, lines in hold:
+        if cond == "1'b1":
+            L += [f"            {x}" for x in lines]
+        else:
+            L.append(f"            if ({cond}) begin")
+            L += [f"                {x}" for x in lines]
+            L.append("            end")
+    L.append("        end")
+    L.append("    end")
+    L.append(f"    assign o_valid = v[{n - 1}];")
+    L += [f"    assign o_{p} = {use(v, t_out)};" for p, v in g.outputs]
+    L += end_module()
+    return Built("\n".join(L) + "\n", n, dict(s.units), s)
+
+
+def emit_top(module: str, core: str, banner: str, ins: list, outs: list, g: Graph, core_latency: int,
+             what: str) -> tuple[str, int]:
+    """`module`: the core running free behind the output FIFO with credits (full backpressure),
+    taking an input only while its o_take is high. ins, outs: the streaming ports (name, width),
+    s_<input> and m_<output> of the graph's names. Returns (text, latency from the input
+    handshake to m_valid)."""
+    from .module import stream_ports
+    from .pipeline import credit_fifo
+    assert [n for n, _ in ins] == [f"s_{v.name}" for v in g.inputs], (ins, g.inputs)
+    assert [n for n, _ in outs] == [f"m_{p}" for p, _ in g.outputs], (outs, g.outputs)
+    L = module_header(module, banner, stream_ports(ins, outs))
+    L.append(f"    // {what}")
+    W = sum(w for _, w in outs)
+    fifo, latency = credit_fifo(W, core_latency, "c_valid", "c_data", "{" + ", ".join(n for n, _ in outs) + "}", "c_take")
+    L += ["    wire c_take;"] + fifo
+    L += ["    wire c_valid;"] + [f"    wire {f'[{w - 1}:0] ' if w > 1 else ''}c_{n[2:]};" for n, w in outs]
+    L.append(f"    wire [{W - 1}:0] c_data = {{" + ", ".join(f"c_{n[2:]}" for n, _ in outs) + "};")
+    L.append(f"    {core} core (.clk(clk), .rst(rst), .en(1'b1), .i_valid(acc), "
+             + ", ".join(f".i_{n[2:]}({n})" for n, _ in ins) + ", .o_take(c_take), .o_valid(c_valid), "
+             + ", ".join(f".o_{n[2:]}(c_{n[2:]})" for n, _ in outs) + ");")
+    L += end_module()
+    return "\n".join(L) + "\n", latency

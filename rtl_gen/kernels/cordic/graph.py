@@ -1,0 +1,281 @@
+"""A CORDIC core as a dataflow graph (hdl/modulo.py), built at any initiation interval: the
+arithmetic of the pipelined core (verilog.py) operation by operation, bit-exact with
+hls/primitives/kh_cordic.c.
+
+Operations, each one register stage of the pipeline:
+  pre     the quadrant pre-rotation (vectoring) or the pi pre-rotation (rotation), and the
+          first iteration's add/subtract controls
+  it      iters_per_stage iterations: shift, add/subtract, the next controls from the new sign;
+          its shift amounts and arctangent constants are the operation's parameters, so a unit
+          shared by several iterations takes them from the phase (a multiplexer of wired shifts
+          for a few, a barrel shifter for many)
+  gadd    one adder of the gain's CSD tree: (a >>> sa) +/- (b >>> sb)
+  round   the output rounding
+At II = 1 the graph is the pipeline: one unit per operation, and the same latency. At II = the
+number of iterations, one iteration unit runs them all, as the folded core does.
+
+Covered: circular vectoring and rotation with the CSD, binomial or no gain compensation. The
+hyperbolic core and the multiplier gain are built by verilog.py only.
+"""
+from __future__ import annotations
+
+from ...hdl.modulo import Graph, Kind, Node, Unit, Val, emit_core
+from ...hdl.signal import clog2, lit, place, round_shift, sext
+from .spec import Cordic
+from .verilog import Ports
+
+MUX_SHIFTS = 4   # up to this many distinct shifts in a unit: a multiplexer of wired shifts
+
+
+class SpecError(ValueError):
+    pass
+
+
+def supported(c: Cordic) -> bool:
+    return c.mode in ("cv", "cr") and c.gain in ("csd", "binomial", "none")
+
+
+def _tree_width(c: Cordic) -> int:
+    return c.IW + 2
+
+
+def _addsub(U: Unit, out: str, a: str, b: str, sub: str, width: int) -> None:
+    """out = sub ? a - b : a + b on one carry chain ({a, 1} + {b ^ sub, sub})."""
+    U.wire(f"    wire [{width}:0] {out}_c = {{{a}, 1'b1}} + {{{b} ^ {{{width}{{{sub}}}}}, {sub}}};")
+    U.wire(f"    wire signed [{width - 1}:0] {out} = {out}_c[{width}:1];")
+
+
+def _controls(c: Cordic, d: str) -> dict:
+    """Subtract controls of the x, y and z adders of an iteration whose direction is d."""
+    ox, oy = {"cv": ("+", "-"), "cr": ("-", "+")}[c.mode]
+    oz = "+" if c.mode == "cv" else "-"
+    f = {"+": f"!({d})", "-": f"({d})"}
+    return {"x": f[ox], "y": f[oy], "z": f[oz]}
+
+
+def _shifted(U: Unit, c: Cordic, base: str, v: str, k: int) -> str:
+    """v >>> (the k-th shift of the operation in each phase)."""
+    shifts = {p["s"][k] for p in (o.params for o in U.ops)}
+    if len(shifts) <= MUX_SHIFTS:
+        return U.by_slot(base, c.IW, lambda p: f"{v} >>> {p['s'][k]}", signed=True)
+    sw = clog2(max(shifts) + 1)
+    sh = U.by_slot(base + "_n", sw, lambda p: f"{sw}'d{p['s'][k]}")
+    U.wire(f"    wire signed [{c.IW - 1}:0] {U.t(base)} = {v} >>> {sh};")
+    return U.t(base)
+
+
+def _kind_pre(c: Cordic) -> Kind:
+    IW, ZW, G = c.IW, c.ZW, c.G
+
+    def build(U: Unit) -> None:
+        t = U.t
+        x, y = U.arg(0), U.arg(1)
+        px, py = t("px"), t("py")
+        U.wire(f"    wire signed [{IW - 1}:0] {px} = {place(x, c.W, IW, G)};")
+        U.wire(f"    wire signed [{IW - 1}:0] {py} = {place(y, c.W, IW, G)};")
+        if c.mode == "cv":
+            xn, yn = f"{px}[{IW - 1}]", f"{py}[{IW - 1}]"
+            X = f"!{xn} ? {px} : (!{yn} ? {py} : -{py})"
+            Y = f"!{xn} ? {py} : (!{yn} ? -{px} : {px})"
+            Z = (f"!{xn} ? {lit(ZW, 0, signed=True)} : (!{yn} ? {lit(ZW, c.pi_half_z, signed=True)} : "
+                 f"{lit(ZW, -c.pi_half_z, signed=True)})")
+            U.wire(f"    wire signed [{IW - 1}:0] {t('X')} = {X};")
+            U.wire(f"    wire signed [{IW - 1}:0] {t('Y')} = {Y};")
+            U.wire(f"    wire signed [{ZW - 1}:0] {t('Z')} = {Z};")
+            d = f"!{t('Y')}[{IW - 1}]"
+            # atan2(0, 0) is defined as 0: the iterations alone would sum the whole atan table
+            U.reg(6, f"({x} == {c.W}'d0) && ({y} == {c.W}'d0)")
+        else:
+            pz = t("pz")
+            U.wire(f"    wire signed [{ZW - 1}:0] {pz} = {place(U.arg(2), c.AW, ZW, c.AG)};")
+            hi, lo = t("hi"), t("lo")
+            U.wire(f"    wire {hi} = {pz} > {lit(ZW, c.pi_half_z, signed=True)};")
+            U.wire(f"    wire {lo} = {pz} < {lit(ZW, -c.pi_half_z, signed=True)};")
+            U.wire(f"    wire signed [{IW - 1}:0] {t('X')} = ({hi} || {lo}) ? -{px} : {px};")
+            U.wire(f"    wire signed [{IW - 1}:0] {t('Y')} = ({hi} || {lo}) ? -{py} : {py};")
+            U.wire(f"    wire signed [{ZW - 1}:0] {t('Z')} = {hi} ? {pz} - {lit(ZW, c.pi_z, signed=True)} : "
+                   f"({lo} ? {pz} + {lit(ZW, c.pi_z, signed=True)} : {pz});")
+            d = f"!{t('Z')}[{ZW - 1}]"
+        U.reg(0, t("X"))
+        U.reg(1, t("Y"))
+        U.reg(2, t("Z"))
+        for j, (v, e) in enumerate(_controls(c, d).items()):
+            U.reg(3 + j, e, clear=v == "z")
+
+    ins = (True, True) if c.mode == "cv" else (True, True, True)
+    outs = (True, True, True, False, False, False) + ((False,) if c.mode == "cv" else ())
+    return Kind("pre", 1, ins, outs, build)
+
+
+def _kind_it(c: Cordic, k_iters: int) -> Kind:
+    """k_iters chained iterations; operands x, y, z and the first one's controls sx, sy, sz;
+    outputs the same for the next. Parameters: s (shifts), a (arctangents), b (binomial steps)."""
+    IW, ZW = c.IW, c.ZW
+
+    def build(U: Unit) -> None:
+        t = U.t
+        X, Y, Z = U.arg(0), U.arg(1), U.arg(2)
+        sub = {"x": U.arg(3), "y": U.arg(4), "z": U.arg(5)}
+        need_y, need_z = U.used(1) or U.used(3), U.used(2) or U.used(3)
+        for k in range(k_iters):
+            last = k == k_iters - 1
+            tag = t(f"i{k}")
+            if k > 0:
+                d = f"!{Z}[{ZW - 1}]" if c.mode == "cr" else f"!{Y}[{IW - 1}]"
+                sub = _controls(c, d)
+            ys = _shifted(U, c, f"i{k}ys", Y, k)
+            _addsub(U, f"{tag}_x", X, ys, sub["x"], IW)
+            oY = oZ = None
+            if not last or need_y:
+                xs = _shifted(U, c, f"i{k}xs", X, k)
+                _addsub(U, f"{tag}_y", Y, xs, sub["y"], IW)
+                oY = f"{tag}_Y"
+            if not last or need_z:
+                at = U.by_slot(f"i{k}at", ZW, lambda p: lit(ZW, p["a"][k], signed=True), signed=True)
+                _addsub(U, f"{tag}_Z", Z, at, sub["z"], ZW)
+                oZ = f"{tag}_Z"
+            for v, o in (("x", f"{tag}_X"), ("y", oY)):
+                if o is None:
+                    continue
+                bt = U.by_slot(f"i{k}b{v}", IW, lambda p: f"{tag}_{v} >>> {2 * p['s'][k] + 1}" if p["b"][k]
+                               else f"{IW}'sd0", signed=True) if any(p.params["b"][k] for p in U.ops) else None
+                e = f"{tag}_{v}" if not any(p.params["b"][k] for p in U.ops) else f"{tag}_{v} - {bt}"
+                U.wire(f"    wire signed [{IW - 1}:0] {o} = {e};")
+            X, Y, Z = f"{tag}_X", oY, oZ
+        U.reg(0, X)
+        if U.used(1):
+            U.reg(1, Y)
+        if U.used(2):
+            U.reg(2, Z)
+        if U.used(3):
+            d = f"!{Z}[{ZW - 1}]" if c.mode == "cr" else f"!{Y}[{IW - 1}]"
+            for j, (v, e) in enumerate(_controls(c, d).items()):
+                # z's control equals x's: cleared on rst too it stays a cell of its own, next
+                # to its adder (Yosys would merge equal registers)
+                U.reg(3 + j, e, clear=v == "z")
+
+    return Kind(f"it{k_iters}", 1, (True, True, True, False, False, False),
+                (True, True, True, False, False, False), build)
+
+
+def _kind_gadd(c: Cordic) -> Kind:
+    TW = _tree_width(c)
+
+    def build(U: Unit) -> None:
+        ops = []
+        for i, key in ((0, "sa"), (1, "sb")):
+            e = U.t(f"e{i}")
+            # extended as a signed wire first: >>> of a concatenation would shift in zeros
+            U.wire(f"    wire signed [{TW - 1}:0] {e} = {sext(U.arg(i), U.in_width(i), TW)};")
+            ops.append(U.by_slot(f"s{i}", TW, lambda p: e if p[key] == 0 else f"{e} >>> {p[key]}", signed=True))
+        a, b = ops
+        subs = {o.params["sub"] for o in U.ops}
+        if len(subs) == 1:
+            U.reg(0, f"{a} {'-' if subs.pop() else '+'} {b}")
+        else:
+            _addsub(U, U.t("g"), a, b, U.by_slot("gs", 1, lambda p: f"1'b{p['sub']}"), TW)
+            U.reg(0, U.t("g"))
+
+    return Kind("gadd", 1, (True, True), (True,), build)
+
+
+def _kind_round(c: Cordic, mw: int) -> Kind:
+    G, ow = c.G, c.out_width
+
+    def build(U: Unit) -> None:
+        t = U.t
+        if c.mode == "cv":
+            g = t("g")
+            U.wire(f"    wire signed [{mw - 1}:0] {g} = {sext(U.arg(0), U.in_width(0), mw)};")
+            round_shift(U.lines, g, mw, G, ow, t("mag"), t("rm"), c.rounding)
+            if c.AG > 0:
+                round_shift(U.lines, U.arg(1), c.ZW, c.AG, c.AW, t("ang"), t("ra"), c.rounding)
+            else:
+                U.wire(f"    wire [{c.AW - 1}:0] {t('ang')} = {U.arg(1)};")
+            U.reg(0, t("mag"))
+            U.reg(1, f"{U.arg(2)} ? {c.AW}'d0 : {t('ang')}")
+        else:
+            for j, v in enumerate("xy"):
+                g = t(f"g{v}")
+                U.wire(f"    wire signed [{mw - 1}:0] {g} = {sext(U.arg(j), U.in_width(j), mw)};")
+                round_shift(U.lines, g, mw, G, ow, t(f"r{v}"), t(f"rr{v}"), c.rounding)
+                U.reg(j, t(f"r{v}"))
+
+    if c.mode == "cv":
+        return Kind("round", 1, (True, True, False), (False, False), build)
+    return Kind("round", 1, (True, True), (False, False), build)
+
+
+def graph(c: Cordic) -> Graph:
+    if not supported(c):
+        raise SpecError(f"{c.name}: a {c.mode} core with gain '{c.gain}' has no dataflow description")
+    IW, ZW, W = c.IW, c.ZW, c.W
+    kinds = {"pre": _kind_pre(c), "gadd": _kind_gadd(c)}
+    names = [n for n, _ in Ports.inputs(c)]     # s_x, s_y[, s_theta]
+    inputs = [Val(n[2:], w, True) for n, w in Ports.inputs(c)]
+    nodes = []
+    pre_outs = [Val("x0", IW, True), Val("y0", IW, True), Val("z0", ZW, True),
+                Val("sx0", 1), Val("sy0", 1), Val("sz0", 1)] + ([Val("zin", 1)] if c.mode == "cv" else [])
+    nodes.append(Node("pre", "pre", tuple(n[2:] for n in names), tuple(pre_outs)))
+    j, st = 0, 0
+    x, y, z, sx, sy, sz = "x0", "y0", "z0", "sx0", "sy0", "sz0"
+    while j < c.N:
+        k = min(c.ips, c.N - j)
+        kind = f"it{k}"
+        kinds.setdefault(kind, _kind_it(c, k))
+        st += 1
+        last = j + k == c.N
+        need_y = not last or c.mode == "cr"
+        need_z = not last or c.mode == "cv"
+        outs = (Val(f"x{st}", IW, True), Val(f"y{st}", IW, True) if need_y else None,
+                Val(f"z{st}", ZW, True) if need_z else None) + \
+            ((None, None, None) if last else (Val(f"sx{st}", 1), Val(f"sy{st}", 1), Val(f"sz{st}", 1)))
+        params = {"s": tuple(c.shifts[j:j + k]), "a": tuple(c.atan[j:j + k]), "b": tuple(c.binom[j:j + k])}
+        nodes.append(Node(f"it{j}", kind, (x, y, z, sx, sy, sz), outs, params))
+        x, y, z = f"x{st}", (f"y{st}" if need_y else None), (f"z{st}" if need_z else None)
+        sx, sy, sz = f"sx{st}", f"sy{st}", f"sz{st}"
+        j += k
+    gained = [("x", x)] if c.mode == "cv" else [("x", x), ("y", y)]
+    roots = {}
+    if c.gain in ("csd", "binomial"):
+        TW = _tree_width(c)
+        mw = TW
+        for v, src in gained:
+            # leaves (value, shift, sign); each level adds neighbours, an odd one waits
+            t = [((src, sh), sg) for sh, sg in c.csd]
+            lev = 0
+            while len(t) > 1:
+                nt = []
+                for q in range(0, len(t), 2):
+                    if q + 1 == len(t):
+                        nt.append(t[q])
+                        continue
+                    (a, sa), (b, sb) = t[q], t[q + 1]
+                    if sa < 0 and sb > 0:
+                        (a, sa), (b, sb) = (b, sb), (a, sa)
+                    name = f"g{v}{lev}_{q // 2}"
+                    nodes.append(Node(name, "gadd", (a[0], b[0]), (Val(name, TW, True),),
+                                      {"sa": a[1], "sb": b[1], "sub": int(sa != sb)}))
+                    nt.append(((name, 0), sa if sa == sb else 1))
+                t = nt
+                lev += 1
+            (root, rsh), rsg = t[0]
+            if rsg < 0 or rsh:
+                # a gain of one CSD digit: (x >>> s) through one adder with zero
+                raise SpecError(f"{c.name}: a one-digit CSD gain has no graph yet")
+            roots[v] = root
+    else:
+        mw = IW
+        roots = dict(gained)
+    kinds["round"] = _kind_round(c, mw)
+    if c.mode == "cv":
+        nodes.append(Node("round", "round", (roots["x"], z, "zin"), (Val("mag", c.out_width), Val("ang", c.AW))))
+    else:
+        nodes.append(Node("round", "round", (roots["x"], roots["y"]), (Val("rx", c.out_width), Val("ry", c.out_width))))
+    outs = [n[2:] for n, _ in Ports.outputs(c)]
+    vals = ["mag", "ang"] if c.mode == "cv" else ["rx", "ry"]
+    return Graph(inputs, nodes, list(zip(outs, vals)), kinds, f"CORDIC {c.name}")
+
+
+def iteration_ops(c: Cordic) -> int:
+    return -(-c.N // c.ips)

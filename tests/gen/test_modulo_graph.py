@@ -1,0 +1,140 @@
+"""The integer dataflow layer (rtl_gen/hdl/modulo.py) and the CORDIC graph on it
+(rtl_gen/kernels/cordic/graph.py): units shared as the II allows, the phase counter only where
+there is a phase, parameters constant where every operation agrees, bad graphs refused, and the
+CORDIC graph at II 1 as long as the pipeline. Bit-exactness is the cosimulations' job
+(tests/cosim/test_cordic_cosim.cpp, built for every ii<N> variant)."""
+from __future__ import annotations
+
+import glob
+import json
+import os
+import re
+from math import ceil
+
+import pytest
+
+from rtl_gen.hdl.modulo import Graph, Kind, Node, Val, emit_core
+from rtl_gen.kernels.cordic import graph as cordic_graph
+from rtl_gen.kernels.cordic import spec as cordic_spec
+from rtl_gen.kernels.cordic import verilog as cordic_verilog
+
+import genhdr
+
+
+def _add_kind() -> Kind:
+    def build(u):
+        k = u.by_slot("k", 8, lambda p: f"8'd{p['k']}")
+        u.reg(0, f"{u.arg(0)} + {u.arg(1)} + {k}")
+    return Kind("add", 1, (False, False), (False,), build)
+
+
+def chain(n: int, ks=None) -> Graph:
+    """s_0 = a + b + k_0, s_i = s_{i-1} + b + k_i: n additions, each needing the one before."""
+    ks = ks or [i % 3 for i in range(n)]
+    nodes, prev = [], "a"
+    for i in range(n):
+        nodes.append(Node(f"n{i}", "add", (prev, "b"), (Val(f"s{i}", 8),), {"k": ks[i]}))
+        prev = f"s{i}"
+    return Graph([Val("a", 8), Val("b", 8)], nodes, [("y", prev)], {"add": _add_kind()})
+
+
+@pytest.mark.parametrize("ii", [1, 2, 3, 7])
+def test_chain_shares_ceil_ops_over_ii_units(ii):
+    b = emit_core(chain(7), "m", "banner", ii)
+    assert b.units == {"add": ceil(7 / ii)}
+    assert b.latency == 7, "a chain of 7 one-cycle additions, each on the result before it"
+    assert ("reg [" in b.text and " ph;" in b.text) == (ii > 1)
+    assert ("assign o_take = 1'b1;" in b.text) == (ii == 1)
+
+
+def test_ii_1_has_no_multiplexer():
+    text = emit_core(chain(5), "m", "banner", 1).text
+    assert "case (ph)" not in text and "? " not in text.split("always @(posedge clk)")[0]
+
+
+def test_parameters_shared_by_every_operation_stay_constants():
+    text = emit_core(chain(4, ks=[5, 5, 5, 5]), "m", "banner", 4).text
+    assert "wire [7:0] k_addu0 = 8'd5;" in text
+    text = emit_core(chain(4, ks=[1, 2, 1, 2]), "m", "banner", 4).text
+    assert re.search(r"wire \[7:0\] k_addu0 = \(ph == 2'd\d \|\| ph == 2'd\d\) \? 8'd\d : 8'd\d;", text), \
+        "two values in four phases: one two-way multiplexer"
+    text = emit_core(chain(4, ks=[1, 2, 3, 4]), "m", "banner", 4).text
+    assert "case (ph)" in text, "more than two values: a case on the phase"
+
+
+def test_a_value_read_later_is_held():
+    # b is read by every addition, up to cycle 6: a holding chain, one register per II cycles
+    text = emit_core(chain(7), "m", "banner", 2).text
+    assert re.search(r"reg \[7:0\] h_b_0, h_b_1, h_b_2;", text), "b read at cycles 0..6 at II 2"
+
+
+def test_refuses_a_read_of_nothing():
+    g = chain(2)
+    g.nodes[1] = Node("n1", "add", ("nope", "b"), (Val("s1", 8),), {"k": 0})
+    with pytest.raises(ValueError, match="reads 'nope'"):
+        emit_core(g, "m", "banner", 1)
+
+
+def test_refuses_a_value_made_twice():
+    g = chain(2)
+    g.nodes[1] = Node("n1", "add", ("s0", "b"), (Val("s0", 8),), {"k": 0})
+    with pytest.raises(ValueError, match="made twice"):
+        emit_core(g, "m", "banner", 1)
+
+
+def test_refuses_an_ii_below_the_budget():
+    with pytest.raises(ValueError, match="ResMII"):
+        emit_core(chain(6), "m", "banner", 2, units={"add": 1})
+
+
+def _specs():
+    return sorted(glob.glob(os.path.join(genhdr.ROOT, "specs", "cordic", "*.json")))
+
+
+@pytest.mark.parametrize("path", _specs(), ids=os.path.basename)
+def test_cordic_graph_at_ii_1_is_as_long_as_the_pipeline(path):
+    c = cordic_spec.from_file(path)
+    if not cordic_graph.supported(c):
+        pytest.skip(f"{c.name}: {c.mode} with gain {c.gain} is built by verilog.py only")
+    _, pipe_latency = cordic_verilog.emit_pipelined(c, "banner", bare=True)
+    b = emit_core(cordic_graph.graph(c), "m", "banner", 1)
+    assert b.latency == pipe_latency
+    assert b.units[f"it{c.ips}"] == c.N // c.ips
+
+
+@pytest.mark.parametrize("path", _specs(), ids=os.path.basename)
+def test_cordic_graph_shares_iterations_as_the_ii_allows(path):
+    c = cordic_spec.from_file(path)
+    if not cordic_graph.supported(c):
+        pytest.skip(f"{c.name}: {c.mode} with gain {c.gain} is built by verilog.py only")
+    g = cordic_graph.graph(c)
+    n_it = sum(1 for n in g.nodes if n.kind.startswith("it"))
+    for ii in sorted({2, 3, n_it}):
+        b = emit_core(g, "m", "banner", ii)
+        assert sum(v for k, v in b.units.items() if k.startswith("it")) >= ceil(n_it / ii)
+        assert b.units["pre"] == b.units["round"] == 1
+
+
+def test_cordic_spec_ii_must_be_distinct_positive_integers():
+    base = {"name": "t", "mode": "cv", "width": 8, "iterations": 8, "guard": 4}
+    for bad in ([0], [2, 2], ["2"], [True]):
+        with pytest.raises(cordic_spec.SpecError, match="'ii'"):
+            cordic_spec.build({**base, "ii": bad})
+    assert cordic_spec.build({**base, "ii": [1, 8]}).ii == (1, 8)
+
+
+def test_every_generated_cordic_ii_variant_takes_one_item_every_ii_cycles(gen):
+    """The manifests of make rtl: an ii<N> variant says II N, and at II 1 the latency of pipe."""
+    seen = 0
+    for m in glob.glob(os.path.join(gen.root, "cordic", "*", "manifest.json")):
+        with open(m) as f:
+            d = json.load(f)
+        for name, v in d["variants"].items():
+            mo = re.fullmatch(r"ii(\d+)", name)
+            if not mo:
+                continue
+            seen += 1
+            assert v["ii"] == int(mo.group(1))
+            if v["ii"] == 1:
+                assert v["latency"] == d["variants"]["pipe"]["latency"], d["name"]
+    assert seen, "the shipped specs list IIs (specs/cordic/*.json, key ii)"
