@@ -68,8 +68,8 @@ class Unit:
     multiplexed and extended), parameters by phase, and its output registers."""
 
     def __init__(self, name: str, kind: Kind, slots: dict, ii: int, phase, lines: list, seq: list,
-                 cleared: list, used: set):
-        self.name, self.kind, self.slots, self.ii = name, kind, slots, ii
+                 cleared: list, used: set, once: dict):
+        self.name, self.kind, self.slots, self.ii, self._once = name, kind, slots, ii, once
         self._phase, self._lines, self._seq, self._cleared, self._used = phase, lines, seq, cleared, used
         self.ops = [slots[p] for p in sorted(slots)]
 
@@ -106,10 +106,34 @@ class Unit:
     def reg(self, j: int, expr: str, clear: bool = False) -> None:
         """Output j <= expr in every enabled cycle (clear: also reset to 0, a distinct cell that
         placement keeps next to its reader)."""
+        if not self.used(j):
+            return
         if clear:
             self._cleared.append((self.out(j), self.out_width(j), expr))
         else:
             self._seq.append(f"{self.out(j)} <= {expr};")
+
+    def once(self, key: str, lines: list) -> None:
+        """Module-level lines (a Verilog function) that every unit of every kind may share:
+        written once, before the units."""
+        self._once.setdefault(key, lines)
+
+    def by_params(self, base: str, width: int, build: Callable[[dict, str], str], signed: bool = False) -> str:
+        """build(params, tag) writes the wires of one parameter set (names ending in tag) and
+        returns its result; one copy per distinct parameter set among the unit's operations,
+        the results multiplexed on the phase."""
+        groups: dict[str, list[int]] = {}
+        for p in sorted(self.slots):
+            groups.setdefault(repr(sorted(self.slots[p].params.items())), []).append(p)
+        alts: dict[str, list[int]] = {}
+        for g, (key, ps) in enumerate(groups.items()):
+            alts.setdefault(build(self.slots[ps[0]].params, self.t(f"{base}{g}")), []).extend(ps)
+        name = self.t(base)
+        if len(alts) == 1:
+            self._lines.append(f"    wire {'signed ' if signed else ''}[{width - 1}:0] {name} = {next(iter(alts))};")
+        else:
+            mux(self._lines, name, width, signed, alts, self._phase)
+        return name
 
     def by_slot(self, base: str, width: int, fn: Callable[[dict], str], signed: bool = False) -> str:
         """fn(params) of the operation in each phase as a wire of that width and signedness (so
@@ -253,6 +277,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         L.append(f"    assign o_take = ph == {ph.width}'d0;")
     else:
         L.append("    assign o_take = 1'b1;")
+    once: dict = {}       # module-level lines the kinds share
     seq: list = []        # (condition, lines) under en
     cleared: list = []    # registers also cleared on rst
     body: list = []
@@ -260,7 +285,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     for (k, u) in sorted(slots_of):
         kind, sl, name = g.kinds[k], slots_of[(k, u)], uname(k, u)
         lines, uq, uc = [], [], []
-        U = Unit(name, kind, sl, ii, ph, lines, uq, uc, used_of[(k, u)])
+        U = Unit(name, kind, sl, ii, ph, lines, uq, uc, used_of[(k, u)], once)
         U.read_widths = {}
         for i, sg in enumerate(kind.ins):
             alts: dict[str, list[int]] = {}
@@ -268,7 +293,8 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
             for p in sorted(sl):
                 r = sl[p].reads[i]
                 if r is not None:
-                    ws.append(vals[r].width)
+                    # an unsigned value read as signed needs a zero above it
+                    ws.append(vals[r].width + (1 if sg and not vals[r].signed else 0))
             if not ws:
                 continue
             W = max(ws)
@@ -289,7 +315,8 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
             if U.used(j):
                 decl.append(f"    reg {'signed ' if sg else ''}[{U.out_width(j) - 1}:0] {U.out(j)};")
         body += [f"    // {name}: " + ", ".join(f"{sl[p].name}" + (f" (phase {p})" if ii > 1 else "") for p in sorted(sl))]
-        body += lines
+        # the units sit in one UNUSEDSIGNAL region; a helper's own region would end it early
+        body += [x for x in lines if "verilator lint_o" not in x]
         seq += uq
         cleared += uc
     hold = []
@@ -304,6 +331,8 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     n = t_out
     L += decl
     L.append(f"    reg [{n - 1}:0] v;   // item valid, cycle by cycle")
+    for x in once.values():
+        L += x
     L.append("    /* verilator lint_off UNUSEDSIGNAL */  // a shared unit makes every bit of its kind; an operation may use fewer")
     L += body
     L.append("    /* verilator lint_on UNUSEDSIGNAL */")

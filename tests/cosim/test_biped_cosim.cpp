@@ -1,6 +1,7 @@
 // test_biped_cosim.cpp - the generated pipelined biped IK RTL == the C model, bit for bit.
 // Built once per kernel spec and variant with KH_VTOP / KH_VTOP_H, KH_CFG / KH_CFG_H, KH_PIPE
-// (1 pipelined, 0 folded), KH_CYCLES (latency, or cycles per solution), KH_TEST_NAME.
+// (1 streaming: the pipeline or the dataflow graph at II KH_II; 0 folded), KH_CYCLES (latency,
+// or cycles per solution), KH_II, KH_TEST_NAME.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -173,9 +174,9 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
 #if KH_PIPE
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
-    EXPECT_EQ(r.cycles, n + KH_CYCLES) << "II = 1: n solutions in n + latency cycles";
-    std::printf("[cosim] measured latency %llu cycles, %llu solutions in %llu cycles (II = 1)\n",
-                (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles);
+    EXPECT_EQ(r.cycles, (n - 1) * KH_II + KH_CYCLES + 1) << "n solutions in (n - 1) II + latency + 1 cycles";
+    std::printf("[cosim] measured latency %llu cycles, %llu solutions in %llu cycles (II = %d)\n",
+                (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles, (int)KH_II);
 #else
     const double ii = (double)r.cycles / (double)n;
     std::printf("[cosim] measured latency %llu cycles, II %.2f cycles per two-leg solution\n",

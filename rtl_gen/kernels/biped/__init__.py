@@ -3,13 +3,16 @@ and folded.
 
     DIR/<name>/kh_biped_<name>.h     constants for the C model (hls/kernels/kh_biped_ik.h)
     DIR/<name>/kh_biped_<name>_*.v   the two kernels and the cores they instantiate
+    DIR/<name>/kh_biped_<name>_ii<N>.v  the dataflow graph at II N (graph.py), for each N of the
+                                     spec's "ii", with kh_biped_<name>_ii<N>_core.v
     DIR/<name>/manifest.json         rtl_gen/manifest.py"""
 from __future__ import annotations
 
 import os
 
 from ... import emit, manifest
-from . import arith, verilog
+from ...hdl import modulo
+from . import arith, graph, verilog
 
 HELP = "biped leg IK kernels from JSON specs"
 SPECS = ["specs/biped/*.json"]
@@ -20,11 +23,23 @@ def build(b: arith.Biped, d: str, banner: str) -> manifest.CoreDesc:
     emit.write_files(d, {**pipe, **fold})
     emit.write(os.path.join(d, manifest.header_name("biped", b.name)), b.header(banner, lat, cyc))
     ports, lay = manifest.layout_ports(verilog.LAYOUT, verilog.layout_params(b)), verilog.LAYOUT.name
+    variants = {"pipe": manifest.Variant(f"kh_biped_{b.name}_pipe", sorted(pipe), lat, 1, ports, layout=lay),
+                "fold": manifest.Variant(f"kh_biped_{b.name}_fold", sorted(fold), cyc, cyc, ports, layout=lay)}
+    for ii in b.ii:
+        v = f"ii{ii}"
+        mod = f"kh_biped_{b.name}_{v}"
+        g = graph.graph(b)
+        core = modulo.emit_core(g, f"{mod}_core", banner, ii)
+        top, tl = modulo.emit_top(mod, f"{mod}_core", banner, verilog.top_inputs(b), verilog.top_outputs(b), g,
+                                  core.latency, f"biped IK {b.name} at II {ii}: units " +
+                                  ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
+        emit.write(os.path.join(d, f"{mod}.v"), top)
+        emit.write(os.path.join(d, f"{mod}_core.v"), core.text)
+        variants[v] = manifest.Variant(mod, [f"{mod}.v", f"{mod}_core.v"], tl, ii, ports, layout=lay,
+                                       operators=dict(core.units))
     return manifest.CoreDesc(
         kind="biped", name=b.name, generated_by=banner,
-        params={"in_width": b.WI, "len_width": b.WL, "angle_frac": b.AF},
-        variants={"pipe": manifest.Variant(f"kh_biped_{b.name}_pipe", sorted(pipe), lat, 1, ports, layout=lay),
-                  "fold": manifest.Variant(f"kh_biped_{b.name}_fold", sorted(fold), cyc, cyc, ports, layout=lay)})
+        params={"in_width": b.WI, "len_width": b.WL, "angle_frac": b.AF}, variants=variants)
 
 
 generate = emit.per_spec(arith.from_file, build)

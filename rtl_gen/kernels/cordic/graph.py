@@ -202,44 +202,51 @@ def _kind_round(c: Cordic, mw: int) -> Kind:
                 U.reg(j, t(f"r{v}"))
 
     if c.mode == "cv":
-        return Kind("round", 1, (True, True, False), (False, False), build)
-    return Kind("round", 1, (True, True), (False, False), build)
+        return Kind("round", 1, (True, True, False), (False, True), build)
+    return Kind("round", 1, (True, True), (True, True), build)
 
 
-def graph(c: Cordic) -> Graph:
+def kinds(c: Cordic) -> dict:
+    """The unit kinds of a CORDIC graph of this spec, by name."""
     if not supported(c):
         raise SpecError(f"{c.name}: a {c.mode} core with gain '{c.gain}' has no dataflow description")
-    IW, ZW, W = c.IW, c.ZW, c.W
-    kinds = {"pre": _kind_pre(c), "gadd": _kind_gadd(c)}
-    names = [n for n, _ in Ports.inputs(c)]     # s_x, s_y[, s_theta]
-    inputs = [Val(n[2:], w, True) for n, w in Ports.inputs(c)]
+    ks = {"pre": _kind_pre(c), "gadd": _kind_gadd(c)}
+    for k in {min(c.ips, c.N - j) for j in range(0, c.N, c.ips)}:
+        ks[f"it{k}"] = _kind_it(c, k)
+    ks["round"] = _kind_round(c, _tree_width(c) if c.gain in ("csd", "binomial") else c.IW)
+    return ks
+
+
+def subgraph(c: Cordic, tag: str, ins: tuple) -> tuple[list, tuple]:
+    """The nodes of one CORDIC operation on the values ins ((x, y) for vectoring, (x, y, theta)
+    for rotation, of the core's input widths), every name prefixed with tag; and the names of
+    its results ((magnitude, angle) or (x, y))."""
+    IW, ZW = c.IW, c.ZW
+    T = lambda n: f"{tag}{n}"  # noqa: E731
     nodes = []
-    pre_outs = [Val("x0", IW, True), Val("y0", IW, True), Val("z0", ZW, True),
-                Val("sx0", 1), Val("sy0", 1), Val("sz0", 1)] + ([Val("zin", 1)] if c.mode == "cv" else [])
-    nodes.append(Node("pre", "pre", tuple(n[2:] for n in names), tuple(pre_outs)))
+    pre_outs = [Val(T("x0"), IW, True), Val(T("y0"), IW, True), Val(T("z0"), ZW, True),
+                Val(T("sx0"), 1), Val(T("sy0"), 1), Val(T("sz0"), 1)] + ([Val(T("zin"), 1)] if c.mode == "cv" else [])
+    nodes.append(Node(T("pre"), "pre", tuple(ins), tuple(pre_outs)))
     j, st = 0, 0
-    x, y, z, sx, sy, sz = "x0", "y0", "z0", "sx0", "sy0", "sz0"
+    x, y, z, sx, sy, sz = T("x0"), T("y0"), T("z0"), T("sx0"), T("sy0"), T("sz0")
     while j < c.N:
         k = min(c.ips, c.N - j)
-        kind = f"it{k}"
-        kinds.setdefault(kind, _kind_it(c, k))
         st += 1
         last = j + k == c.N
         need_y = not last or c.mode == "cr"
         need_z = not last or c.mode == "cv"
-        outs = (Val(f"x{st}", IW, True), Val(f"y{st}", IW, True) if need_y else None,
-                Val(f"z{st}", ZW, True) if need_z else None) + \
-            ((None, None, None) if last else (Val(f"sx{st}", 1), Val(f"sy{st}", 1), Val(f"sz{st}", 1)))
+        outs = (Val(T(f"x{st}"), IW, True), Val(T(f"y{st}"), IW, True) if need_y else None,
+                Val(T(f"z{st}"), ZW, True) if need_z else None) + \
+            ((None, None, None) if last else (Val(T(f"sx{st}"), 1), Val(T(f"sy{st}"), 1), Val(T(f"sz{st}"), 1)))
         params = {"s": tuple(c.shifts[j:j + k]), "a": tuple(c.atan[j:j + k]), "b": tuple(c.binom[j:j + k])}
-        nodes.append(Node(f"it{j}", kind, (x, y, z, sx, sy, sz), outs, params))
-        x, y, z = f"x{st}", (f"y{st}" if need_y else None), (f"z{st}" if need_z else None)
-        sx, sy, sz = f"sx{st}", f"sy{st}", f"sz{st}"
+        nodes.append(Node(T(f"it{j}"), f"it{k}", (x, y, z, sx, sy, sz), outs, params))
+        x, y, z = T(f"x{st}"), (T(f"y{st}") if need_y else None), (T(f"z{st}") if need_z else None)
+        sx, sy, sz = T(f"sx{st}"), T(f"sy{st}"), T(f"sz{st}")
         j += k
     gained = [("x", x)] if c.mode == "cv" else [("x", x), ("y", y)]
     roots = {}
     if c.gain in ("csd", "binomial"):
         TW = _tree_width(c)
-        mw = TW
         for v, src in gained:
             # leaves (value, shift, sign); each level adds neighbours, an odd one waits
             t = [((src, sh), sg) for sh, sg in c.csd]
@@ -253,7 +260,7 @@ def graph(c: Cordic) -> Graph:
                     (a, sa), (b, sb) = t[q], t[q + 1]
                     if sa < 0 and sb > 0:
                         (a, sa), (b, sb) = (b, sb), (a, sa)
-                    name = f"g{v}{lev}_{q // 2}"
+                    name = T(f"g{v}{lev}_{q // 2}")
                     nodes.append(Node(name, "gadd", (a[0], b[0]), (Val(name, TW, True),),
                                       {"sa": a[1], "sb": b[1], "sub": int(sa != sb)}))
                     nt.append(((name, 0), sa if sa == sb else 1))
@@ -261,20 +268,27 @@ def graph(c: Cordic) -> Graph:
                 lev += 1
             (root, rsh), rsg = t[0]
             if rsg < 0 or rsh:
-                # a gain of one CSD digit: (x >>> s) through one adder with zero
                 raise SpecError(f"{c.name}: a one-digit CSD gain has no graph yet")
             roots[v] = root
     else:
-        mw = IW
         roots = dict(gained)
-    kinds["round"] = _kind_round(c, mw)
     if c.mode == "cv":
-        nodes.append(Node("round", "round", (roots["x"], z, "zin"), (Val("mag", c.out_width), Val("ang", c.AW))))
+        res = (T("mag"), T("ang"))
+        nodes.append(Node(T("round"), "round", (roots["x"], z, T("zin")),
+                          (Val(res[0], c.out_width), Val(res[1], c.AW, True))))
     else:
-        nodes.append(Node("round", "round", (roots["x"], roots["y"]), (Val("rx", c.out_width), Val("ry", c.out_width))))
+        res = (T("rx"), T("ry"))
+        nodes.append(Node(T("round"), "round", (roots["x"], roots["y"]),
+                          (Val(res[0], c.out_width, True), Val(res[1], c.out_width, True))))
+    return nodes, res
+
+
+def graph(c: Cordic) -> Graph:
+    """The core on its own: inputs and outputs named as its ports without s_ / m_."""
+    inputs = [Val(n[2:], w, True) for n, w in Ports.inputs(c)]
+    nodes, res = subgraph(c, "", tuple(v.name for v in inputs))
     outs = [n[2:] for n, _ in Ports.outputs(c)]
-    vals = ["mag", "ang"] if c.mode == "cv" else ["rx", "ry"]
-    return Graph(inputs, nodes, list(zip(outs, vals)), kinds, f"CORDIC {c.name}")
+    return Graph(inputs, nodes, list(zip(outs, res)), kinds(c), f"CORDIC {c.name}")
 
 
 def iteration_ops(c: Cordic) -> int:
