@@ -171,7 +171,15 @@ if(KH_WITH_RTL)
         KH_PIPE=${pipe} KH_CYCLES=${cycles} KH_II=${KH_CORE_${k}_${variant}_II} KH_TEST_NAME=${tn})
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      kh_cosim(${t} TOP ${top} SOURCES ${vsrc})
+      set(args "")
+      set(cost 0)
+      if(KH_CORE_${k}_${variant}_II GREATER 100)
+        # a solution every II > 100 clocks: ik8 at II 240 took 68 s for 10^5 solutions (2.4 x 10^7
+        # clocks), too much of `make test`'s 20 minutes; 2 x 10^4 take 10 s of CPU. Started first.
+        set(args --vectors 20000)
+        set(cost 300)
+      endif()
+      kh_cosim(${t} TOP ${top} SOURCES ${vsrc} ARGS ${args} COST ${cost})
       if(variant STREQUAL "fold")
         # -O3, not kh_cosim's -O1: 800 clocks a pose; ik16's took 33 s at -O1, 21 s at -O3
         target_compile_options(${t} PRIVATE -O3)
