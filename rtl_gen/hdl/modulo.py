@@ -24,7 +24,7 @@ from typing import Callable
 
 from ..schedule.modulo import Op, Schedule, schedule as modulo_schedule
 from .module import end_module, module_header, port
-from .signal import clog2, sext, zext
+from .signal import clog2, lit, sext, zext
 
 
 @dataclass(frozen=True)
@@ -48,7 +48,8 @@ class Kind:
     """A unit type. build(u) writes one unit (Unit). Operand i is extended to the unit's width
     by the signedness of the value read; ins says which operands the kind reads as signed."""
     name: str
-    latency: int
+    latency: object               # cycles, or a function of the II (a unit that is shared
+                                  # registers its multiplexed operands first)
     ins: tuple                    # signedness of each operand
     outs: tuple                   # signedness of each output
     build: Callable
@@ -61,6 +62,16 @@ class Graph:
     outputs: list                 # (port name, value name)
     kinds: dict                   # name -> Kind
     note: str = ""
+    consts: dict = field(default_factory=dict)   # name -> (Val, value): read as literals
+    # read prefixes beside "~" (ones' complement): char -> fn(expression, Val) -> expression,
+    # wiring applied to the value before the unit's multiplexer (a floating-point "-" flips the
+    # sign bit)
+    unary: dict = field(default_factory=dict)
+
+
+def base(r: str) -> str:
+    """A read "~x" is the ones' complement of x (wiring: -x - 1); other prefixes: Graph.unary."""
+    return r[1:] if r[:1] in ("~", "-") else r
 
 
 class Unit:
@@ -70,6 +81,8 @@ class Unit:
     def __init__(self, name: str, kind: Kind, slots: dict, ii: int, phase, lines: list, seq: list,
                  cleared: list, used: set, once: dict):
         self.name, self.kind, self.slots, self.ii, self._once = name, kind, slots, ii, once
+        self._nets: set = set()
+        self._inner: list = []
         self._phase, self._lines, self._seq, self._cleared, self._used = phase, lines, seq, cleared, used
         self.ops = [slots[p] for p in sorted(slots)]
 
@@ -95,6 +108,17 @@ class Unit:
 
     def out(self, j: int) -> str:
         return self.t(f"y{j}")
+
+    def inner(self, base: str, width: int, expr: str, signed: bool = False) -> str:
+        """A register of the unit's own, loaded with expr in every enabled cycle."""
+        name = self.t(base)
+        self._inner.append((f"    reg {'signed ' if signed else ''}[{width - 1}:0] {name};", f"{name} <= {expr};"))
+        return name
+
+    def net(self, j: int) -> str:
+        """Output j as a wire the kind drives (an instance's output), not a register of ours."""
+        self._nets.add(j)
+        return self.out(j)
 
     @property
     def lines(self) -> list:
@@ -180,10 +204,15 @@ class _Phase:
         return f"ph == {self.width}'d{p}" if self.ii > 1 else "1'b1"
 
 
-def ops_of(g: Graph) -> tuple[list[Op], dict[str, Val], dict[str, str]]:
-    """The graph as operations for the scheduler, every value by name, and each node-made value's
-    node."""
+def latency(k: Kind, ii: int) -> int:
+    return k.latency(ii) if callable(k.latency) else k.latency
+
+
+def ops_of(g: Graph, ii: int = 1) -> tuple[list[Op], dict[str, Val], dict[str, str]]:
+    """The graph as operations for the scheduler at interval ii, every value by name, and each
+    node-made value's node."""
     vals = {v.name: v for v in g.inputs}
+    vals.update({n: v for n, (v, _) in g.consts.items()})
     made: dict[str, str] = {}
     ops = []
     for n in g.nodes:
@@ -192,6 +221,7 @@ def ops_of(g: Graph) -> tuple[list[Op], dict[str, Val], dict[str, str]]:
         for i, r in enumerate(n.reads):
             if r is None:
                 continue
+            r = base(r)
             if r not in vals:
                 raise ValueError(f"node '{n.name}' reads '{r}', which nothing before it makes")
             assert vals[r].signed == k.ins[i] or not vals[r].signed, (n.name, r)
@@ -200,12 +230,21 @@ def ops_of(g: Graph) -> tuple[list[Op], dict[str, Val], dict[str, str]]:
                 if v.name in vals:
                     raise ValueError(f"value '{v.name}' made twice")
                 vals[v.name], made[v.name] = v, n.name
-        reads = tuple(dict.fromkeys(made.get(r, r) for r in n.reads if r is not None))
-        ops.append(Op(n.name, n.kind, k.latency, reads))
+        reads = tuple(dict.fromkeys(made.get(base(r), base(r)) for r in n.reads
+                                    if r is not None and base(r) not in g.consts))
+        ops.append(Op(n.name, n.kind, latency(k, ii), reads))
     for _, v in g.outputs:
         if v not in vals:
             raise ValueError(f"output reads '{v}', which nothing makes")
     return ops, vals, made
+
+
+def sequential_ii(g: Graph) -> int:
+    """The II at which every kind has one unit: the number of operations of the largest kind."""
+    count: dict[str, int] = {}
+    for n in g.nodes:
+        count[n.kind] = count.get(n.kind, 0) + 1
+    return max(count.values())
 
 
 @dataclass
@@ -220,7 +259,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     """The bare core `module` at interval ii. Ports: clk, rst, en, i_valid, i_<input>, o_take
     (high in the cycles in which it takes an item: i_valid outside them is ignored), o_valid,
     o_<output>."""
-    ops, vals, made = ops_of(g)
+    ops, vals, made = ops_of(g, ii)
     s = modulo_schedule(ops, ii, units, inputs=[v.name for v in g.inputs])
     node = {n.name: n for n in g.nodes}
     ready = {v.name: 0 for v in g.inputs}
@@ -233,8 +272,8 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     last = dict(ready)
     for n in g.nodes:
         for r in n.reads:
-            if r is not None:
-                last[r] = max(last[r], s.start[n.name])
+            if r is not None and base(r) not in g.consts:
+                last[base(r)] = max(last[base(r)], s.start[n.name])
     for _, v in g.outputs:
         last[v] = max(last[v], t_out)
     ph = _Phase(ii)
@@ -242,7 +281,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     slots_of: dict[tuple[str, int], dict[int, Node]] = {}
     for (k, u, p), nn in s.slots.items():
         slots_of.setdefault((k, u), {})[p] = node[nn]
-    taken = {r for n in g.nodes for r in n.reads if r is not None} | {v for _, v in g.outputs}
+    taken = {base(r) for n in g.nodes for r in n.reads if r is not None} | {v for _, v in g.outputs}
     used_of: dict[tuple[str, int], set] = {}
     for (k, u), sl in slots_of.items():
         used_of[(k, u)] = {j for n in sl.values() for j, v in enumerate(n.outs) if v is not None and v.name in taken}
@@ -262,9 +301,33 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
                     y = f"y{j}_{uname(k, u)}"
                     src[v.name] = y if v.width == widths[j] else f"{y}[{v.width - 1}:0]"
 
+    inverted: dict = {}   # (prefix, expression) -> the wire of the value so transformed
+    inv_lines: list = []
+
+    const_wires: dict[str, str] = {}
+
     def use(x: str, at: int) -> str:
-        assert at >= ready[x], (x, at, ready[x])
-        return src[x] if at == ready[x] else f"h_{x}_{(at - ready[x] - 1) // ii}"
+        b, op = base(x), x[:1] if x != base(x) else ""
+        v = vals[b]
+        if b in g.consts:
+            k = g.consts[b][1]
+            if op in ("", "~"):
+                k = ~k if op else k
+                return lit(v.width, k, signed=True) if v.signed else lit(v.width, k & ((1 << v.width) - 1))
+            if b not in const_wires:
+                const_wires[b] = f"k_{b}"
+                inv_lines.append(f"    wire [{v.width - 1}:0] k_{b} = {lit(v.width, k & ((1 << v.width) - 1))};")
+            e = const_wires[b]
+        else:
+            assert at >= ready[b], (b, at, ready[b])
+            e = src[b] if at == ready[b] else f"h_{b}_{(at - ready[b] - 1) // ii}"
+        if not op:
+            return e
+        if (op, e) not in inverted:
+            inverted[(op, e)] = f"n{len(inverted)}_{b}"
+            rhs = f"~{e}" if op == "~" else g.unary[op](e, v)
+            inv_lines.append(f"    wire {'signed ' if v.signed else ''}[{v.width - 1}:0] {inverted[(op, e)]} = {rhs};")
+        return inverted[(op, e)]
 
     L = module_header(module, banner, ["input  wire clk", "input  wire rst", "input  wire en", "input  wire i_valid"]
                       + [port("input", f"i_{v.name}", v.width) for v in g.inputs]
@@ -294,7 +357,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
                 r = sl[p].reads[i]
                 if r is not None:
                     # an unsigned value read as signed needs a zero above it
-                    ws.append(vals[r].width + (1 if sg and not vals[r].signed else 0))
+                    ws.append(vals[base(r)].width + (1 if sg and not vals[base(r)].signed else 0))
             if not ws:
                 continue
             W = max(ws)
@@ -303,7 +366,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
                 r = sl[p].reads[i]
                 if r is None:
                     continue
-                v, e = vals[r], use(r, s.start[sl[p].name])
+                v, e = vals[base(r)], use(r, s.start[sl[p].name])
                 ext = e if v.width == W else (sext(e, v.width, W) if v.signed else zext(e, v.width, W))
                 alts.setdefault(ext, []).append(p)
             if len(alts) == 1:
@@ -311,9 +374,12 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
             else:
                 mux(lines, U.arg(i), W, sg, alts, ph)
         kind.build(U)
+        decl += [d for d, _ in U._inner]
+        seq += [a for _, a in U._inner]
         for j, sg in enumerate(kind.outs):
-            if U.used(j):
-                decl.append(f"    reg {'signed ' if sg else ''}[{U.out_width(j) - 1}:0] {U.out(j)};")
+            if U.used(j) or j in U._nets:
+                decl.append(f"    {'wire' if j in U._nets else 'reg'} {'signed ' if sg else ''}"
+                            f"[{U.out_width(j) - 1}:0] {U.out(j)};")
         body += [f"    // {name}: " + ", ".join(f"{sl[p].name}" + (f" (phase {p})" if ii > 1 else "") for p in sorted(sl))]
         # the units sit in one UNUSEDSIGNAL region; a helper's own region would end it early
         body += [x for x in lines if "verilator lint_o" not in x]
@@ -333,6 +399,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     L.append(f"    reg [{n - 1}:0] v;   // item valid, cycle by cycle")
     for x in once.values():
         L += x
+    L += inv_lines
     L.append("    /* verilator lint_off UNUSEDSIGNAL */  // a shared unit makes every bit of its kind; an operation may use fewer")
     L += body
     L.append("    /* verilator lint_on UNUSEDSIGNAL */")
