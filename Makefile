@@ -7,7 +7,8 @@
 #                 manifests); hls/ as C99 and C++17, -Werror;
 #                 hls/ held to the HLS subset (scripts/hls_check.py)
 #   make synth    CORE=<core> [VARIANT=pipe|fold]: Yosys gate count and ECP5 P&R -> build/synth
-#   make test-long  the cosimulations with 10M vectors each (the default is 10^5)
+#   make test-long  the cosimulations with 10M vectors each (the default is 10^5), every robot's
+#                 DH dataflow-graph variants among them
 #   make fuzz     the libFuzzer targets of tests/fuzz, FUZZ_TIME (60) seconds each
 #   make test-cross the C models and the driver for arm, aarch64, riscv64 (under qemu) and a
 #                 Cortex-M4 archive without libm (scripts/test_cross.sh; not part of make test)
@@ -62,6 +63,7 @@ fuzz: $(DEPS_STAMP)
 	scripts/fuzz.sh $(BUILD) $(FUZZ_TIME)
 
 test-long: build
+	cmake -DKH_COSIM_ALL_II=ON $(BUILD)/release && cmake --build $(BUILD)/release -j $(JOBS)
 	for t in $(BUILD)/release/bin/cosim_*; do $$t --vectors 10000000 || exit 1; done
 
 run: build

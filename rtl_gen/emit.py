@@ -84,3 +84,32 @@ def core_dir(out: str, name: str) -> str:
     d = os.path.join(out, name)
     os.makedirs(d, exist_ok=True)
     return d
+
+
+def ii_list(spec: dict, error=ValueError) -> tuple:
+    """A spec's "ii": the IIs its dataflow graph is also built at, each an integer >= 1 or "seq"
+    (one unit of every kind: the II of the kind with the most operations)."""
+    ii = spec.get("ii", [])
+    if not isinstance(ii, list) or len(set(map(str, ii))) != len(ii) or \
+            any(not (x == "seq" or (isinstance(x, int) and not isinstance(x, bool) and x >= 1)) for x in ii):
+        raise error(f"key 'ii' must be a list of distinct integers of at least 1 or \"seq\", not {ii!r}")
+    return tuple(ii)
+
+
+def graph_variants(d: str, g, prefix: str, banner_: str, ins, outs, iis, what: str, facts: dict,
+                   extra: dict | None = None) -> dict:
+    """The graph g built at each II of iis (ii_list) as <prefix>_ii<N> (the streaming top) and
+    <prefix>_ii<N>_core, written into d with the files extra ({name: text}) they need; returns
+    {"ii<N>": manifest.Variant} with the units of each kind as its operators."""
+    from .hdl import modulo
+    out = {}
+    for ii in sorted({modulo.sequential_ii(g) if x == "seq" else x for x in iis}):
+        v, mod = f"ii{ii}", f"{prefix}_ii{ii}"
+        core = modulo.emit_core(g, f"{mod}_core", banner_, ii)
+        top, latency = modulo.emit_top(mod, f"{mod}_core", banner_, ins, outs, g, core.latency,
+                                       f"{what} at II {ii}: units " +
+                                       ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
+        files = {f"{mod}.v": top, f"{mod}_core.v": core.text, **(extra or {})}
+        write_files(d, files)
+        out[v] = manifest.Variant(mod, list(files), latency, ii, operators=dict(core.units), **facts)
+    return out

@@ -104,13 +104,20 @@ if(KH_WITH_RTL)
     foreach(j RANGE ${last})
       string(APPEND drive "KH_Q(${j})")
     endforeach()
-    # pipe and fold always; serial and cfr where the spec asks for them
+    # pipe and fold always; serial, cfr and the dataflow graph's ii<N> where the spec asks for
+    # them. The graph variants of one robot (seed 001's PUMA 560) in `make test`: every robot's
+    # at each of a spec's IIs would be 32 more models to build, past the 20 minutes;
+    # KH_COSIM_ALL_II (make test-long) builds them all.
     foreach(variant ${KH_CORE_${k}_VARIANTS})
+      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT KH_CORE_${k}_P_robot STREQUAL "puma560")
+        continue()
+      endif()
       set(t cosim_dh_${k}_${variant})
       set(top ${KH_CORE_${k}_${variant}_MODULE})
       set(vsrc ${KH_CORE_${k}_${variant}_SOURCES})
       string(REPLACE "_" "" tn "CosimDh_${k}_${variant}")
-      if(KH_CORE_${k}_${variant}_II EQUAL 1)
+      if(KH_CORE_${k}_${variant}_II EQUAL 1 OR variant MATCHES "^ii[0-9]+$")
+        # streaming (pipelines, the dataflow graph at any II): latency, a pose every II cycles
         set(pipe 1)
         set(cycles ${KH_CORE_${k}_${variant}_LATENCY})
         set(fold_lat 0)
@@ -129,6 +136,7 @@ if(KH_WITH_RTL)
       target_compile_definitions(${t} PRIVATE
         KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_CFG=${KH_CORE_${k}_SYMBOL} KH_CFG_H="${KH_CORE_${k}_HEADER}"
         KH_PIPE=${pipe} KH_CYCLES=${cycles} KH_FOLD_LATENCY=${fold_lat} KH_TEST_NAME=${tn} KH_MODEL_CFR=${model}
+        KH_II=${KH_CORE_${k}_${variant}_II}
         "KH_DRIVE_JOINTS=${drive}")
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
@@ -141,6 +149,11 @@ if(KH_WITH_RTL)
         # Still the longest cosims, so they start first.
         set(args --vectors 20000)
         set(cost 500)
+      elseif(variant MATCHES "^ii[0-9]+$" AND KH_CORE_${k}_${variant}_II GREATER 100)
+        # a pose every II > 100 clocks (the graph on one unit of every kind): 2 x 10^4 poses,
+        # as the biped's sequential point below, for the same reason
+        set(args --vectors 20000)
+        set(cost 300)
       endif()
       kh_cosim(${t} TOP ${top} SOURCES ${vsrc} ARGS ${args} COST ${cost})
     endforeach()

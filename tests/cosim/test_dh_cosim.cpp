@@ -1,6 +1,6 @@
 // test_dh_cosim.cpp - the generated DH forward-kinematics RTL == the C model, bit for bit. Built
 // once per robot, arithmetic spec and variant with KH_VTOP / KH_VTOP_H, KH_CFG / KH_CFG_H,
-// KH_PIPE (1 pipelined, 0 folded), KH_MODEL_CFR (1: the CFR-CORDIC model kh_dh_fk_cfr), KH_CYCLES (latency; folded: clocks per pose, with KH_FOLD_LATENCY),
+// KH_PIPE (1 streaming: a pipeline or the dataflow graph at II KH_II; 0 folded), KH_II, KH_MODEL_CFR (1: the CFR-CORDIC model kh_dh_fk_cfr), KH_CYCLES (latency; folded: clocks per pose, with KH_FOLD_LATENCY),
 // KH_TEST_NAME.
 #include <gtest/gtest.h>
 
@@ -171,9 +171,9 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
 #if KH_PIPE
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
-    EXPECT_EQ(r.cycles, n + KH_CYCLES) << "II = 1: n poses in n + latency cycles";
-    std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = 1)\n",
-                (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles);
+    EXPECT_EQ(r.cycles, (n - 1) * KH_II + KH_CYCLES + 1) << "n poses in (n - 1) II + latency + 1 cycles";
+    std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = %d)\n",
+                (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles, (int)KH_II);
 #else
     // without stalls and with every joint in range, each pose takes the generator's count
     const double ii = (double)r.cycles / (double)n;

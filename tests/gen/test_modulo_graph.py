@@ -138,3 +138,44 @@ def test_every_generated_cordic_ii_variant_takes_one_item_every_ii_cycles(gen):
             if v["ii"] == 1:
                 assert v["latency"] == d["variants"]["pipe"]["latency"], d["name"]
     assert seen, "the shipped specs list IIs (specs/cordic/*.json, key ii)"
+
+
+def test_ii_lists_take_integers_and_seq_only():
+    from rtl_gen import emit
+    assert emit.ii_list({"ii": [1, "seq", 8]}) == (1, "seq", 8)
+    assert emit.ii_list({}) == ()
+    for bad in ([0], [2, 2], ["2"], [True], ["seq", "seq"], "seq", [1.5]):
+        with pytest.raises(ValueError, match="'ii'"):
+            emit.ii_list({"ii": bad})
+
+
+def test_seq_is_one_unit_of_every_kind():
+    from rtl_gen.hdl.modulo import sequential_ii
+    g = chain(5)
+    assert sequential_ii(g) == 5
+    assert emit_core(g, "m", "banner", sequential_ii(g)).units == {"add": 1}
+
+
+def _dh_cores():
+    from rtl_gen import robot
+    from rtl_gen.kernels.dh import arith as dh_arith
+    spec = dh_arith.load_spec(os.path.join(genhdr.ROOT, "specs", "dh", "d12.json"))
+    for path in sorted(glob.glob(os.path.join(genhdr.ROOT, "specs", "robots", "*.yaml"))):
+        yield os.path.basename(path), dh_arith.build(spec, robot.load_any(path))
+
+
+@pytest.mark.parametrize("name,core", list(_dh_cores()), ids=lambda x: x if isinstance(x, str) else "")
+def test_dh_graph_gives_every_operation_a_unit_at_ii_1_and_shares_at_2(name, core):
+    from rtl_gen.kernels.dh import graph as dh_graph
+    from rtl_gen.kernels.dh.arith import OP_ROT_CONST, OP_ROT_JOINT
+    g = dh_graph.graph(core, "t")
+    count = {}
+    for n in g.nodes:
+        count[n.kind] = count.get(n.kind, 0) + 1
+    assert emit_core(g, "m", "banner", 1).units == count
+    assert emit_core(g, "m", "banner", 2).units == {k: ceil(v / 2) for k, v in count.items()}
+    # every joint rotation turns its live vectors through N iterations, one vit0 then vit
+    n_rot = sum(1 for o in core.ops if o.kind in (OP_ROT_JOINT, OP_ROT_CONST))
+    assert count["vit0"] * (core.N - 1) == count["vit"], "each turned pair: one first and N - 1 further iterations"
+    assert count.get("zit", 0) == (core.N - 1) * sum(1 for j in core.joints if not j["prismatic"])
+    assert n_rot >= 1

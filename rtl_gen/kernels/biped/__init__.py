@@ -11,7 +11,6 @@ from __future__ import annotations
 import os
 
 from ... import emit, manifest
-from ...hdl import modulo
 from . import arith, graph, verilog
 
 HELP = "biped leg IK kernels from JSON specs"
@@ -25,18 +24,9 @@ def build(b: arith.Biped, d: str, banner: str) -> manifest.CoreDesc:
     ports, lay = manifest.layout_ports(verilog.LAYOUT, verilog.layout_params(b)), verilog.LAYOUT.name
     variants = {"pipe": manifest.Variant(f"kh_biped_{b.name}_pipe", sorted(pipe), lat, 1, ports, layout=lay),
                 "fold": manifest.Variant(f"kh_biped_{b.name}_fold", sorted(fold), cyc, cyc, ports, layout=lay)}
-    for ii in b.ii:
-        v = f"ii{ii}"
-        mod = f"kh_biped_{b.name}_{v}"
-        g = graph.graph(b)
-        core = modulo.emit_core(g, f"{mod}_core", banner, ii)
-        top, tl = modulo.emit_top(mod, f"{mod}_core", banner, verilog.top_inputs(b), verilog.top_outputs(b), g,
-                                  core.latency, f"biped IK {b.name} at II {ii}: units " +
-                                  ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
-        emit.write(os.path.join(d, f"{mod}.v"), top)
-        emit.write(os.path.join(d, f"{mod}_core.v"), core.text)
-        variants[v] = manifest.Variant(mod, [f"{mod}.v", f"{mod}_core.v"], tl, ii, ports, layout=lay,
-                                       operators=dict(core.units))
+    variants.update(emit.graph_variants(d, graph.graph(b) if b.ii else None, f"kh_biped_{b.name}", banner,
+                                        verilog.top_inputs(b), verilog.top_outputs(b), b.ii,
+                                        f"biped IK {b.name}", {"ports": ports, "layout": lay}))
     return manifest.CoreDesc(
         kind="biped", name=b.name, generated_by=banner,
         params={"in_width": b.WI, "len_width": b.WL, "angle_frac": b.AF}, variants=variants)

@@ -18,7 +18,7 @@ from __future__ import annotations
 import json
 
 from ..cordic import spec as cordic
-from ... import exact
+from ... import emit, exact
 
 _KEYS = {"name": str, "in_width": int, "len_width": int, "in_frac": int, "norm_bits": int,
          "angle_frac": int, "iterations": int, "guard": int, "angle_guard": int, "rounding": str,
@@ -55,10 +55,7 @@ class Biped:
         self.pi_q = exact.pi(self.AF)          # pi in Q3.AF
         self.aw = self.AF + 4                  # Q3.AF output words
         self.seed_unit = 10 ** 7               # the seed's output unit: 1e-7 rad
-        ii = spec.get("ii", [])
-        if any(not isinstance(n, int) or isinstance(n, bool) or n < 1 for n in ii) or len(set(ii)) != len(ii):
-            raise cordic.SpecError(f"key 'ii' must be a list of distinct integers of at least 1, not {ii!r}")
-        self.ii = tuple(ii)                    # also built at these IIs (graph.py)
+        self.ii = emit.ii_list(spec, cordic.SpecError)   # also built at these IIs (graph.py)
 
     def header(self, banner: str, pipe_latency: int, fold_cycles: int) -> str:
         from ...hdl.c_abi import banner_comment

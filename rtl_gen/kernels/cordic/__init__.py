@@ -12,7 +12,6 @@ from __future__ import annotations
 import os
 
 from ... import emit, manifest
-from ...hdl import modulo
 from . import c_header, graph, spec, verilog
 
 HELP = "CORDIC cores from JSON specs"
@@ -33,19 +32,10 @@ def build(c: spec.Cordic, d: str, banner: str) -> manifest.CoreDesc:
     if c.ii and not graph.supported(c):
         raise spec.SpecError(f"{c.name}: key 'ii': a {c.mode} core with gain '{c.gain}' has no dataflow description")
     lay = verilog.Ports.layout(c)
-    for ii in c.ii:
-        v = f"ii{ii}"
-        mod = f"kh_cordic_{c.name}_{v}"
-        g = graph.graph(c)
-        core = modulo.emit_core(g, f"{mod}_core", banner, ii)
-        top, tl = modulo.emit_top(mod, f"{mod}_core", banner, verilog.Ports.inputs(c), verilog.Ports.outputs(c), g,
-                                  core.latency, f"CORDIC {c.name} at II {ii}: units " +
-                                  ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
-        emit.write(os.path.join(d, f"{mod}.v"), top)
-        emit.write(os.path.join(d, f"{mod}_core.v"), core.text)
-        variants[v] = manifest.Variant(mod, [f"{mod}.v", f"{mod}_core.v"], tl, ii,
-                                       manifest.layout_ports(lay, verilog.Ports.params(c)), layout=lay.name,
-                                       operators=dict(core.units))
+    facts = {"ports": manifest.layout_ports(lay, verilog.Ports.params(c)), "layout": lay.name}
+    variants.update(emit.graph_variants(d, graph.graph(c) if c.ii else None, f"kh_cordic_{c.name}", banner,
+                                        verilog.Ports.inputs(c), verilog.Ports.outputs(c), c.ii,
+                                        f"CORDIC {c.name}", facts))
     params = {"mode": c.mode, "width": c.W, "iterations": c.N, "guard": c.G, "angle_frac": c.AF,
               "angle_guard": c.AG, "gain": c.gain, "rounding": c.rounding, "internal_width": c.IW,
               "out_width": c.out_width, "csd_digits": len(c.csd)}

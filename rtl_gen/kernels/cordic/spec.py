@@ -32,7 +32,7 @@ import json
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from ... import abi, exact
+from ... import abi, emit, exact
 
 MODES = ("cv", "cr", "hv")
 GAINS = ("none", "binomial", "csd", "mult")
@@ -82,7 +82,7 @@ class Cordic:
     csd: list[tuple[int, int]] = field(default_factory=list)  # (shift, sign), shift >= 0
     kmul: int = 0
     kmul_frac: int = 0
-    ii: tuple = ()                                  # also built at these IIs (graph.py)
+    ii: tuple = ()                                  # also built at these IIs (graph.py; emit.ii_list)
 
     # ---- derived widths -------------------------------------------------------------------
     @property
@@ -180,10 +180,7 @@ def build(spec: dict) -> Cordic:
         raise SpecError("keys 'angle_frac'/'angle_guard' out of range")
     if not 1 <= c.ips <= c.N:
         raise SpecError("key 'iters_per_stage' must be in 1..iterations")
-    ii = spec.get("ii", [])
-    if any(not isinstance(n, int) or isinstance(n, bool) or n < 1 for n in ii) or len(set(ii)) != len(ii):
-        raise SpecError(f"key 'ii' must be a list of distinct integers of at least 1, not {ii!r}")
-    c.ii = tuple(ii)
+    c.ii = emit.ii_list(spec, SpecError)
 
     c.shifts = hyperbolic_schedule(c.N) if mode == "hv" else list(range(c.N))
     if mode != "hv":

@@ -1,5 +1,6 @@
 """Denavit-Hartenberg forward kinematics on CORDIC: one kernel per (robot, arithmetic spec) pair,
-pipelined and folded, and where the spec asks, bit-serial and CFR-CORDIC.
+pipelined and folded, and where the spec asks, bit-serial, CFR-CORDIC, and the dataflow graph
+(graph.py) at the spec's IIs (variants ii<N>).
 
     DIR/<robot>_<spec>/kh_dh_<robot>_<spec>.h    constants and configuration for the C model
     DIR/<robot>_<spec>/kh_dh_<robot>_<spec>_*.v  the kernels and their delay-line and add/subtract modules
@@ -12,7 +13,8 @@ import os
 
 from ... import emit, manifest, robot
 from ..cordic.spec import SpecError
-from . import arith, verilog_cfr, verilog_fold, verilog_pipe, verilog_serial
+from ...hdl.addsub import addsub_module, addsub_module_name
+from . import arith, graph, verilog_cfr, verilog_fold, verilog_pipe, verilog_serial
 
 HELP = "DH forward-kinematics kernels: robots x arithmetic specs"
 SPECS = ["--arith", "specs/dh/*.json", "--robot", "specs/robots/*.yaml"]
@@ -72,6 +74,12 @@ def generate(args) -> int:
                 emit.write_files(d, files)
                 variants["cfr"] = manifest.Variant(f"kh_dh_{tag}_cfr", sorted(files), clat, 1, **facts)
                 extra += [f"#define {sym}_CFR_LATENCY {clat}"]
+            if spec.get("ii"):
+                ins, outs = verilog_pipe.ports(c)
+                asm = addsub_module_name(tag)
+                variants.update(emit.graph_variants(d, graph.graph(c, tag), f"kh_dh_{tag}", banner, ins, outs,
+                                                    emit.ii_list(spec), f"DH {r.name} {c.name}", facts,
+                                                    {f"{asm}.v": addsub_module(asm, banner)}))
             emit.write(os.path.join(d, manifest.header_name("dh", tag)), arith.header(c, banner, sym, sym + "_H", extra))
             cfg = arith.meta(c)
             config = f"kh_dh_{tag}.json"

@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from . import cfr
-from ... import abi, exact
+from ... import abi, emit, exact
 from ...hdl.signal import rne
 from ..cordic.spec import SpecError
 from ...robot import Robot
@@ -55,7 +55,8 @@ _SPEC_KEYS = {"name": str, "in_width": int, "out_width": int, "frac": int, "iter
               "angle_guard": int, "doc": str,
               # optional cores beside the pipelined and folded ones (docs/dh_fk.md):
               "serial": bool,             # the bit-serial datapath (same C model)
-              "cfr_estimate_frac": int}   # the CFR-CORDIC pipeline (its own C model), t
+              "cfr_estimate_frac": int,   # the CFR-CORDIC pipeline (its own C model), t
+              "ii": list}                 # the dataflow graph at these IIs (graph.py)
 
 # the operation kinds, as the C model's enum kh_dh_op_kind (rtl_gen/abi.py) numbers them
 OP_NAMES = tuple(c for c, _, _ in abi.ENUMS["kh_dh_op_kind"])
@@ -315,6 +316,7 @@ def build(spec: dict, robot: Robot) -> DhCore:
         raise SpecError("keys 'in_width'/'out_width' must be in 6..40")
     if not c.Wo <= c.F <= 58:
         raise SpecError("key 'frac' must be in out_width..58")
+    emit.ii_list(spec, SpecError)
     if not 4 <= c.N <= MAX_ITERS or not 0 <= c.AG <= 16:
         raise SpecError(f"keys 'iterations' (4..{MAX_ITERS}) / 'angle_guard' (0..16) out of range")
     n = len(robot.links)
