@@ -3,8 +3,9 @@ interval: the arithmetic of arith.py operation by operation, bit-exact with
 hls/kernels/kh_biped_ik.c (docs/biped.md derives it).
 
 Per leg, in the order of the pipelined kernel (verilog.py), each operation one register stage:
-  mul      the exact products x^2, z^2, l1^2, l2^2, l1 l2, 4 l1^2 q, D = u v (a shared
-           multiplier takes the widest; an operation keeps the low bits it needs)
+  smul, umul  the exact products x^2, z^2 (signed); l1^2, l2^2, l1 l2, 4 l1^2 q, D = u v
+           (unsigned): a shared multiplier takes the widest operands, registered, and an
+           operation keeps the low bits it needs
   front    the front-view vector (|y|, -z sgn y), (-z, x), the singular and zero-length flags
   sums     q, and the sums c5, c6, u, v are made of
   reach    c5, c6, u, v, 4 l1^2, the reach test's signs, the vectors' magnitudes
@@ -42,12 +43,22 @@ def _kinds(b: Biped) -> dict:
     h5max = (w.M5W + 1) // 2
     K = {}
 
-    def mul(U: Unit) -> None:
+    def mul(U: Unit, sg: bool) -> None:
+        a, b = U.arg(0), U.arg(1)
+        if U.ii > 1:
+            # a shared multiplier takes its operands through multiplexers: registered first, so
+            # that the block's delay is not added to theirs (78 MHz on ECP5 without)
+            a = U.inner("ra", U.in_width(0), a, sg)
+            b = U.inner("rb", U.in_width(1), b, sg)
         P = U.in_width(0) + U.in_width(1)
         p = U.t("p")
-        U.wire(f"    wire signed [{P - 1}:0] {p} = {U.arg(0)} * {U.arg(1)};")
+        U.wire(f"    wire {'signed ' if sg else ''}[{P - 1}:0] {p} = {a} * {b};")
         U.reg(0, f"{p}[{U.out_width(0) - 1}:0]")
-    K["mul"] = Kind("mul", 1, (True, True), (False,), mul)
+    lat = lambda ii: 1 if ii == 1 else 2  # noqa: E731
+    # the signed squares x^2, z^2; the unsigned products of lengths (at most 18 x 18 bits for
+    # ik8: one MULT18 each)
+    K["smul"] = Kind("smul", lat, (True, True), (False,), lambda U: mul(U, True))
+    K["umul"] = Kind("umul", lat, (False, False), (False,), lambda U: mul(U, False))
 
     def front(U: Unit) -> None:
         x, y, z, l1, l2 = (U.arg(i) for i in range(5))
@@ -229,10 +240,10 @@ def graph(b: Biped) -> Graph:
         V = lambda n, wd, sg=False: Val(T(n), wd, sg)  # noqa: E731
         x, y, z, l1, l2 = (f"{n}{s}" for n in ("x", "y", "z", "l1", "l2"))
 
-        def mul(name, a, bb, wd):
-            nodes.append(Node(T(f"m_{name}"), "mul", (a, bb), (V(name, wd),)))
-        mul("x2", x, x, w.SQ)
-        mul("z2", z, z, w.SQ)
+        def mul(name, a, bb, wd, kind="umul"):
+            nodes.append(Node(T(f"m_{name}"), kind, (a, bb), (V(name, wd),)))
+        mul("x2", x, x, w.SQ, "smul")
+        mul("z2", z, z, w.SQ, "smul")
         mul("L1", l1, l1, w.LL)
         mul("L2", l2, l2, w.LL)
         mul("P12", l1, l2, w.LL)
