@@ -66,13 +66,13 @@ def generate(args) -> int:
         lat["atan"] = (acl, tl)
         modules["atan"] = f"kh_fp_{f.name}_atan"
         sources["atan"] = [f"kh_fp_{f.name}_atan.v", f"kh_fp_{f.name}_atan_core.v"]
-        extra, sched_facts, modulo_units = [], None, {}
+        extra, sched_facts, modulo_units, fk5_facts = [], None, {}, None
         if f.fk5_robot:
             try:
                 rb = robot.load_any(f.fk5_robot)
                 consts = fk5.robot_constants(f, rb)
             except (robot.RobotError, ValueError) as e:
-                raise emit.GenError(f"{sp}: fk5_robot: {e}") from None
+                raise emit.GenError(f"{f.name}: fk5_robot: {e}") from None
             ul = {"mul": lat["mul"][0], "add": lat["add"][0], "sub": lat["sub"][0], "sincos": scl}
             kc, kl = fk5.emit_pipe_core(f, banner + f"\nrobot: {os.path.relpath(rb.path)}", consts, ul)
             kt, ktl = fk5.emit_pipe_top(f, banner, kl)
@@ -89,6 +89,10 @@ def generate(args) -> int:
             sources["fk5_sched"] = [f"kh_fp_{f.name}_fk5_sched.v", f"kh_fp_{f.name}_sincos_core.v",
                                     f"kh_fp_{f.name}_mul_core.v", f"kh_fp_{f.name}_add_core.v"]
             sched_facts = sf
+            # for a host that runs the closed form's model from this manifest (the CLI): its
+            # robot, to refuse another, and the constants in the format (64-bit patterns as hex)
+            fk5_facts = {"robot": rb.name, "robot_file": os.path.abspath(rb.path),
+                         **{k: f"0x{v:x}" for k, v in consts.items()}}
             for ii in f.fk5_ii:
                 v = f"fk5_ii{ii}"
                 modules[v] = f"kh_fp_{f.name}_{v}"
@@ -122,6 +126,8 @@ def generate(args) -> int:
                   "core_latency": {op: c for op, (c, t) in lat.items()}}
         if sched_facts:
             params["fk5_sched_outputs"] = sched_facts["outputs"]
+        if fk5_facts:
+            params["fk5"] = fk5_facts
         desc = manifest.CoreDesc(kind="fp", name=f.name, params=params,
                                  generated_by=banner, variants=variants)
         manifest.write(desc, d, emit.write)
