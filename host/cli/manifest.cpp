@@ -113,21 +113,25 @@ bool read_manifest(const std::string& path, CoreManifest& out, std::string& erro
             }
             cv.sources.push_back(s.text);
         }
+        text_field(m.second, "layout", cv.layout);  // optional: "" when the family names none
         out.variants.emplace_back(m.first, std::move(cv));
     }
     return true;
 }
 
-bool read_index(const std::string& out_dir, std::vector<CoreManifest>& out, std::string& error)
+namespace {
+
+// An index (name -> {kind, dir}) in out_dir, as index.json and cores.json are.
+bool read_listed(const std::string& out_dir, const char* file, std::vector<CoreManifest>& out, std::string& error)
 {
     Value doc;
-    if (!read_json((fs::path(out_dir) / "index.json").string(), doc, error))
+    if (!read_json((fs::path(out_dir) / file).string(), doc, error))
         return false;
     out.clear();
     for (const auto& m : doc.members) {
         std::string dir;
         if (m.second.type != Value::Type::kObject || !text_field(m.second, "dir", dir)) {
-            error = out_dir + "/index.json: entry '" + m.first + "' has no directory";
+            error = out_dir + "/" + file + ": entry '" + m.first + "' has no directory";
             return false;
         }
         CoreManifest c;
@@ -136,6 +140,18 @@ bool read_index(const std::string& out_dir, std::vector<CoreManifest>& out, std:
         out.push_back(std::move(c));
     }
     return true;
+}
+
+}  // namespace
+
+bool read_index(const std::string& out_dir, std::vector<CoreManifest>& out, std::string& error)
+{
+    return read_listed(out_dir, "index.json", out, error);
+}
+
+bool read_cores(const std::string& gen_dir, std::vector<CoreManifest>& out, std::string& error)
+{
+    return read_listed(gen_dir, "cores.json", out, error);
 }
 
 bool read_single_core(const std::string& out_dir, CoreManifest& out, std::string& error)

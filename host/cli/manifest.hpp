@@ -17,6 +17,7 @@ struct CoreVariant {
     std::vector<std::string> sources;  // file names in the core's directory
     unsigned latency = 0;              // cycles from the accepting handshake to m_valid
     unsigned ii = 0;                   // cycles between accepted inputs
+    std::string layout;                // the item layout its ports follow (rtl_gen/layout.py)
 };
 
 struct CoreManifest {
@@ -35,6 +36,9 @@ bool read_manifest(const std::string& path, CoreManifest& out, std::string& erro
 
 // The cores a generator run listed in out_dir/index.json, their manifests read.
 bool read_index(const std::string& out_dir, std::vector<CoreManifest>& out, std::string& error);
+
+// Every core `rtl_gen all` wrote into gen_dir (gen_dir/cores.json), their manifests read.
+bool read_cores(const std::string& gen_dir, std::vector<CoreManifest>& out, std::string& error);
 
 // The one core of a generator run that writes one (a robot with one spec): false unless the
 // index lists exactly one.
