@@ -8,6 +8,7 @@ add_executable(kinhls
   ${KH_CLI_DIR}/cmd_fp.cpp
   ${KH_CLI_DIR}/child.cpp
   ${KH_CLI_DIR}/device.cpp
+  ${KH_CLI_DIR}/fk_closed.cpp
   ${KH_CLI_DIR}/fk_fp_kernel.cpp
   ${KH_CLI_DIR}/fk_kernel.cpp
   ${KH_CLI_DIR}/ik_config.cpp
@@ -16,7 +17,8 @@ add_executable(kinhls
   ${KH_CLI_DIR}/batch.cpp
   ${KH_CLI_DIR}/common.cpp
   ${KH_CLI_DIR}/csv.cpp
-  ${KH_CLI_DIR}/options.cpp)
+  ${KH_CLI_DIR}/options.cpp
+  ${KH_CLI_DIR}/variant.cpp)
 target_include_directories(kinhls PRIVATE ${KH_CLI_DIR} ${CMAKE_SOURCE_DIR}/host/ref)
 target_link_libraries(kinhls PRIVATE kh_driver kh_hls kh_dh_host kh_robot Eigen3::Eigen ${KH_MPFR_LIB} ${KH_GMP_LIB})
 # the generator's fingerprint keys the kernel cache, so that a changed rtl_gen never serves a
@@ -29,7 +31,7 @@ endforeach()
 string(SHA1 KH_GEN_FINGERPRINT "${gen_text}")
 target_compile_definitions(kinhls PRIVATE KH_GEN_FINGERPRINT="${KH_GEN_FINGERPRINT}"
   KH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  KH_DH_GEN_DIR="${KH_GEN_DIR}/dh" KH_CACHE_DIR="${CMAKE_BINARY_DIR}/cache"
+  KH_GEN_DIR="${KH_GEN_DIR}" KH_DH_GEN_DIR="${KH_GEN_DIR}/dh" KH_CACHE_DIR="${CMAKE_BINARY_DIR}/cache"
   KH_PYTHON="${Python3_EXECUTABLE}")
 target_compile_features(kinhls PRIVATE cxx_std_17)
 set_target_properties(kinhls PROPERTIES CXX_EXTENSIONS OFF)
@@ -73,10 +75,13 @@ add_test(NAME cli_fk COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fk.sh $
 set_tests_properties(cli_fk PROPERTIES LABELS "unit")
 add_test(NAME cli_fp COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_fp.sh $<TARGET_FILE:kinhls> ${KH_CLI_TEST_RTL})
 set_tests_properties(cli_fp PROPERTIES LABELS "unit")
+add_test(NAME cli_ii COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_ii.sh $<TARGET_FILE:kinhls> ${KH_CLI_TEST_RTL}
+         ${KH_GEN_DIR})
+set_tests_properties(cli_ii PROPERTIES LABELS "unit")
 # the error paths of docs/errors.md that the scripts above do not reach
 add_test(NAME cli_errors COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_errors.sh $<TARGET_FILE:kinhls>)
 set_tests_properties(cli_errors PROPERTIES LABELS "unit")
-# cli_fk and cli_fp verilate cores on first use (about 2 minutes each on this 2-core machine):
+# cli_fk, cli_fp and cli_ii verilate cores on first use (about 2 minutes each on this 2-core machine):
 # started first, they run beside the rest instead of after it. COST orders a parallel ctest
 # run before it has timings of its own (a fresh clone has none).
-set_tests_properties(cli_fk cli_fp PROPERTIES COST 1000)
+set_tests_properties(cli_fk cli_fp cli_ii PROPERTIES COST 1000)

@@ -1,4 +1,5 @@
 // cmd_fk.cpp - `kinhls fk`: forward kinematics of a robot file, batch (docs/contracts.md).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "common.hpp"
 #include "csv.hpp"
 #include "device.hpp"
+#include "fk_closed.hpp"
 #include "fk_fp_kernel.hpp"
 #include "fk_kernel.hpp"
 #include "kh_dh_fk.h"
@@ -20,6 +22,7 @@
 #include "kh_robot.hpp"
 #include "manifest.hpp"
 #include "options.hpp"
+#include "variant.hpp"
 
 namespace kh::cli {
 
@@ -32,7 +35,7 @@ void print_help()
 {
     std::printf(
         "usage: kinhls fk --robot FILE|NAME [--arith cordic|fp32|fp64|fp:E,M] [--config FILE]\n"
-        "                 [--backend model|rtl|ref] [--in FILE]\n"
+        "                 [--kernel chain|closed] [--ii N] [--backend model|rtl|ref] [--in FILE]\n"
         "\n"
         "Forward kinematics (docs/dh_fk.md): the pose of the robot's last frame (tool included)\n"
         "in its base frame. Reads CSV rows of joint values q1,...,qn from stdin (or --in FILE):\n"
@@ -58,6 +61,15 @@ void print_help()
         "                     specs/dh/d12.json (seed 001's 12-bit inputs, 16-bit outputs); a\n"
         "                     robot or spec that was not built in is generated on first use by\n"
         "                     rtl_gen into the build tree's cache/ (a message on stderr says so)\n"
+        "  --kernel K         with a floating-point --arith: chain (default), the DH chain of\n"
+        "                     any robot; closed, seed 002's closed form, only for its robot\n"
+        "                     sanchez5 and in the formats whose spec (specs/fp/) has it\n"
+        "  --ii N             the kernel's generated variant at initiation interval N (a new\n"
+        "                     input every N cycles); default the pipeline, II 1. The chain is\n"
+        "                     generated at any N on first use; another kernel's IIs are listed\n"
+        "                     if N is not one of them. The model is bit-exact with every\n"
+        "                     variant: with --backend model or ref the rows are the same at\n"
+        "                     every N, which is checked as for rtl\n"
         "  --backend B        model (default): the bit-accurate C model; rtl: the generated\n"
         "                     pipelined core behind its AXI wrapper in Verilator, built on\n"
         "                     first use into the cache (a message on stderr; a few minutes for\n"
@@ -75,29 +87,49 @@ struct FkRun {
     Robot robot;
     Backend backend = Backend::kModel;
     kh_dh_cfg cfg{};
-    bool fp = false;  // --arith fp32|fp64|fp:E,M
+    bool fp = false;      // --arith fp32|fp64|fp:E,M
+    bool closed = false;  // --kernel closed
     FpDhConfig fpcfg;
+    kh_fp_fk5_cfg fk5{};
     std::unique_ptr<Device> dev;  // model and rtl: the kernel through libkinhls
 };
 
-// The model, or the generated pipelined core's bus wrapper in Verilator: core is the kernel's
-// layout; gen_dir the directory of its generated files in the cache (<key>/gen/<tag>), whose
-// manifest names the pipelined module the wrapper is generated around.
-bool open_device(FkRun& run, kh_core core, const std::string& gen_dir, const std::string& what, std::string& error)
+// The model, or the chosen variant's bus wrapper in Verilator: core is the kernel's layout, what
+// names the core in the progress message.
+bool open_device(FkRun& run, kh_core core, const CoreChoice& c, const std::string& what, std::string& error)
 {
     if (run.backend == Backend::kModel)
         return (run.dev = Device::model(core, error)) != nullptr;
-    CoreManifest m;
-    if (!read_manifest(gen_dir, m, error))
+    const CoreVariant& v = c.chosen();
+    auto bus = child_bus(c.core.dir, v.module, c.cache_dir,
+                         what + ", variant " + c.variant + " (II " + std::to_string(v.ii) + ")", &core.id, error);
+    return bus && (run.dev = Device::on_bus(core, std::move(bus), batch_timeout_us(v), error)) != nullptr;
+}
+
+// --ii on a core that cannot be generated at another II: its variant, or the IIs it has.
+bool choose(CoreChoice& c, const std::string& def, unsigned ii, const std::string& what, std::string& error)
+{
+    c.variant = pick_variant(c.core, def, ii, error);
+    if (c.variant.empty())
+        error = "--ii " + std::to_string(ii) + ": " + what + " has " + error;
+    return !c.variant.empty();
+}
+
+// --kernel closed: seed 002's closed form (fk_closed.hpp), its variants in the format's core
+bool configure_closed(const Options& opts, FkRun& run, const kh_fp_fmt& fmt, unsigned ii, std::string& error)
+{
+    CoreChoice c;
+    if (!fk_closed_kernel(fmt, run.robot, opts.value("robot"), run.fk5, c.core, error))
         return false;
-    const CoreVariant* pipe = m.variant("pipe");
-    if (!pipe) {
-        error = gen_dir + ": the kernel has no pipelined core";
+    const std::string what = "the closed form in " + c.core.name;
+    if (!choose(c, "fk5_pipe", ii, what, error))
         return false;
-    }
-    const std::filesystem::path g(gen_dir);
-    auto bus = child_bus(gen_dir, pipe->module, g.parent_path().parent_path().string(), what, &core.id, error);
-    return bus && (run.dev = Device::on_bus(core, std::move(bus), error)) != nullptr;
+    if (run.backend == Backend::kRef)
+        return true;
+    c.cache_dir = built_core_cache(c.core);
+    kh_core core;
+    kh_core_fk5(&core, &run.fk5);
+    return open_device(run, core, c, what, error);
 }
 
 bool is_builtin_name(const std::string& s)
@@ -127,6 +159,19 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
         error = "--config is the CORDIC kernel's spec; a floating-point --arith names its format itself";
         return false;
     }
+    const std::string kernel = opts.value_or("kernel", "chain");
+    if (kernel != "chain" && kernel != "closed") {
+        error = "--kernel " + quote_token(kernel) + ": expected chain or closed";
+        return false;
+    }
+    run.closed = kernel == "closed";
+    if (run.closed && !run.fp) {
+        error = "--kernel closed is seed 002's floating-point closed form: give --arith fp32, fp64 or fp:E,M";
+        return false;
+    }
+    unsigned ii = 0;
+    if (!parse_ii(opts, ii, error))
+        return false;
 
     if (!opts.has("robot")) {
         error = "--robot FILE|NAME is required";
@@ -144,16 +189,20 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
     req.robot_file = req.builtin ? std::string(KH_SOURCE_DIR) + "/specs/robots/" + req.robot + ".yaml"
                                  : req.robot;
     req.spec_file = opts.value_or("config", "");
+    if (run.closed)
+        return configure_closed(opts, run, fmt, ii, error);
     if (run.fp) {
+        // ref computes in double; an --ii given to it is still checked, as for the other backends
+        if (run.backend == Backend::kRef && !ii)
+            return true;
+        CoreChoice c;
+        if (!fk_fp_kernel(req.robot_file, fmt, run.fpcfg, error, &c, ii))
+            return false;
         if (run.backend == Backend::kRef)
             return true;
-        std::string gen_dir;
-        if (!fk_fp_kernel(req.robot_file, fmt, run.fpcfg, error, &gen_dir))
-            return false;
         kh_core core;
         kh_core_fpdh(&core, &run.fpcfg.cfg);
-        if (!open_device(run, core, gen_dir,
-                         "the floating-point DH core " + std::filesystem::path(gen_dir).filename().string(), error))
+        if (!open_device(run, core, c, "the floating-point DH core " + c.core.name, error))
             return false;
         if (run.fpcfg.cfg.n_joints != run.robot.links.size()) {
             error = "the generated program has " + std::to_string(run.fpcfg.cfg.n_joints) + " joints, the robot " +
@@ -165,18 +214,26 @@ bool configure(const Options& opts, FkRun& run, std::string& error)
     // the rtl backend takes its kernel from the cache, where the generated Verilog is
     std::string gen_dir;
     const bool rtl = run.backend == Backend::kRtl;
-    // ref computes in double and needs no kernel, but a --config given to it is still checked
-    // against the robot (by the generator, as for the other backends): a bad spec exits 2 on
-    // every backend
-    if (run.backend == Backend::kRef && !opts.has("config"))
+    // ref computes in double and needs no kernel, but a --config or --ii given to it is still
+    // checked against the robot (by the generator, as for the other backends): a bad spec or II
+    // exits 2 on every backend
+    if (run.backend == Backend::kRef && !opts.has("config") && !ii)
         return true;
-    if (!fk_kernel(req, run.cfg, error, rtl ? &gen_dir : nullptr))
+    if (!fk_kernel(req, run.cfg, error, rtl || ii ? &gen_dir : nullptr))
         return false;
+    CoreChoice c;
+    if (!gen_dir.empty()) {
+        // the cache's <key>/gen/<core>: its bus wrapper and Verilator build go into <key>
+        c.cache_dir = std::filesystem::path(gen_dir).parent_path().parent_path().string();
+        if (!read_manifest(gen_dir, c.core, error) ||
+            !choose(c, "pipe", ii, "the DH core " + c.core.name, error))
+            return false;
+    }
     if (run.backend == Backend::kRef)
         return true;
     kh_core core;
     kh_core_dh(&core, &run.cfg);
-    if (!open_device(run, core, gen_dir, "the RTL core of " + req.robot_file, error))
+    if (!open_device(run, core, c, "the RTL core of " + req.robot_file, error))
         return false;
     if (run.cfg.n_joints != run.robot.links.size()) {
         error = "the generated kernel has " + std::to_string(run.cfg.n_joints) + " joints, the robot " +
@@ -216,8 +273,12 @@ RowResult fk_row(FkRun& run, const std::vector<std::string>& fields)
     } else {
         // q is within the limits, which lie inside the input words: every code fits
         kh_pose pose;
-        const int e = run.fp ? kh_fpdh_double(run.dev->get(), &run.fpcfg.cfg, &q, 1, &pose, kRtlTimeoutUs)
-                             : kh_dh_double(run.dev->get(), &run.cfg, &q, 1, &pose, kRtlTimeoutUs);
+        const uint32_t t = run.dev->timeout_us();
+        double q5[1][5];
+        std::copy(q, q + 5, q5[0]);  // the closed form's five joints (n = 5: its robot's)
+        const int e = run.closed ? kh_fk5_double(run.dev->get(), &run.fk5, q5, 1, &pose, t)
+                      : run.fp   ? kh_fpdh_double(run.dev->get(), &run.fpcfg.cfg, &q, 1, &pose, t)
+                                 : kh_dh_double(run.dev->get(), &run.cfg, &q, 1, &pose, t);
         if (e)
             return RowResult::internal(nan_row("error"), internal_failure(run.backend, "RTL core", run.dev->explain(e)));
         // an angle within the limits but beyond the sin/cos units' domain (|q| >= 2^10)
@@ -240,7 +301,8 @@ int cmd_fk(const std::vector<std::string>& args)
 {
     FkRun run;
     return run_command(
-        kCommand, args, {{"robot", true}, {"arith", true}, {"config", true}}, print_help,
+        kCommand, args, {{"robot", true}, {"arith", true}, {"config", true}, {"kernel", true}, {"ii", true}},
+        print_help,
         [&run](const Options& opts, std::string& error) { return configure(opts, run, error); }, kHeader,
         [&run](const std::vector<std::string>& fields) { return fk_row(run, fields); });
 }

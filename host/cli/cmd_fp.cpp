@@ -23,6 +23,7 @@
 #include "kh_ref_fp.hpp"
 #include "manifest.hpp"
 #include "options.hpp"
+#include "variant.hpp"
 
 namespace kh::cli {
 
@@ -166,7 +167,7 @@ bool configure(const Options& opts, FpRun& run, std::string& error)
         return false;
     }
     if (!(bus = child_bus(units.dir, unit->module, dir, what, &core.id, error)) ||
-        !(run.dev = Device::on_bus(core, std::move(bus), error))) {
+        !(run.dev = Device::on_bus(core, std::move(bus), batch_timeout_us(*unit), error))) {
         error = "--backend rtl: " + error;
         return false;
     }
@@ -224,7 +225,7 @@ RowResult fp_row(FpRun& run, const std::vector<std::string>& fields)
         if ((run.op == Op::kSin || run.op == Op::kCos) && !(std::fabs(m.value(a[0])) < 1024.0)) r = kh_fp_nan(f);
     } else {
         const uint64_t ab[1][2] = {{a[0], a[1]}};
-        const int e = kh_fp_op_fx(run.dev->get(), &run.unit, ab, 1, &r, kRtlTimeoutUs);
+        const int e = kh_fp_op_fx(run.dev->get(), &run.unit, ab, 1, &r, run.dev->timeout_us());
         if (e)
             return RowResult::internal("error", internal_failure(run.backend, "RTL unit", run.dev->explain(e)));
     }

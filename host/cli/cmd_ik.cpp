@@ -13,7 +13,9 @@
 #include "ik_leg.hpp"
 #include "ik_rtl.hpp"
 #include "kh_kernels.h"
+#include "manifest.hpp"
 #include "options.hpp"
+#include "variant.hpp"
 
 namespace kh::cli {
 
@@ -28,7 +30,7 @@ void print_help()
 {
     std::printf(
         "usage: kinhls ik [--l1 L1 --l2 L2] [--config NAME|FILE] [--units rad|1e-7]\n"
-        "                 [--backend model|rtl|ref] [--in FILE]\n"
+        "                 [--ii N] [--backend model|rtl|ref] [--in FILE]\n"
         "\n"
         "Biped leg inverse kinematics (docs/biped.md): the ten leg angles from the foot\n"
         "positions. Reads CSV rows from stdin (or --in FILE), numbers separated by commas and/or\n"
@@ -51,6 +53,12 @@ void print_help()
         "                     ik16 (16-bit, 4 fraction bits); or a spec such as\n"
         "                     specs/biped/ik16.json naming one of them\n"
         "  --units rad|1e-7   angles in radians (default) or integers in units of 1e-7 rad\n"
+        "  --ii N             the configuration's generated variant at initiation interval N\n"
+        "                     (a new input every N cycles; its IIs are listed if N is not one):\n"
+        "                     default the pipeline, II 1, compiled into this tool; another is\n"
+        "                     verilated on first use into the build tree's cache/. The model is\n"
+        "                     bit-exact with every variant: with --backend model or ref the\n"
+        "                     rows are the same at every N, which is checked as for rtl\n"
         "  --backend B        model (default): the bit-accurate C model; rtl: the generated\n"
         "                     pipelined core behind its AXI wrapper in Verilator (compiled\n"
         "                     into this tool); both run through libkinhls (docs/driver.md); ref: the\n"
@@ -105,14 +113,44 @@ bool configure(const Options& opts, IkRun& run, std::string& error)
     run.config = ik_configs().front();
     if (opts.has("config") && !resolve_ik_config(opts.value("config"), run.config, error))
         return false;
+    unsigned ii = 0;
+    if (!parse_ii(opts, ii, error))
+        return false;
+    // the configuration's core as rtl_gen built it: its variants and their IIs, checked on every
+    // backend so that an II is refused or taken alike
+    CoreChoice c;
+    if (ii || run.backend == Backend::kRtl) {
+        std::vector<CoreManifest> cores;
+        if (!read_cores(KH_GEN_DIR, cores, error))
+            return false;
+        for (const CoreManifest& m : cores)
+            if (m.kind == "biped" && m.name == run.config.name)
+                c.core = m;
+        if (c.core.name.empty()) {
+            error = std::string(KH_GEN_DIR) + "/cores.json: no biped core " + run.config.name;
+            return false;
+        }
+        c.variant = pick_variant(c.core, "pipe", ii, error);
+        if (c.variant.empty()) {
+            error = "--ii " + std::to_string(ii) + ": the biped core " + run.config.name + " has " + error;
+            return false;
+        }
+    }
     if (run.backend == Backend::kRef)
         return true;
     kh_core core;
     kh_core_biped(&core, run.config.cfg);
     if (run.backend == Backend::kModel)
         return (run.dev = Device::model(core, error)) != nullptr;
-    auto bus = make_ik_bus(run.config.name, &core.id, error);
-    return bus && (run.dev = Device::on_bus(core, std::move(bus), error)) != nullptr;
+    const CoreVariant& v = c.chosen();
+    // the pipeline is compiled in; another variant is verilated on first use, as fk's cores are
+    auto bus = c.variant == "pipe"
+                   ? make_ik_bus(run.config.name, &core.id, error)
+                   : child_bus(c.core.dir, v.module, built_core_cache(c.core),
+                               "the biped core " + c.core.name + ", variant " + c.variant + " (II " +
+                                   std::to_string(v.ii) + ")",
+                               &core.id, error);
+    return bus && (run.dev = Device::on_bus(core, std::move(bus), batch_timeout_us(v), error)) != nullptr;
 }
 
 // Both legs through the kernel (the C model or the simulated core, both through the driver). A
@@ -129,7 +167,7 @@ bool kernel_legs(IkRun& run, const LegInput legs[2], LegResult r[2], std::string
             codes[k] = kh_ik_leg_in{};
     }
     kh_ik_leg_out out[1][2];
-    const int e = kh_biped_fx(run.dev->get(), &c, &codes, 1, out, kRtlTimeoutUs);
+    const int e = kh_biped_fx(run.dev->get(), &c, &codes, 1, out, run.dev->timeout_us());
     if (e) {
         error = run.dev->explain(e);
         return false;
@@ -213,7 +251,7 @@ int cmd_ik(const std::vector<std::string>& args)
 {
     IkRun run;
     return run_command(
-        kCommand, args, {{"l1", true}, {"l2", true}, {"config", true}, {"units", true}}, print_help,
+        kCommand, args, {{"l1", true}, {"l2", true}, {"config", true}, {"units", true}, {"ii", true}}, print_help,
         [&run](const Options& opts, std::string& error) { return configure(opts, run, error); }, kHeader,
         [&run](const std::vector<std::string>& fields) { return ik_row(run, fields); });
 }

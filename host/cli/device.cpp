@@ -26,10 +26,12 @@ std::unique_ptr<Device> Device::model(const kh_core& core, std::string& error)
     return d;
 }
 
-std::unique_ptr<Device> Device::on_bus(const kh_core& core, std::unique_ptr<SimBus> sim, std::string& error)
+std::unique_ptr<Device> Device::on_bus(const kh_core& core, std::unique_ptr<SimBus> sim, uint32_t timeout_us,
+                                       std::string& error)
 {
     std::unique_ptr<Device> d(new Device);
     d->core_ = core;
+    d->timeout_us_ = timeout_us;
     d->sim_ = std::move(sim);
     const kh_bus bus = d->sim_->bus();
     const int e = kh_open_bus(&d->dev_, &d->core_, &bus);

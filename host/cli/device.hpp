@@ -25,8 +25,12 @@ class Device {
 public:
     // core: the layout (kh_kernels.h kh_core_*) with its model; for a bus, core.id is the wrapper's
     static std::unique_ptr<Device> model(const kh_core& core, std::string& error);
-    static std::unique_ptr<Device> on_bus(const kh_core& core, std::unique_ptr<SimBus> sim, std::string& error);
+    // timeout_us: how long a batch may take on this device (batch_timeout_us of its variant)
+    static std::unique_ptr<Device> on_bus(const kh_core& core, std::unique_ptr<SimBus> sim, uint32_t timeout_us,
+                                          std::string& error);
     kh_dev* get() { return &dev_; }
+    // what the batch calls pass as their timeout: the bus's, or 0 for the model (which never waits)
+    uint32_t timeout_us() const { return timeout_us_; }
     // code (a kh_* error) and what the bus said, for a row's message
     std::string explain(int code) const;
 
@@ -34,12 +38,9 @@ private:
     Device() = default;
     kh_core core_{};
     kh_dev dev_{};
+    uint32_t timeout_us_ = 0;
     std::unique_ptr<SimBus> sim_;
 };
-
-// Simulated time the driver waits for a batch before it reports a timeout: 10^6 cycles of the
-// simulated device's 100 MHz clock (the deepest generated pipeline answers within 10^3).
-constexpr uint32_t kRtlTimeoutUs = 10000;
 
 // The bus wrapper of a generated core (python3 -m rtl_gen axi CORE_DIR --out DIR/axi) verilated
 // into DIR/rtl on first use around host/cli/rtl_bus_server.cpp, started as a child process.

@@ -39,7 +39,7 @@ bool parse_fp_arith(const std::string& arith, kh_fp_fmt& f, std::string& error)
 }
 
 bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig& cfg, std::string& error,
-                  std::string* gen_dir)
+                  CoreChoice* core, unsigned ii)
 {
     std::string robot_text;
     if (!slurp(robot_file, robot_text)) {
@@ -79,13 +79,40 @@ bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig&
             return false;
         }
     }
-    if (gen_dir) {
-        CoreManifest core;
-        if (!read_single_core((dir / "gen").string(), core, error)) {
-            error = "the kernel cache " + dir.string() + " is incomplete (" + error + "); delete it and try again";
+    if (core) {
+        const auto incomplete = [&](const fs::path& d) {
+            error = "the kernel cache " + d.string() + " is incomplete (" + error + "); delete it and try again";
             return false;
+        };
+        core->cache_dir = dir.string();
+        if (!read_single_core((dir / "gen").string(), core->core, error))
+            return incomplete(dir);
+        std::string why;
+        core->variant = pick_variant(core->core, "pipe", ii, why);
+        if (core->variant.empty()) {
+            // the generator builds the chain at any II: at one the cache lacks, into a directory
+            // of its own beside the pipeline's, so that no file a running kinhls uses is rewritten
+            const fs::path sub = dir / ("ii" + std::to_string(ii));
+            const DirLock lock(sub.string());
+            if (!fs::exists(sub / "gen" / "index.json")) {
+                std::fprintf(stderr,
+                             "kinhls: fk: generating the (%u,%u) floating-point DH chain of %s at II %u (rtl_gen, cached in %s)\n",
+                             unsigned(f.e), unsigned(f.m), robot_file.c_str(), ii, sub.c_str());
+                if (!run_rtl_gen("fpdh --rtl --fmt " + shell_quote((dir / (name + ".json")).string()) + " --robot " +
+                                     shell_quote(robot_file) + " --ii " + std::to_string(ii) + " --out " +
+                                     shell_quote((sub / "gen").string()),
+                                 (sub / "rtl_gen.log").string(), error))
+                    return false;
+            }
+            core->cache_dir = sub.string();
+            if (!read_single_core((sub / "gen").string(), core->core, error))
+                return incomplete(sub);
+            core->variant = pick_variant(core->core, "pipe", ii, error);
+            if (core->variant.empty()) {
+                error = "--ii " + std::to_string(ii) + ": the generator made " + error;
+                return false;
+            }
         }
-        *gen_dir = core.dir;
     }
     return fp_dh_config_from_file(done.string(), cfg, error);
 }

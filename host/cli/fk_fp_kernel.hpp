@@ -8,6 +8,7 @@
 
 #include "kh_fp.h"
 #include "kh_fp_dh_config.hpp"
+#include "variant.hpp"
 
 namespace kh::cli {
 
@@ -16,8 +17,9 @@ namespace kh::cli {
 bool parse_fp_arith(const std::string& arith, kh_fp_fmt& f, std::string& error);
 
 // The configuration of robot_file in f; false with a message for the user. The cache holds the
-// chain's RTL too (rtl_gen fpdh --rtl); with gen_dir, *gen_dir receives its directory.
+// chain's RTL too (rtl_gen fpdh --rtl); with core, *core receives the variant at II ii (0: the
+// pipeline), which a II the cache does not hold yet is generated for (rtl_gen fpdh --rtl --ii).
 bool fk_fp_kernel(const std::string& robot_file, const kh_fp_fmt& f, FpDhConfig& cfg, std::string& error,
-                  std::string* gen_dir = nullptr);
+                  CoreChoice* core = nullptr, unsigned ii = 0);
 
 }  // namespace kh::cli
