@@ -17,6 +17,18 @@ iis() {
 m = json.load(open(sys.argv[1] + "/manifest.json"))
 print(", ".join(str(i) for i in sorted({v["ii"] for v in m["variants"].values() if v["layout"] == sys.argv[2]})))' "$1" "$2"
 }
+# verilated MODULE DIR...: a simulated device of MODULE was built in one of the cache's DIRs (its
+# generated source names the module; the executable beside it)
+verilated() {
+    local mod=$1 d f
+    shift
+    for d in "$@"; do
+        for f in "$d"/*.cpp; do
+            grep -q "the simulated device of $mod\$" "$f" 2>/dev/null && [ -x "${f%.cpp}" ] && return 0
+        done
+    done
+    return 1
+}
 # differs A B: the data rows of files A and B are not all equal (two kernels really were compared)
 differs() { ! cmp -s "$1" "$2"; }
 
@@ -142,9 +154,10 @@ m = json.load(open(sys.argv[1] + "/manifest.json"))
 print(*[v["module"] for v in m["variants"].values() if v["layout"] == "fk5" and v["ii"] == int(sys.argv[2])])' "$GEN/fp/fp24" "$LAST")
     run "$CLOSED_ROWS" fk --robot sanchez5 --arith fp:6,17 --kernel closed --backend rtl --ii "$LAST"
     # the message comes on the first run only; the simulated device of that module is in the
-    # cache (build/<tree>/cache, beside gen/) either way: its source names the module
+    # cache (build/<tree>/cache, beside gen/) either way: its source names the module (a
+    # device built by an earlier server's sources may be there too)
     [ $rc -eq 0 ] && cmp -s "$T/out" "$T/closed24" && { [ ! -s "$T/err" ] || grep -q "building the closed form in fp24, variant .* (II $LAST)" "$T/err"; } \
-        && dev=$(grep -l "the simulated device of $MOD\$" "$GEN"/../cache/fp/fp24-*/rtl/*.cpp) && [ -x "${dev%.cpp}" ] \
+        && verilated "$MOD" "$GEN"/../cache/fp/fp24-*/rtl \
         && pass "fk --kernel closed --ii $LAST --backend rtl: $MOD verilated, rows bit for bit the default's" \
         || fail "closed --ii $LAST rtl (rc $rc)"
 fi
