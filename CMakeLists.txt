@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(KH_WITH_RTL "Build the Verilator cosimulation (needs verilator)" ON)
-option(KH_COSIM_ALL_II "Cosimulate every robot's DH dataflow-graph variants, not only the PUMA 560's" OFF)
+option(KH_COSIM_ALL_II "Cosimulate every core's dataflow-graph variants, not only cv32's, ik8's and puma560_d12's" OFF)
 option(KH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KH_FUZZ "libFuzzer targets only (clang; make fuzz): tests/fuzz" OFF)
 option(KH_CROSS "Cross build (a toolchain file from cmake/toolchains/): C models, driver, portable tests" OFF)

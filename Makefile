@@ -7,8 +7,8 @@
 #                 manifests); hls/ as C99 and C++17, -Werror;
 #                 hls/ held to the HLS subset (scripts/hls_check.py)
 #   make synth    CORE=<core> [VARIANT=pipe|fold]: Yosys gate count and ECP5 P&R -> build/synth
-#   make test-long  the cosimulations with 10M vectors each (the default is 10^5), every robot's
-#                 DH dataflow-graph variants among them
+#   make test-long  the cosimulations with 10M vectors each (the default is 10^5), every core's
+#                 dataflow-graph variants among them
 #   make fuzz     the libFuzzer targets of tests/fuzz, FUZZ_TIME (60) seconds each
 #   make test-cross the C models and the driver for arm, aarch64, riscv64 (under qemu) and a
 #                 Cortex-M4 archive without libm (scripts/test_cross.sh; not part of make test)

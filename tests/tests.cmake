@@ -62,6 +62,11 @@ if(KH_WITH_RTL)
       set(mode_id 2)
     endif()
     foreach(variant ${KH_CORE_${core}_VARIANTS})
+      # the dataflow graph's ii<N> variants of cv32 in `make test` (1, 2, a middle II and seq);
+      # every core's with KH_COSIM_ALL_II (make test-long): each is one more model to build
+      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT core STREQUAL "cv32")
+        continue()
+      endif()
       set(t cosim_cordic_${core}_${variant})
       set(top ${KH_CORE_${core}_${variant}_MODULE})
       add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_cordic_cosim.cpp)
@@ -105,11 +110,11 @@ if(KH_WITH_RTL)
       string(APPEND drive "KH_Q(${j})")
     endforeach()
     # pipe and fold always; serial, cfr and the dataflow graph's ii<N> where the spec asks for
-    # them. The graph variants of one robot (seed 001's PUMA 560) in `make test`: every robot's
-    # at each of a spec's IIs would be 32 more models to build, past the 20 minutes;
-    # KH_COSIM_ALL_II (make test-long) builds them all.
+    # them. The graph variants of one robot and spec (seed 001's PUMA 560 at d12) in `make
+    # test`: every robot's at each of both specs' IIs would be 20 more models to build, past the
+    # 20 minutes; KH_COSIM_ALL_II (make test-long) builds them all.
     foreach(variant ${KH_CORE_${k}_VARIANTS})
-      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT KH_CORE_${k}_P_robot STREQUAL "puma560")
+      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT k STREQUAL "puma560_d12")
         continue()
       endif()
       set(t cosim_dh_${k}_${variant})
