@@ -6,7 +6,10 @@
 #   make lint     verilator --lint-only -Wall on every generated core and bus wrapper (their
 #                 manifests); hls/ as C99 and C++17, -Werror;
 #                 hls/ held to the HLS subset (scripts/hls_check.py)
-#   make synth    CORE=<core> [VARIANT=pipe|fold]: Yosys gate count and ECP5 P&R -> build/synth
+#   make synth    CORE=<core> [VARIANT=pipe|fold|...] [II=<n>]: Yosys gate count and ECP5 P&R of
+#                 one variant -> build/synth; II=<n> takes the variant whose manifest II is n (of
+#                 several, the kernel's and the first in the manifest, said on stderr; of none,
+#                 exit 2 and the IIs the core has)
 #   make test-long  the cosimulations with 10M vectors each (the default is 10^5)
 #   make fuzz     the libFuzzer targets of tests/fuzz, FUZZ_TIME (60) seconds each
 #   make test-cross the C models and the driver for arm, aarch64, riscv64 (under qemu) and a
@@ -18,7 +21,8 @@ JOBS ?= $(shell nproc)
 PY ?= python3
 CORE ?= cv32
 SPEED ?= 8
-VARIANT ?= pipe
+VARIANT ?=
+II ?=
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 GEN_INC = $(addprefix -I,$(BUILD)/gen/ $(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/ $(BUILD)/gen/fp/))
@@ -82,7 +86,8 @@ lint: rtl
 	$(PY) scripts/hls_check.py hls/
 
 synth: rtl
-	$(PY) scripts/synth.py --core $(CORE) --variant $(VARIANT) --speed $(SPEED) --build $(BUILD)
+	$(PY) scripts/synth.py --core $(CORE) $(if $(VARIANT),--variant $(VARIANT)) $(if $(II),--ii $(II)) \
+	  --speed $(SPEED) --build $(BUILD)
 
 # benchmarks, not tests: results/s of the C models, the references and the Verilated cores on this
 # CPU, and instructions per item under callgrind; summary in $(BUILD)/bench/BENCH.md
