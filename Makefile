@@ -10,6 +10,10 @@
 #                 one variant -> build/synth; II=<n> takes the variant whose manifest II is n (of
 #                 several, the kernel's and the first in the manifest, said on stderr; of none,
 #                 exit 2 and the IIs the core has)
+#   make pareto   CORE=<core> [POINTS=<variants or IIs>] [DASK_SCHEDULER=<address>]: synth of
+#                 each II/variant point of the core's kernel through Dask distributed, and the
+#                 area-throughput front -> results/pareto/<core>.json, .csv (scripts/pareto.py;
+#                 PARETO_FLAGS= passes e.g. --freq 100 --no-generic --one-yosys)
 #   make test-long  the cosimulations with 10M vectors each (the default is 10^5)
 #   make fuzz     the libFuzzer targets of tests/fuzz, FUZZ_TIME (60) seconds each
 #   make test-cross the C models and the driver for arm, aarch64, riscv64 (under qemu) and a
@@ -23,12 +27,15 @@ CORE ?= cv32
 SPEED ?= 8
 VARIANT ?=
 II ?=
+POINTS ?=
+DASK_SCHEDULER ?=
+PARETO_FLAGS ?=
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 GEN_INC = $(addprefix -I,$(BUILD)/gen/ $(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/ $(BUILD)/gen/fp/))
 STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 
-.PHONY: all build run test test-unit test-cosim test-sanitize test-long fuzz test-cross rtl lint synth synth-all bench report deps clean
+.PHONY: all build run test test-unit test-cosim test-sanitize test-long fuzz test-cross rtl lint synth synth-all pareto bench report deps clean
 
 all: build
 
@@ -88,6 +95,12 @@ lint: rtl
 synth: rtl
 	$(PY) scripts/synth.py --core $(CORE) $(if $(VARIANT),--variant $(VARIANT)) $(if $(II),--ii $(II)) \
 	  --speed $(SPEED) --build $(BUILD)
+
+# the sweep's tasks run on Dask distributed (build/venv): a LocalCluster sized to this machine's
+# memory, or the scheduler at DASK_SCHEDULER
+pareto: rtl
+	$(BUILD)/venv/bin/python scripts/pareto.py --core $(CORE) $(if $(POINTS),--points "$(POINTS)") \
+	  $(if $(DASK_SCHEDULER),--scheduler $(DASK_SCHEDULER)) --speed $(SPEED) --build $(BUILD) $(PARETO_FLAGS)
 
 # benchmarks, not tests: results/s of the C models, the references and the Verilated cores on this
 # CPU, and instructions per item under callgrind; summary in $(BUILD)/bench/BENCH.md

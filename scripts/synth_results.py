@@ -2,12 +2,16 @@
 
 A result is a build/synth/*.json written by scripts/synth.py, or a kept copy of one under
 results/synth/ (place and route of the large kernels takes up to two hours, longer than make
-report may run). A result counts only while its fingerprint (synth.py: the sources' code, the
-wrapper, the tools' versions and options) equals the one the current sources give.
+report may run), or a point of a sweep in results/pareto/<core>.json (scripts/pareto.py keeps each
+point's synth.py result there). A result counts only while its fingerprint (synth.py: the
+sources' code, the wrapper, the tools' versions and options) equals the one the current sources
+give.
 
     current(build, core, variant) -> {"generic": {...} | None, "ecp5": {...} | None,
                                       "from": {"generic": (path, measured), "ecp5": (...)}}
     seeds(build, core, variant) -> [1, 2, ...]: the placer seeds with a current ECP5 result
+    stands(build, core, variant, result) -> whether that result stands for the sources now
+    by_fingerprint(build, core, fingerprint) -> (path, result) of the newest with it, or None
 """
 import glob
 import json
@@ -17,17 +21,27 @@ import synth
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 KEPT = os.path.join(TOP, "results", "synth")
+PARETO = os.path.join(TOP, "results", "pareto")
+
+
+def _load(p):
+    try:
+        return json.load(open(p))
+    except (OSError, json.JSONDecodeError):
+        return None
 
 
 def _candidates(build, core):
     for d in (os.path.join(build, "synth"), KEPT):
         for p in glob.glob(os.path.join(d, f"{core}_*.json")):
-            try:
-                j = json.load(open(p))
-            except (OSError, json.JSONDecodeError):
-                continue
-            if j.get("core") == core and "fingerprint" in j:
+            j = _load(p)
+            if j and j.get("core") == core and "fingerprint" in j:
                 yield p, j
+    p = os.path.join(PARETO, f"{core}.json")
+    for pt in (_load(p) or {}).get("points", []):
+        j = pt.get("synth") or {}
+        if j.get("core") == core and "fingerprint" in j:
+            yield p, j
 
 
 _TOOLS = {}
@@ -56,6 +70,25 @@ def current(build, core, variant, speed=8, seed=1):
                 best["from"][part] = (p, j["measured"])
                 best["latency_cycles"], best["ii_cycles"] = j["latency_cycles"], j["ii_cycles"]
     return best
+
+
+def stands(build, core, variant, j):
+    """Whether result j of core/variant stands for the sources as they are now, with its own
+    options and the tools installed now (False when the core has no such variant any more)."""
+    cores = synth.read_cores(os.path.join(build, "gen"))
+    if core not in cores or variant not in cores[core][1].variants:
+        return False
+    meta, top, verilog = synth.sources(build, core, variant)
+    return j.get("module") == top and \
+        synth.fingerprint(verilog, meta, top, {**j["options"], **tools(build)}) == j.get("fingerprint")
+
+
+def by_fingerprint(build, core, fingerprint):
+    """(path, result) of the newest stored result of core with this fingerprint, or None: the
+    same fingerprint is the same sources, wrapper, options and tools, so its numbers are what a
+    new run would measure."""
+    hits = [(p, j) for p, j in _candidates(build, core) if j["fingerprint"] == fingerprint]
+    return max(hits, key=lambda pj: pj[1].get("measured", "")) if hits else None
 
 
 def seeds(build, core, variant, speed=8):
@@ -101,9 +134,15 @@ def where(r, build):
     """Where a result's numbers come from, for a table's note."""
     out = []
     for p, t in sorted(set(r["from"].values())):
-        out.append(f"{'kept in results/synth' if not p.startswith(os.path.join(build, 'synth')) else 'build/synth'}, "
-                   f"{t}")
+        out.append(f"{origin(p, build)}, {t}")
     return "; ".join(out)
+
+
+def origin(path, build):
+    """Which store a result's path is in: build/synth, results/synth or results/pareto."""
+    if path.startswith(os.path.join(build, "synth")):
+        return "build/synth"
+    return "kept in results/pareto" if path.startswith(PARETO) else "kept in results/synth"
 
 
 def every_core(build):
