@@ -18,6 +18,8 @@ import sys
 import tempfile
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+import progress  # noqa: E402
 CASES = [("biped_model", "kh_count_biped_model", "biped IK (both legs)", "C model ik8 (fixed point)"),
          ("biped_double", "kh_count_biped_double", "biped IK (both legs)", "double + libm (seed 000 formulas)"),
          ("dh_model", "kh_count_dh_model", "DH FK, ur5 (full pose)", "C model d32 (fixed point)"),
@@ -45,8 +47,10 @@ def main():
     a = ap.parse_args()
     exe = os.path.join(a.build, "release", "bin", "insn_count")
     rows = []
+    prog = progress.Progress("insn_count", len(CASES))
     for case, fn, kernel, what in CASES:
-        ir = count(exe, case, fn, a.items)
+        with prog.step(f"{case} under callgrind"):
+            ir = count(exe, case, fn, a.items)
         rows.append({"case": case, "kernel": kernel, "implementation": what, "items": a.items,
                      "instructions": ir, "per_item": ir / a.items})
     os.makedirs(os.path.join(a.build, "bench"), exist_ok=True)

@@ -24,6 +24,7 @@ import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
+import progress  # noqa: E402
 import synth  # noqa: E402
 import synth_results  # noqa: E402
 
@@ -38,15 +39,28 @@ def longest_first(build):
     together. The width is the generator's (the core's description)."""
     def key(cv):
         core, variant = cv
-        return (variant != "pipe", -synth.find_meta(build, core)[1].get("width", 0), core)
+        return (variant != "pipe", -synth.find_core(build, core)[1].params.get("width", 0), core)
     return key
 
 
-def run_one(build, core, variant):
+def run_one(build, core, variant, prog):
+    """synth.py on one core; its progress (stderr) goes through, its summary line (stdout) is kept
+    for a failure's message."""
+    prog.begin(f"{core} {variant}")
     r = subprocess.run([sys.executable, os.path.join(TOP, "scripts", "synth.py"), "--core", core, "--variant",
-                        variant, "--build", build], capture_output=True, text=True)
+                        variant, "--build", build], stdout=subprocess.PIPE, text=True)
     if r.returncode != 0:
-        sys.exit(f"report_synth: synth.py {core} {variant} failed:\n{r.stdout[-1000:]}{r.stderr[-1000:]}")
+        sys.exit(f"report_synth: synth.py {core} {variant} failed ({r.returncode}; its messages above)")
+
+
+class Started(progress.Progress):
+    """k of N for jobs that run side by side: each says when it begins; synth.py reports its steps."""
+
+    def begin(self, what):
+        with progress._LOCK:
+            self.k += 1
+            k = self.k
+        self.say(f"synthesis {k} of {self.total} begins ({what})")
 
 
 def placed_here(build, core, variant):
@@ -66,8 +80,11 @@ def main():
     if not a.no_run:
         todo = sorted(((c, v) for k, c, v in cores if k in QUICK and (c, v) not in KEPT_ONLY
                        and not placed_here(build, c, v)), key=longest_first(build))
+        prog = Started("report_synth", len(todo))
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
-            list(ex.map(lambda cv: run_one(build, *cv), todo))
+            list(ex.map(lambda cv: run_one(build, *cv, prog), todo))
+        if todo:
+            prog.done(f"{len(todo)} syntheses")
     rows, kept, missing = [], set(), []
     print("## Synthesis: every core and variant\n")
     print("Yosys 0.23 generic gates (GE = NAND + 0.5 NOT + 6 FF, flip-flops included) and the ECP5 "
