@@ -18,7 +18,10 @@ Sections, each measured by this run unless it says where its numbers come from:
        Verilated cores (make bench);
      - latency_fmax.png: latency in cycles and in ns against Fmax, every placed core;
      - cordic_iterations.png, cordic_pareto.png: the design-space sweep of scripts/sweep_cordic.py
-       (rtl_gen writes every point; accuracy of the C model, area of the pipelined core).
+       (rtl_gen writes every point; accuracy of the C model, area of the pipelined core);
+     - pareto_<core>.png and a table per core: the area-throughput fronts of make pareto kept in
+       results/pareto/, the points whose fingerprints match (report_pareto.py).
+On stderr: the step that runs, k of N, and the time so far, again every minute.
 """
 import argparse
 import json
@@ -37,15 +40,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
+import progress  # noqa: E402
 import report_cores  # noqa: E402
+import report_pareto  # noqa: E402
 import report_run  # noqa: E402
 
 
 def run_script(name, build):
+    """A section script's Markdown (its stdout); its stderr, progress included, goes through."""
     r = subprocess.run([sys.executable, os.path.join(TOP, "scripts", name), "--build", build],
-                       capture_output=True, text=True)
+                       stdout=subprocess.PIPE, text=True)
     if r.returncode != 0:
-        sys.exit("report: %s failed:\n%s" % (name, r.stderr[-2000:]))
+        sys.exit("report: %s failed (%d; its messages above)" % (name, r.returncode))
     return r.stdout
 
 
@@ -259,30 +265,39 @@ def main():
              "Written by `make report` (scripts/report.py). Every number of ours below was measured "
              "by that run; the seeds' and the peers' numbers are quoted from the papers, as each "
              "table says.\n"]
+    prog = progress.Progress("report", 12)
     # the synthesis runs first: the seed tables show its results (build/synth) in their own
     # columns, and before it a clean build has none to show
-    synth_table = run_script("report_synth.py", build)
+    with prog.step("synthesis of the quick set, report_synth.py"):
+        synth_table = run_script("report_synth.py", build)
     for s in ("report_cores.py", "report_biped.py", "report_dh.py", "report_fp.py"):
-        parts.append(run_script(s, build))
+        with prog.step(s):
+            parts.append(run_script(s, build))
     parts.append(synth_table)
-    parts.append(run_script("report_cosim.py", build))
+    with prog.step("cosimulation counts, report_cosim.py"):
+        parts.append(run_script("report_cosim.py", build))
     bench = os.path.join(build, "bench", "BENCH.md")
     if os.path.exists(bench):
         parts.append(open(bench).read().replace("# make bench", "## make bench", 1))
-    stats = biped_errors(build, a.rows, out_dir)
+    with prog.step("plot of the biped IK's errors"):
+        stats = biped_errors(build, a.rows, out_dir)
     parts.append("## Plots\n")
     parts.append("![biped errors](biped_errors.png)\n")
     parts.append("| angles | n | largest error (rad) |\n|---|---|---|")
     parts.extend("| %s | %d | %.3g |" % s for s in stats)
     parts.append("")
-    cordic_accuracy(build, out_dir)
+    with prog.step("plot of the CORDIC accuracy"):
+        cordic_accuracy(build, out_dir)
     parts.append("![CORDIC accuracy](cordic_accuracy.png)\n")
-    throughput(build, out_dir)
+    with prog.step("plot of the throughput"):
+        throughput(build, out_dir)
     parts.append("![throughput](throughput.png)\n")
-    n = latency_fmax(build, out_dir)
+    with prog.step("plot of latency against Fmax"):
+        n = latency_fmax(build, out_dir)
     parts.append("![latency against Fmax](latency_fmax.png)\n")
     parts.append("(%d placed cores from the synthesis table above.)\n" % n)
-    pts, front = sweep(build, out_dir)
+    with prog.step("the CORDIC design-space sweep, sweep_cordic.py"):
+        pts, front = sweep(build, out_dir)
     parts.append("### CORDIC design space\n")
     parts.append("scripts/sweep_cordic.py generated %d circular vectoring cores with rtl_gen (word width W "
                  "%s, iterations 4 to W + 2) and measured each: the C model against long double, and the "
@@ -294,9 +309,12 @@ def main():
     parts.extend("| %d | %d | %.0f | %d | %.3g | %.3g |" % (p["width"], p["iterations"], p["ge"], p["latency_cycles"],
                                                          p["max_angle_rad"], p["max_mag_lsb"]) for p in front)
     parts.append("\nThe Pareto front above: no other point of the sweep is both smaller and more accurate.\n")
+    with prog.step("the area-throughput fronts, report_pareto.py"):
+        parts.append(report_pareto.section(build, out_dir))
     with open(os.path.join(out_dir, "REPORT.md"), "w") as f:
         f.write("\n".join(parts) + "\n")
     print("report: %s" % os.path.join(out_dir, "REPORT.md"))
+    prog.done()
 
 
 if __name__ == "__main__":
