@@ -391,6 +391,21 @@ add_test(NAME rtl_gen_pytest
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/gen
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(rtl_gen_pytest PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}")
+# the synthesis sweep (scripts/pareto.py) and synth.py's II choice, with fake syntheses on a tree
+# of small generated cores; the build venv's python, which has Dask distributed (scripts/deps.sh)
+set(KH_VENV_PYTHON ${CMAKE_SOURCE_DIR}/build/venv/bin/python)
+foreach(t IN ITEMS "pareto_front_is_the_points_no_other_beats_on_lut4_and_results_per_s:FrontTest"
+                   "synth_ii_takes_the_variant_of_that_ii_and_exits_2_without_one:SelectTest"
+                   "pareto_rerun_with_unchanged_fingerprints_synthesizes_nothing:CacheTest"
+                   "pareto_report_shows_kept_points_only_while_fingerprints_match:ReportTest"
+                   "pareto_points_run_as_tasks_of_a_dask_localcluster:DaskTest")
+  string(REPLACE ":" ";" t "${t}")
+  list(GET t 0 name)
+  list(GET t 1 case)
+  add_test(NAME ${name} COMMAND ${KH_VENV_PYTHON} -m unittest -v test_pareto.${case}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/synth)
+  set_tests_properties(${name} PROPERTIES LABELS "scripts" TIMEOUT 120)
+endforeach()
 # the generator's floating-point spec: bad values refused; round_stages' cycle per operator
 add_test(NAME rtl_gen_fp_spec COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/fp_spec.sh ${Python3_EXECUTABLE}
          ${CMAKE_SOURCE_DIR})
