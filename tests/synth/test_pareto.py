@@ -83,14 +83,16 @@ def in_process():
 class FrontTest(unittest.TestCase):
     def test_front_is_exactly_the_points_no_other_has_fewer_lut4_and_more_results(self):
         # worked by hand: b and its twin d tie (neither beats the other), c loses to b on both,
-        # g loses to a on results at equal area, e has no place-and-route result
+        # g loses to a on results at equal area, h to b on area at equal results, e has no
+        # place-and-route result
         pts = {"a": (100, 1e6), "b": (200, 5e6), "c": (300, 4e6), "d": (200, 5e6), "e": (150, None),
-               "f": (400, 2e7), "g": (100, 0.5e6)}
+               "f": (400, 2e7), "g": (100, 0.5e6), "h": (250, 5e6)}
         points = [{"variant": k, "lut4": a, "results_per_s": r} for k, (a, r) in pts.items()]
         on = {points[i]["variant"] for i in pareto.front(points)}
         self.assertEqual(on, {"a", "b", "d", "f"})
         marked = {p["variant"]: p["on_front"] for p in pareto.mark_front(points)}
-        self.assertEqual(marked, {"a": True, "b": True, "c": False, "d": True, "e": None, "f": True, "g": False})
+        self.assertEqual(marked, {"a": True, "b": True, "c": False, "d": True, "e": None, "f": True, "g": False,
+                                  "h": False})
 
     def test_a_point_is_rated_by_fmax_over_ii_per_lut4_and_latency_in_ns(self):
         # 100 MHz at II 4: 25e6 results/s; over 2,000 LUT4 slots 12.5e6 per 1,000; 10 cycles 100 ns
