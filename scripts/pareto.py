@@ -123,12 +123,13 @@ def mark_front(points):
     return points
 
 
-def summary(res):
-    """A point of the front from a synth.py result (the result itself kept under "synth")."""
+def summary(res, variant):
+    """The point of variant from its synth.py result (the result itself kept under "synth"; its
+    own "variant" has synth.py's --tag, a point's has not)."""
     g, e = res.get("generic") or {}, res.get("ecp5") or {}
     fmax, ii, lat, lut = e.get("fmax_mhz"), res["ii_cycles"], res["latency_cycles"], e.get("lut4_total")
     rps = fmax * 1e6 / ii if fmax else None
-    return {"core": res["core"], "variant": res["variant"], "module": res["module"], "ii": ii,
+    return {"core": res["core"], "variant": variant, "module": res["module"], "ii": ii,
             "latency_cycles": lat, "latency_ns": round(lat * 1e3 / fmax, 2) if fmax else None,
             "ge": g.get("ge"), "lut4": lut, "ff": e.get("ff"), "mult18": e.get("mult18"), "fmax_mhz": fmax,
             **({"fmax_note": synth_results.fmax_cell(e)} if e and not fmax else {}),
@@ -287,7 +288,7 @@ def sweep(build, core, names, opts, argv, connect_to=lambda: connect(None), synt
                 with open(j["out"], "w") as f:
                     json.dump(got[j["variant"]], f, indent=2)
                 results[j["variant"]] = got[j["variant"]]
-    points = [summary(results[v]) for v in names if v in results]
+    points = [summary(results[v], v) for v in names if v in results]
     points += kept_points(build, core, names, out_dir, label)
     points.sort(key=lambda p: -p["ii"])
     write(core, mark_front(points), out_dir)

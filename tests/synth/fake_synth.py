@@ -58,8 +58,10 @@ def calls(build):
 
 
 def result(job, lut4, fmax, fingerprint=None):
-    """A result as synth.py writes one, with these numbers."""
-    return {"core": job["core"], "variant": job["variant"], "module": job["module"],
+    """A result as synth.py writes one, with these numbers (its variant with synth.py's --tag)."""
+    argv = job.get("argv", [])
+    tag = argv[argv.index("--tag") + 1] if "--tag" in argv else ""
+    return {"core": job["core"], "variant": job["variant"] + tag, "module": job["module"],
             "latency_cycles": 2 * job["ii"] + 3, "ii_cycles": job["ii"],
             "options": {"generic": True, "ecp5": True, "freq": 150.0, "seed": 1, "speed": 8, "router": "router1",
                         **TOOLS},

@@ -60,7 +60,7 @@ class Tree(unittest.TestCase):
     def tearDown(self):
         self.tmp.cleanup()
 
-    def sweep(self, names, synthesize=fake_synth.synthesize, connect_to=None):
+    def sweep(self, names, synthesize=fake_synth.synthesize, connect_to=None, argv=ARGV):
         """pareto.sweep on this tree: (points, errors, stderr, times connect_to was called)."""
         opened = []
 
@@ -69,7 +69,7 @@ class Tree(unittest.TestCase):
             return (connect_to or in_process)()
         err = io.StringIO()
         with contextlib.redirect_stderr(err):
-            points, errors = pareto.sweep(self.build, "tiny", names, OPTS, ARGV, connect_to=connect,
+            points, errors = pareto.sweep(self.build, "tiny", names, OPTS, argv, connect_to=connect,
                                           synthesize=synthesize, out_dir=self.out)
         return points, errors, err.getvalue(), len(opened)
 
@@ -99,7 +99,7 @@ class FrontTest(unittest.TestCase):
         job = {"core": "tiny", "variant": "ii4", "module": "m", "ii": 4, "fingerprint": "f" * 64}
         res = fake_synth.result(job, 2000, 100.0)
         res["latency_cycles"] = 10
-        p = pareto.summary(res)
+        p = pareto.summary(res, "ii4")
         self.assertEqual((p["results_per_s"], p["results_per_s_per_klut4"], p["latency_ns"]), (25e6, 12.5e6, 100.0))
         self.assertEqual((p["lut4"], p["ff"], p["ge"], p["seed"]), (2000, 1000, 20000.0, 1))
 
@@ -107,7 +107,7 @@ class FrontTest(unittest.TestCase):
         job = {"core": "tiny", "variant": "pipe", "module": "m", "ii": 1, "fingerprint": "f" * 64}
         res = fake_synth.result(job, 90000, None)
         res["ecp5"]["error"] = "Design utilisation exceeds the device"
-        p = pareto.mark_front([pareto.summary(res)])[0]
+        p = pareto.mark_front([pareto.summary(res, "pipe")])[0]
         self.assertIsNone(p["results_per_s"])
         self.assertIsNone(p["on_front"])
         self.assertIn("does not fit", p["fmax_note"])
@@ -208,6 +208,15 @@ class CacheTest(Tree):
         csv = read(os.path.join(self.out, "tiny.csv")).splitlines()
         self.assertEqual(csv[0].split(","), pareto.COLUMNS)
         self.assertEqual(len(csv), 3)
+
+
+    def test_points_of_another_placer_seed_keep_their_variant_names_and_their_cache(self):
+        argv = ARGV + ["--tag", "_s2"]  # what pareto.synth_argv gives synth.py for --seed 2
+        self.sweep(["fold"], argv=argv)
+        self.assertTrue(os.path.exists(os.path.join(self.build, "synth", "tiny_fold_s2.json")))
+        points, _, err, _ = self.sweep(["pipe", "fold"], argv=argv)
+        self.assertEqual([p["variant"] for p in points], ["fold", "pipe"])
+        self.assertEqual(err.count(" cached, fingerprint "), 1)
 
 
 class ReportTest(Tree):
