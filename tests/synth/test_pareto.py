@@ -250,8 +250,8 @@ class DaskTest(Tree):
         cls.cluster.close()
 
     def client(self):
-        from distributed import Client
-        return Client(self.cluster.scheduler_address), None  # sweep closes the client, the cluster stays
+        # as --scheduler ADDRESS: sweep closes this client, the cluster stays for the next test
+        return pareto.connect(self.cluster.scheduler_address)
 
     def test_points_run_in_worker_processes_and_their_results_make_the_front(self):
         points, errors, err, _ = self.sweep(["fold", "ii3", "pipe"], connect_to=self.client)
