@@ -9,7 +9,7 @@
 #   make synth    CORE=<core> [VARIANT=pipe|fold|...] [II=<n>]: Yosys gate count and ECP5 P&R of
 #                 one variant -> build/synth; II=<n> takes the variant whose manifest II is n (of
 #                 several, the kernel's and the first in the manifest, said on stderr; of none,
-#                 exit 2 and the IIs the core has)
+#                 exit 2 and the IIs the core has); SYNTH_FLAGS= passes e.g. --one-yosys --freq 100
 #   make pareto   CORE=<core> [POINTS=<variants or IIs>] [DASK_SCHEDULER=<address>]: synth of
 #                 each II/variant point of the core's kernel through Dask distributed, and the
 #                 area-throughput front -> results/pareto/<core>.json, .csv (scripts/pareto.py;
@@ -27,6 +27,7 @@ CORE ?= cv32
 SPEED ?= 8
 VARIANT ?=
 II ?=
+SYNTH_FLAGS ?=
 POINTS ?=
 DASK_SCHEDULER ?=
 PARETO_FLAGS ?=
@@ -94,7 +95,7 @@ lint: rtl
 
 synth: rtl
 	$(PY) scripts/synth.py --core $(CORE) $(if $(VARIANT),--variant $(VARIANT)) $(if $(II),--ii $(II)) \
-	  --speed $(SPEED) --build $(BUILD)
+	  --speed $(SPEED) --build $(BUILD) $(SYNTH_FLAGS)
 
 # the sweep's tasks run on Dask distributed (build/venv): a LocalCluster sized to this machine's
 # memory, or the scheduler at DASK_SCHEDULER
@@ -118,7 +119,7 @@ report: bench rtl
 	$(BUILD)/venv/bin/python scripts/report.py --build $(BUILD)
 
 synth-all: rtl
-	$(PY) scripts/synth.py --all --build $(BUILD)
+	$(PY) scripts/synth.py --all --build $(BUILD) $(SYNTH_FLAGS)
 
 clean:
 	rm -rf $(BUILD)/release $(BUILD)/asan $(BUILD)/gen $(BUILD)/bin $(BUILD)/synth $(BUILD)/cross
