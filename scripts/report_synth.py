@@ -90,7 +90,7 @@ def main():
     print("Yosys 0.23 generic gates (GE = NAND + 0.5 NOT + 6 FF, flip-flops included) and the ECP5 "
           "LFE5U-85F-8 through nextpnr-ecp5 (LUT4 slots = LUT4 + 2 CCU2C, core inside an "
           "out-of-context register wrapper, placer seed 1; scripts/synth.py). Results/s = Fmax / II. "
-          "A row marked * was not placed by this run: it shows a result kept in results/synth/ "
+          "A row marked * was not placed by this run: it shows a result kept in results/synth/ or results/pareto/ "
           "(its date), whose fingerprint shows that the sources, the tools and the options are "
           "the same as now.\n")
     print("| kind | core | variant | GE | LUT4 slots | FF | MULT18 | Fmax (MHz) | target | latency (cycles) "
