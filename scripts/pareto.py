@@ -230,7 +230,8 @@ def run_jobs(client, jobs, synthesize, label, every=progress.EVERY):
                              f"Fmax {ec.get('fmax_mhz')} MHz, {progress.elapsed(time.monotonic() - t0)}")
             except Exception as e:  # a failed point: reported, the others go on
                 errors[j["variant"]] = str(e)
-                progress.say(f"{label}: {j['variant']} (II {j['ii']}) failed, {progress.elapsed(time.monotonic() - t0)}")
+                progress.say(f"{label}: {j['variant']} (II {j['ii']}) failed, "
+                             f"{progress.elapsed(time.monotonic() - t0)}")
         names = [futs[f]["variant"] for f in pending if futs[f]["variant"] in running]
         progress.say(f"{label}: {len(futs) - len(pending)} of {len(futs)} points done"
                      + (f", running: {', '.join(names)}" if names else "")
