@@ -47,10 +47,13 @@ def plot(core, points, path):
                label="measured point", zorder=3)
     on = sorted((p for p in placed if p["on_front"]), key=lambda p: p["lut4"])
     ax.plot([p["lut4"] for p in on], [p["results_per_s"] for p in on], color="black", linewidth=1,
-            drawstyle="steps-post", label="front (no other point has fewer LUT4 slots and more results/s)")
-    for p in placed:
+            drawstyle="steps-post", label="front: no other point is as small and as fast, and better in one")
+    seen = {}
+    for p in sorted(placed, key=lambda p: -p["results_per_s"]):
+        # points of one area (cv8's pipe and ii1) get their labels one under the other
+        k = seen[p["lut4"]] = seen.get(p["lut4"], -1) + 1
         ax.annotate(f"{p['variant']} (II {p['ii']})", (p["lut4"], p["results_per_s"]), fontsize=7,
-                    xytext=(3, 3), textcoords="offset points")
+                    xytext=(3, 3 - 10 * k), textcoords="offset points")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("area: ECP5 LUT4 slots (LUT4 + 2 CCU2C, synth_ecp5)")
