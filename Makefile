@@ -6,7 +6,14 @@
 #   make lint     verilator --lint-only -Wall on every generated core and bus wrapper (their
 #                 manifests); hls/ as C99 and C++17, -Werror;
 #                 hls/ held to the HLS subset (scripts/hls_check.py)
-#   make synth    CORE=<core> [VARIANT=pipe|fold]: Yosys gate count and ECP5 P&R -> build/synth
+#   make synth    CORE=<core> [VARIANT=pipe|fold|...] [II=<n>]: Yosys gate count and ECP5 P&R of
+#                 one variant -> build/synth; II=<n> takes the variant whose manifest II is n (of
+#                 several, the kernel's and the first in the manifest, said on stderr; of none,
+#                 exit 2 and the IIs the core has); SYNTH_FLAGS= passes e.g. --one-yosys --freq 100
+#   make pareto   CORE=<core> [POINTS=<variants or IIs>] [DASK_SCHEDULER=<address>]: synth of
+#                 each II/variant point of the core's kernel through Dask distributed, and the
+#                 area-throughput front -> results/pareto/<core>.json, .csv (scripts/pareto.py;
+#                 PARETO_FLAGS= passes e.g. --freq 100 --no-generic --one-yosys)
 #   make test-long  the cosimulations with 10M vectors each (the default is 10^5), every core's
 #                 dataflow-graph variants among them
 #   make fuzz     the libFuzzer targets of tests/fuzz, FUZZ_TIME (60) seconds each
@@ -19,13 +26,18 @@ JOBS ?= $(shell nproc)
 PY ?= python3
 CORE ?= cv32
 SPEED ?= 8
-VARIANT ?= pipe
+VARIANT ?=
+II ?=
+SYNTH_FLAGS ?=
+POINTS ?=
+DASK_SCHEDULER ?=
+PARETO_FLAGS ?=
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 GEN_INC = $(addprefix -I,$(BUILD)/gen/ $(wildcard $(BUILD)/gen/cordic/*/ $(BUILD)/gen/biped/*/ $(BUILD)/gen/dh/*/ $(BUILD)/gen/fp/))
 STRICT := -Wall -Wextra -Werror -Wno-unknown-pragmas -Wno-unused-label
 
-.PHONY: all build run test test-unit test-cosim test-sanitize test-long fuzz test-cross rtl lint synth synth-all bench report deps clean
+.PHONY: all build run test test-unit test-cosim test-sanitize test-long fuzz test-cross rtl lint synth synth-all pareto bench report deps clean
 
 all: build
 
@@ -84,7 +96,14 @@ lint: rtl
 	$(PY) scripts/hls_check.py hls/
 
 synth: rtl
-	$(PY) scripts/synth.py --core $(CORE) --variant $(VARIANT) --speed $(SPEED) --build $(BUILD)
+	$(PY) scripts/synth.py --core $(CORE) $(if $(VARIANT),--variant $(VARIANT)) $(if $(II),--ii $(II)) \
+	  --speed $(SPEED) --build $(BUILD) $(SYNTH_FLAGS)
+
+# the sweep's tasks run on Dask distributed (build/venv): a LocalCluster sized to this machine's
+# memory, or the scheduler at DASK_SCHEDULER
+pareto: rtl
+	$(BUILD)/venv/bin/python scripts/pareto.py --core $(CORE) $(if $(POINTS),--points "$(POINTS)") \
+	  $(if $(DASK_SCHEDULER),--scheduler $(DASK_SCHEDULER)) --speed $(SPEED) --build $(BUILD) $(PARETO_FLAGS)
 
 # benchmarks, not tests: results/s of the C models, the references and the Verilated cores on this
 # CPU, and instructions per item under callgrind; summary in $(BUILD)/bench/BENCH.md
@@ -102,7 +121,7 @@ report: bench rtl
 	$(BUILD)/venv/bin/python scripts/report.py --build $(BUILD)
 
 synth-all: rtl
-	$(PY) scripts/synth.py --all --build $(BUILD)
+	$(PY) scripts/synth.py --all --build $(BUILD) $(SYNTH_FLAGS)
 
 clean:
 	rm -rf $(BUILD)/release $(BUILD)/asan $(BUILD)/gen $(BUILD)/bin $(BUILD)/synth $(BUILD)/cross
