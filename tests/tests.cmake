@@ -110,11 +110,13 @@ if(KH_WITH_RTL)
       string(APPEND drive "KH_Q(${j})")
     endforeach()
     # pipe and fold always; serial, cfr and the dataflow graph's ii<N> where the spec asks for
-    # them. The graph variants of one robot and spec (seed 001's PUMA 560 at d12) in `make
-    # test`: every robot's at each of both specs' IIs would be 20 more models to build, past the
-    # 20 minutes; KH_COSIM_ALL_II (make test-long) builds them all.
+    # them. In `make test` the graph of one robot and spec (seed 001's PUMA 560 at d12) at II 2
+    # and at its sequential point: each variant is one more model to build, and the fresh-clone
+    # run with every II of it (and of ik8) took 23 min, past the 20; KH_COSIM_ALL_II (make
+    # test-long) builds every robot's at every II.
     foreach(variant ${KH_CORE_${k}_VARIANTS})
-      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT k STREQUAL "puma560_d12")
+      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT (k STREQUAL "puma560_d12" AND
+         (variant STREQUAL "ii2" OR KH_CORE_${k}_${variant}_II GREATER 100)))
         continue()
       endif()
       set(t cosim_dh_${k}_${variant})
@@ -166,6 +168,12 @@ if(KH_WITH_RTL)
   foreach(k ${KH_CORES_biped})
     set(d ${KH_CORE_${k}_DIR})
     foreach(variant ${KH_CORE_${k}_VARIANTS})
+      # the graph at II 2 and at its sequential point in `make test` (the DH kernels' reason);
+      # every II with KH_COSIM_ALL_II
+      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT variant STREQUAL "ii2" AND
+         NOT KH_CORE_${k}_${variant}_II GREATER 100)
+        continue()
+      endif()
       set(t cosim_biped_${k}_${variant})
       set(top ${KH_CORE_${k}_${variant}_MODULE})
       set(vsrc ${KH_CORE_${k}_${variant}_SOURCES})
