@@ -153,10 +153,7 @@ class Unit:
         for g, (key, ps) in enumerate(groups.items()):
             alts.setdefault(build(self.slots[ps[0]].params, self.t(f"{base}{g}")), []).extend(ps)
         name = self.t(base)
-        if len(alts) == 1:
-            self._lines.append(f"    wire {'signed ' if signed else ''}[{width - 1}:0] {name} = {next(iter(alts))};")
-        else:
-            mux(self._lines, name, width, signed, alts, self._phase)
+        mux(self._lines, name, width, signed, alts, self._phase)
         return name
 
     def by_slot(self, base: str, width: int, fn: Callable[[dict], str], signed: bool = False) -> str:
@@ -168,18 +165,19 @@ class Unit:
         for p in sorted(self.slots):
             alts.setdefault(fn(self.slots[p].params), []).append(p)
         name = self.t(base)
-        if len(alts) == 1:
-            self._lines.append(f"    wire {'signed ' if signed else ''}[{width - 1}:0] {name} = {next(iter(alts))};")
-        else:
-            mux(self._lines, name, width, signed, alts, self._phase)
+        mux(self._lines, name, width, signed, alts, self._phase)
         return name
 
 
 def mux(L: list, name: str, width: int, signed: bool, alts: dict, phase) -> None:
-    """name = the expression of alts ({expression: phases}) for the phase ph; the last
-    expression also covers the phases no operation uses. A case on ph: a balanced multiplexer,
-    where a chain of ?: would put one level of logic per alternative in the path."""
+    """name = the expression of alts ({expression: phases}) for the phase ph: a plain wire for
+    one expression; the last expression also covers the phases no operation uses. A case on ph:
+    a balanced multiplexer, where a chain of ?: would put one level of logic per alternative in
+    the path."""
     exprs = list(alts)
+    if len(exprs) == 1:
+        L.append(f"    wire {'signed ' if signed else ''}[{width - 1}:0] {name} = {exprs[0]};")
+        return
     if len(exprs) == 2:
         a, b = exprs
         cond = " || ".join(phase(p) for p in alts[a])
@@ -369,10 +367,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
                 v, e = vals[base(r)], use(r, s.start[sl[p].name])
                 ext = e if v.width == W else (sext(e, v.width, W) if v.signed else zext(e, v.width, W))
                 alts.setdefault(ext, []).append(p)
-            if len(alts) == 1:
-                lines.append(f"    wire {'signed ' if sg else ''}[{W - 1}:0] {U.arg(i)} = {next(iter(alts))};")
-            else:
-                mux(lines, U.arg(i), W, sg, alts, ph)
+            mux(lines, U.arg(i), W, sg, alts, ph)
         kind.build(U)
         decl += [d for d, _ in U._inner]
         seq += [a for _, a in U._inner]
