@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(KH_WITH_RTL "Build the Verilator cosimulation (needs verilator)" ON)
-option(KH_COSIM_ALL_II "Cosimulate every core's dataflow-graph variants at every II, not only cv32's and those of ik8 and puma560_d12 at II 2 and seq" OFF)
+option(KH_COSIM_ALL "Cosimulate every core (tests/tests.cmake: KH_COSIM_LONG_ONLY) and every dataflow-graph variant at every II, as make test-long does" OFF)
 option(KH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KH_FUZZ "libFuzzer targets only (clang; make fuzz): tests/fuzz" OFF)
 option(KH_CROSS "Cross build (a toolchain file from cmake/toolchains/): C models, driver, portable tests" OFF)

@@ -75,7 +75,7 @@ fuzz: $(DEPS_STAMP)
 	scripts/fuzz.sh $(BUILD) $(FUZZ_TIME)
 
 test-long: build
-	cmake -DKH_COSIM_ALL_II=ON $(BUILD)/release && cmake --build $(BUILD)/release -j $(JOBS)
+	cmake -DKH_COSIM_ALL=ON $(BUILD)/release && cmake --build $(BUILD)/release -j $(JOBS)
 	for t in $(BUILD)/release/bin/cosim_*; do $$t --vectors 10000000 || exit 1; done
 
 run: build

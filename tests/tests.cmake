@@ -50,6 +50,27 @@ gtest_discover_tests(test_fp_trig PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 if(KH_WITH_RTL)
   include(${CMAKE_SOURCE_DIR}/cmake/cosim.cmake)
+  # `make test` cosimulates every architecture of every kernel family, and every robot and
+  # format in at least one architecture. The cores below repeat an architecture that it
+  # cosimulates for another robot or format; they are built and run with KH_COSIM_ALL (`make
+  # test-long`), as are the graph variants left out below. Each is one more model to build: with
+  # them the fresh-clone `make test` took 23 to 25 minutes on 2 cores, past its 20.
+  set(KH_COSIM_LONG_ONLY
+    # CFR-CORDIC and bit-serial DH: the PUMA 560's and sanchez5's stay (ur5's CFR core on AXI too)
+    cosim_dh_ur5_d12_cfr cosim_dh_panda_d12_cfr cosim_dh_ur5_d12_serial cosim_dh_panda_d12_serial
+    # seed 002's kernel in binary64: the fp64 operators and the kernel in four other formats stay
+    cosim_fp_fp64_fk5_pipe cosim_fp_fp64_fk5_sched
+    # the floating-point DH chain: both test robots in fp24, seed 002's robot in fp32, and each
+    # test robot at one of the shared-unit IIs
+    cosim_fpdh_fpdh_std_fp32 cosim_fpdh_fpdh_mod_fp32 cosim_fpdh_fpdh_std_fp24_ii2
+    cosim_fpdh_fpdh_mod_fp24_ii13)
+  function(kh_cosim_in_make_test test out)
+    if(KH_COSIM_ALL OR NOT test IN_LIST KH_COSIM_LONG_ONLY)
+      set(${out} ON PARENT_SCOPE)
+    else()
+      set(${out} OFF PARENT_SCOPE)
+    endif()
+  endfunction()
   # every generated core's variants, as their manifests give them (module, sources, latency, II)
   foreach(core ${KH_CORES_cordic})
     set(d ${KH_CORE_${core}_DIR})
@@ -63,8 +84,8 @@ if(KH_WITH_RTL)
     endif()
     foreach(variant ${KH_CORE_${core}_VARIANTS})
       # the dataflow graph's ii<N> variants of cv32 in `make test` (1, 2, a middle II and seq);
-      # every core's with KH_COSIM_ALL_II (make test-long): each is one more model to build
-      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT core STREQUAL "cv32")
+      # every core's with KH_COSIM_ALL (make test-long): each is one more model to build
+      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL AND NOT core STREQUAL "cv32")
         continue()
       endif()
       set(t cosim_cordic_${core}_${variant})
@@ -112,14 +133,18 @@ if(KH_WITH_RTL)
     # pipe and fold always; serial, cfr and the dataflow graph's ii<N> where the spec asks for
     # them. In `make test` the graph of one robot and spec (seed 001's PUMA 560 at d12) at II 2
     # and at its sequential point: each variant is one more model to build, and the fresh-clone
-    # run with every II of it (and of ik8) took 23 min, past the 20; KH_COSIM_ALL_II (make
+    # run with every II of it (and of ik8) took 23 min, past the 20; KH_COSIM_ALL (make
     # test-long) builds every robot's at every II.
     foreach(variant ${KH_CORE_${k}_VARIANTS})
-      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT (k STREQUAL "puma560_d12" AND
+      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL AND NOT (k STREQUAL "puma560_d12" AND
          (variant STREQUAL "ii2" OR KH_CORE_${k}_${variant}_II GREATER 100)))
         continue()
       endif()
       set(t cosim_dh_${k}_${variant})
+      kh_cosim_in_make_test(${t} kept)
+      if(NOT kept)
+        continue()
+      endif()
       set(top ${KH_CORE_${k}_${variant}_MODULE})
       set(vsrc ${KH_CORE_${k}_${variant}_SOURCES})
       string(REPLACE "_" "" tn "CosimDh_${k}_${variant}")
@@ -169,8 +194,8 @@ if(KH_WITH_RTL)
     set(d ${KH_CORE_${k}_DIR})
     foreach(variant ${KH_CORE_${k}_VARIANTS})
       # the graph at II 2 and at its sequential point in `make test` (the DH kernels' reason);
-      # every II with KH_COSIM_ALL_II
-      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL_II AND NOT variant STREQUAL "ii2" AND
+      # every II with KH_COSIM_ALL
+      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL AND NOT variant STREQUAL "ii2" AND
          NOT KH_CORE_${k}_${variant}_II GREATER 100)
         continue()
       endif()
@@ -260,6 +285,10 @@ if(KH_WITH_RTL)
         else()
           set(m _${b})
         endif()
+        kh_cosim_in_make_test(${t}${m} kept)
+        if(NOT kept)
+          continue()
+        endif()
         add_executable(${t}${m} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_fk5_cosim.cpp)
         target_compile_definitions(${t}${m} PRIVATE
           KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_FMT=${F}_FMT KH_FMT_H="${KH_CORE_${f}_HEADER}" KH_SYM=${F}
@@ -269,7 +298,8 @@ if(KH_WITH_RTL)
         kh_cosim(${t}${m} TOP ${top} SOURCES ${KH_CORE_${f}_fk5_pipe_SOURCES} VARGS ${KH_FP_VARGS_${b}})
       endforeach()
     endif()
-    if("fk5_sched" IN_LIST KH_CORE_${f}_VARIANTS)
+    kh_cosim_in_make_test(cosim_fp_${f}_fk5_sched kept)
+    if("fk5_sched" IN_LIST KH_CORE_${f}_VARIANTS AND kept)
       # the same closed form scheduled on 4 multipliers and 2 adders, one pose at a time
       set(t cosim_fp_${f}_fk5_sched)
       set(top ${KH_CORE_${f}_fk5_sched_MODULE})
@@ -322,6 +352,10 @@ if(KH_WITH_RTL)
   foreach(tag fpdh_std_fp32 fpdh_mod_fp32 fpdh_std_fp24 fpdh_mod_fp24 sanchez5_fp32)
     set(d ${KH_CORE_${tag}_DIR})
     set(t cosim_fpdh_${tag})
+    kh_cosim_in_make_test(${t} kept)
+    if(NOT kept)
+      continue()
+    endif()
     set(top ${KH_CORE_${tag}_pipe_MODULE})
     add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_dh_cosim.cpp)
     target_compile_definitions(${t} PRIVATE KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_NJ=${KH_CORE_${tag}_P_n_joints}
@@ -335,6 +369,10 @@ if(KH_WITH_RTL)
     foreach(v ii2 ii13)
       set(d ${KH_CORE_${tag}_DIR})
       set(t cosim_fpdh_${tag}_${v})
+      kh_cosim_in_make_test(${t} kept)
+      if(NOT kept)
+        continue()
+      endif()
       set(top ${KH_CORE_${tag}_${v}_MODULE})
       add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_dh_cosim.cpp)
       target_compile_definitions(${t} PRIVATE KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_NJ=${KH_CORE_${tag}_P_n_joints}
@@ -393,6 +431,7 @@ if(KH_WITH_RTL)
     target_link_libraries(${t} PRIVATE kh_driver_sim kh_dh_host GTest::gtest)
     kh_cosim(${t} TOP ${w} SOURCES ${d}/${w}.v VARGS -y ${KH_CORE_${core}_DIR})
   endforeach()
+  kh_cosim_verilate_all()
   # the synthesized add/subtract body (Yosys $alu) == the simulated one, every width, every core
   find_program(KH_YOSYS yosys REQUIRED)
   add_test(NAME rtl_addsub_equiv COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/addsub_equiv.sh ${KH_GEN_DIR}/dh)
@@ -410,13 +449,16 @@ endif()
 # the HLS-subset checker of make lint: each planted violation found, hls/ clean
 add_test(NAME lint_hls_check COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/lint/test_hls_check.py
          ${CMAKE_SOURCE_DIR} ${CMAKE_C_COMPILER})
-set_tests_properties(lint_hls_check PROPERTIES LABELS "unit")
+# (label "scripts", as the sweep's below: Python, nothing for the sanitizer build's `-L unit` run to
+# see, so it runs in the release tree only)
+set_tests_properties(lint_hls_check PROPERTIES LABELS "scripts")
 # the generator's constant tables (every family, generated into a temporary directory) against
 # mpmath and the robot files: tests/gen, pytest
 add_test(NAME rtl_gen_pytest
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/gen
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(rtl_gen_pytest PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}")
+# (label "gen": the release tree runs it, the sanitizer build's `-L unit` run need not)
+set_tests_properties(rtl_gen_pytest PROPERTIES LABELS "gen" ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}")
 # the synthesis sweep (scripts/pareto.py) and synth.py's II choice, with fake syntheses on a tree
 # of small generated cores; the build venv's python, which has Dask distributed (scripts/deps.sh)
 set(KH_VENV_PYTHON ${CMAKE_SOURCE_DIR}/build/venv/bin/python)

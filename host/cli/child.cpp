@@ -43,7 +43,11 @@ bool verilate_once(const std::string& dir, const std::string& exe_name, const st
         return true;
     std::fprintf(stderr, "kinhls: building %s with Verilator (once; cached in %s)\n", what.c_str(), dir.c_str());
     const std::string log = (fs::path(dir) / ("verilator_" + exe_name + ".log")).string();
-    const std::string cmd = "cd " + shell_quote(dir) + " && verilator --cc --exe --build -O3 -j 2 --top-module " + top +
+    // Verilator's makefile compiles at -Os; -O1 compiles in about half the time and the
+    // constructor code (the *__Slow files, run once) needs no optimisation at all
+    const std::string cmd = "cd " + shell_quote(dir) +
+                            " && verilator --cc --exe --build -O3 -j 2 -MAKEFLAGS 'OPT_FAST=-O1 OPT_SLOW=-O0 OPT_GLOBAL=-O1'"
+                            " --top-module " + top +
                             " --Mdir obj_" + exe_name + " -o " + exe_name + " -y " + shell_quote(ydir) + extra + " " +
                             shell_quote(top_v) + " " + shell_quote(driver_cpp) + " > " + shell_quote(log) +
                             " 2>&1 && mv obj_" + exe_name + "/" + exe_name + " .";

@@ -4,8 +4,8 @@
     gen_random_robots.py --count N --seed S --arith specs/dh/d32.json --out DIR
 
 Writes DIR/rand_<k>.yaml (half of them as JSON, which is YAML too) and runs
-`python3 -m rtl_gen dh` on all of them, so DIR/rand_<k>_<spec>/kh_dh_rand_<k>_<spec>.json holds
-each configuration. The robots cover what the built-in ones do not: arbitrary twists (not only
+`python3 -m rtl_gen dh` on all of them (the spec without its dataflow-graph IIs), so
+DIR/rand_<k>_<spec>/kh_dh_rand_<k>_<spec>.json holds each configuration. The robots cover what the built-in ones do not: arbitrary twists (not only
 multiples of 90 degrees), offsets, prismatic joints with constant joint angles, modified DH,
 degree files, base and tool transforms, 1 to 8 joints, revolute ranges beyond +-pi.
 """
@@ -102,7 +102,18 @@ def main():
             f.write(json.dumps(doc, indent=1) + "\n" if k % 2 else to_yaml(doc))
         files.append(p)
     top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    r = subprocess.run([sys.executable, "-m", "rtl_gen", "dh", "--arith", a.arith, "--robot",
+    # The tests read the configurations only. The spec's dataflow-graph variants (key "ii") took
+    # nine tenths of the generation time (20 s of the build's configure for 60 robots): the
+    # spec is passed on without them, under its own name (rtl_gen checks the name).
+    with open(a.arith) as f:
+        spec = json.load(f)
+    spec.pop("ii", None)
+    spec_dir = os.path.join(a.out, "spec")
+    os.makedirs(spec_dir, exist_ok=True)
+    arith = os.path.join(spec_dir, os.path.basename(a.arith))
+    with open(arith, "w") as f:
+        json.dump(spec, f)
+    r = subprocess.run([sys.executable, "-m", "rtl_gen", "dh", "--arith", arith, "--robot",
                         *files, "--out", a.out], cwd=top)
     return r.returncode
 
