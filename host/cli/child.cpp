@@ -35,6 +35,35 @@ DirLock::~DirLock()
     }
 }
 
+namespace {
+
+// Verilator's runtime objects, the same for every model built here (one Verilator, one set of
+// flags): compiled by the first build, kept in the cache and copied into each later build's
+// object directory, where make finds them newer than their sources and the model's makefile.
+// verilated.cpp alone took about 3 s of each build's compile.
+const char* const kRuntime[] = {"verilated.o", "verilated_threads.o"};
+// Verilator's makefile compiles at -Os; -O1 compiles in about half the time and the code that
+// runs once (its *__Slow files) needs no optimisation at all
+const char* const kMakeFlags = "OPT_FAST=-O1 OPT_SLOW=-O0 OPT_GLOBAL=-O1";
+
+// the cache directory of the runtime objects for this Verilator and these flags
+fs::path runtime_dir(const std::string& extra)
+{
+    std::string version;
+    if (FILE* p = popen("verilator --version 2>/dev/null", "r")) {
+        char buf[256];
+        while (std::fgets(buf, sizeof buf, p))
+            version += buf;
+        pclose(p);
+    }
+    char key[17];
+    std::snprintf(key, sizeof key, "%016llx",
+                  static_cast<unsigned long long>(fnv1a(version + "\n" + kMakeFlags + "\n" + extra)));
+    return fs::path(KH_CACHE_DIR) / "verilated" / key;
+}
+
+}  // namespace
+
 bool verilate_once(const std::string& dir, const std::string& exe_name, const std::string& top,
                    const std::string& top_v, const std::string& ydir, const std::string& driver_cpp,
                    const std::string& what, std::string& error, const std::string& extra)
@@ -43,17 +72,39 @@ bool verilate_once(const std::string& dir, const std::string& exe_name, const st
         return true;
     std::fprintf(stderr, "kinhls: building %s with Verilator (once; cached in %s)\n", what.c_str(), dir.c_str());
     const std::string log = (fs::path(dir) / ("verilator_" + exe_name + ".log")).string();
-    // Verilator's makefile compiles at -Os; -O1 compiles in about half the time and the
-    // constructor code (the *__Slow files, run once) needs no optimisation at all
-    const std::string cmd = "cd " + shell_quote(dir) +
-                            " && verilator --cc --exe --build -O3 -j 2 -MAKEFLAGS 'OPT_FAST=-O1 OPT_SLOW=-O0 OPT_GLOBAL=-O1'"
-                            " --top-module " + top +
-                            " --Mdir obj_" + exe_name + " -o " + exe_name + " -y " + shell_quote(ydir) + extra + " " +
-                            shell_quote(top_v) + " " + shell_quote(driver_cpp) + " > " + shell_quote(log) +
-                            " 2>&1 && mv obj_" + exe_name + "/" + exe_name + " .";
-    if (std::system(cmd.c_str()) != 0 || !fs::exists(fs::path(dir) / exe_name)) {
-        error = "building " + what + " failed (is verilator installed? scripts/deps.sh); log: " + log;
+    const std::string obj = "obj_" + exe_name;
+    const fs::path objdir = fs::path(dir) / obj;
+    const std::string failed = "building " + what + " failed (is verilator installed? scripts/deps.sh); log: " + log;
+    // 1. the model's C++ and makefile
+    const std::string gen = "cd " + shell_quote(dir) + " && verilator --cc --exe -O3 --top-module " + top +
+                            " --Mdir " + obj + " -o " + exe_name + " -y " + shell_quote(ydir) + extra + " " +
+                            shell_quote(top_v) + " " + shell_quote(driver_cpp) + " > " + shell_quote(log) + " 2>&1";
+    if (std::system(gen.c_str()) != 0) {
+        error = failed;
         return false;
+    }
+    // 2. the runtime objects of an earlier build, if there are any, newer than that makefile
+    const fs::path rt = runtime_dir(extra);
+    std::error_code ec;
+    for (const char* f : kRuntime)
+        if (fs::exists(rt / f) && fs::copy_file(rt / f, objdir / f, fs::copy_options::overwrite_existing, ec))
+            fs::last_write_time(objdir / f, fs::file_time_type::clock::now(), ec);
+    // 3. make, as verilator --build runs it
+    const std::string make = "cd " + shell_quote(dir) + " && make -j 2 -C " + obj + " -f V" + top + ".mk " + kMakeFlags +
+                             " >> " + shell_quote(log) + " 2>&1 && mv " + obj + "/" + exe_name + " .";
+    if (std::system(make.c_str()) != 0 || !fs::exists(fs::path(dir) / exe_name)) {
+        error = failed;
+        return false;
+    }
+    // 4. this build's runtime objects for the next (written aside, then renamed: another kinhls
+    // may be reading them)
+    fs::create_directories(rt, ec);
+    for (const char* f : kRuntime) {
+        if (fs::exists(rt / f) || !fs::exists(objdir / f))
+            continue;
+        const fs::path tmp = rt / (std::string(f) + "." + std::to_string(getpid()));
+        if (fs::copy_file(objdir / f, tmp, fs::copy_options::overwrite_existing, ec))
+            fs::rename(tmp, rt / f, ec);
     }
     return true;
 }
