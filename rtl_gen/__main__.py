@@ -1,9 +1,11 @@
 """rtl_gen command line: one command per kernel family (rtl_gen/registry.py), the bus wrappers,
 and `all`, every family with the specs the project ships (what `make rtl` and CMake run).
 
-    python3 -m rtl_gen cordic SPEC.json [SPEC.json ...] --out DIR
-    python3 -m rtl_gen biped SPEC.json [SPEC.json ...] --out DIR
-    python3 -m rtl_gen dh --arith SPEC.json [...] --robot FILE|NAME [...] --out DIR
+    python3 -m rtl_gen cordic SPEC.json [SPEC.json ...] [--ii POINT ...] --out DIR
+    python3 -m rtl_gen biped SPEC.json [SPEC.json ...] [--ii POINT ...] --out DIR
+    python3 -m rtl_gen dh --arith SPEC.json [...] --robot FILE|NAME [...] [--ii POINT ...] --out DIR
+                        --ii: the dataflow graph's points instead of the specs' "ii": an II, seq,
+                        or a budget such as mult18=4 or smul=1,umul=2 (the smallest II that fits)
     python3 -m rtl_gen fp [SPEC.json ...] --out DIR
     python3 -m rtl_gen fpdh --fmt SPEC.json [...] --robot FILE|NAME [...] [--rtl] --out DIR
     python3 -m rtl_gen axi MANIFEST|CORE_DIR [...] --out DIR
@@ -119,7 +121,7 @@ def parser() -> argparse.ArgumentParser:
         p = sub.add_parser(fam.name, help=fam.help)
         fam.add_arguments(p)
         p.add_argument("--out", required=True)
-        p.set_defaults(func=fam.package.generate)
+        p.set_defaults(func=fam.generate)
     p = sub.add_parser("axi", help=wrap.HELP)
     wrap.add_arguments(p)
     p.add_argument("--out", required=True)

@@ -86,14 +86,91 @@ def core_dir(out: str, name: str) -> str:
     return d
 
 
+BUDGET_KEYS = ("units", "max_mult18")
+
+
+def _count(x) -> bool:
+    return isinstance(x, int) and not isinstance(x, bool) and x >= 1
+
+
+def _budget_ok(x) -> bool:
+    return isinstance(x, dict) and x and set(x) <= set(BUDGET_KEYS) and \
+        ("units" not in x or (isinstance(x["units"], dict) and x["units"] and
+                              all(isinstance(k, str) and _count(n) for k, n in x["units"].items()))) and \
+        ("max_mult18" not in x or (isinstance(x["max_mult18"], int) and not isinstance(x["max_mult18"], bool)
+                                   and x["max_mult18"] >= 0))
+
+
+# the points of rtl_gen's --ii, which replace every spec's "ii" for one command (with_ii)
+_II_POINTS: list | None = None
+
+
+def ii_argument(p) -> None:
+    """--ii on the command of a family whose specs take "ii"."""
+    p.add_argument("--ii", dest="ii_points", nargs="+", type=ii_point, metavar="POINT",
+                   help="build the dataflow graph at these points instead of the spec's \"ii\": an II, "
+                        "seq, or a budget KIND=UNITS[,...] and/or mult18=BLOCKS (the smallest II that "
+                        "fits it), e.g. --ii 2 seq mult18=4 smul=1,umul=1")
+
+
+def ii_point(text: str):
+    """One point of --ii: "7", "seq", or "smul=1,umul=1,mult18=4" (a budget, as in a spec)."""
+    import argparse
+    if text == "seq":
+        return "seq"
+    if text.isdigit() and int(text) >= 1:
+        return int(text)
+    budget: dict = {}
+    for part in text.split(","):
+        k, eq, n = part.partition("=")
+        if not eq or not k or not n.isdigit() or k in budget.get("units", {}) or \
+                (k == "mult18" and "max_mult18" in budget):
+            raise argparse.ArgumentTypeError(
+                f"'{text}': expected an II (an integer >= 1), seq, or KIND=UNITS and mult18=BLOCKS, comma-separated")
+        if k == "mult18":
+            budget["max_mult18"] = int(n)
+        else:
+            if int(n) < 1:
+                raise argparse.ArgumentTypeError(f"'{text}': a kind's units are at least 1")
+            budget.setdefault("units", {})[k] = int(n)
+    return budget
+
+
+def with_ii(generate):
+    """generate(args) with args.ii_points (if given) in place of every spec's "ii"."""
+    def run(args) -> int:
+        global _II_POINTS
+        _II_POINTS = getattr(args, "ii_points", None)
+        try:
+            return generate(args)
+        finally:
+            _II_POINTS = None
+    return run
+
+
 def ii_list(spec: dict, error=ValueError) -> tuple:
-    """A spec's "ii": the IIs its dataflow graph is also built at, each an integer >= 1 or "seq"
-    (one unit of every kind: the II of the kind with the most operations)."""
-    ii = spec.get("ii", [])
-    if not isinstance(ii, list) or len(set(map(str, ii))) != len(ii) or \
-            any(not (x == "seq" or (isinstance(x, int) and not isinstance(x, bool) and x >= 1)) for x in ii):
-        raise error(f"key 'ii' must be a list of distinct integers of at least 1 or \"seq\", not {ii!r}")
+    """A spec's "ii": the points its dataflow graph is also built at, each an II (an integer >= 1),
+    "seq" (one unit of every kind: the II of the kind with the most operations), or a budget
+    {"units": {kind: most units, ...}, "max_mult18": most MULT18X18D blocks} (either key or
+    both): the smallest II whose units fit it (hdl/modulo.budget_ii). rtl_gen's --ii replaces
+    the list for one command (with_ii)."""
+    ii = list(_II_POINTS) if _II_POINTS is not None else spec.get("ii", [])
+    if not isinstance(ii, list) or len(set(json.dumps(x, sort_keys=True) for x in ii)) != len(ii) or \
+            any(not (x == "seq" or _count(x) or _budget_ok(x)) for x in ii):
+        raise error("key 'ii' must be a list of distinct entries, each an integer of at least 1, \"seq\", "
+                    "or a budget {\"units\": {kind: integer >= 1, ...}, \"max_mult18\": integer >= 0}, "
+                    f"not {ii!r}")
     return tuple(ii)
+
+
+def resolve_ii(g, x, error=GenError) -> int:
+    """The II of one entry of ii_list for graph g."""
+    from .hdl import modulo
+    if x == "seq":
+        return modulo.sequential_ii(g)
+    if isinstance(x, dict):
+        return modulo.budget_ii(g, x, error)
+    return x
 
 
 def graph_variants(d: str, g, prefix: str, banner_: str, ins, outs, iis, what: str, facts: dict,
@@ -103,7 +180,7 @@ def graph_variants(d: str, g, prefix: str, banner_: str, ins, outs, iis, what: s
     {"ii<N>": manifest.Variant} with the units of each kind as its operators."""
     from .hdl import modulo
     out = {}
-    for ii in sorted({modulo.sequential_ii(g) if x == "seq" else x for x in iis}):
+    for ii in sorted({resolve_ii(g, x) for x in iis}):
         v, mod = f"ii{ii}", f"{prefix}_ii{ii}"
         core = modulo.emit_core(g, f"{mod}_core", banner_, ii)
         top, latency = modulo.emit_top(mod, f"{mod}_core", banner_, ins, outs, g, core.latency,

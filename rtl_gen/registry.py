@@ -24,6 +24,7 @@ class Family:
     name: str           # the command (python3 -m rtl_gen <name>) and the manifests' kind
     package: ModuleType
     gen_dir: str        # its directory under build/gen
+    graph: bool = False  # its specs take "ii": its command takes --ii (emit.ii_argument)
 
     @property
     def help(self) -> str:
@@ -35,9 +36,15 @@ class Family:
 
     def add_arguments(self, p) -> None:
         getattr(self.package, "add_arguments", emit.spec_files_argument)(p)
+        if self.graph:
+            emit.ii_argument(p)
+
+    def generate(self, args) -> int:
+        return emit.with_ii(self.package.generate)(args)
 
 
-FAMILIES = [Family("cordic", cordic, "cordic"), Family("biped", biped, "biped"), Family("dh", dh, "dh"),
+FAMILIES = [Family("cordic", cordic, "cordic", True), Family("biped", biped, "biped", True),
+            Family("dh", dh, "dh", True),
             Family("fp", fp, "fp"), Family("fpdh", fpdh, "fpdh"), Family("arm2", arm2, "arm2")]
 BY_NAME = {f.name: f for f in FAMILIES}
 

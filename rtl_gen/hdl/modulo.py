@@ -53,6 +53,9 @@ class Kind:
     ins: tuple                    # signedness of each operand
     outs: tuple                   # signedness of each output
     build: Callable
+    # the ECP5 MULT18X18D blocks of one unit, from its operand widths (one per operand, 0 for
+    # one it does not read): what a --max-mult18 budget counts (none: the kind has no product)
+    mult18: Callable | None = None
 
 
 @dataclass
@@ -245,6 +248,54 @@ def sequential_ii(g: Graph) -> int:
     return max(count.values())
 
 
+def _read_width(v: Val, signed: bool) -> int:
+    """The width of value v as an operand read signed or not: an unsigned value read as signed
+    needs a zero above it."""
+    return v.width + (1 if signed and not v.signed else 0)
+
+
+def resources(g: Graph, ii: int) -> dict:
+    """What the graph takes at interval ii with the fewest units: {"units": kind -> units,
+    "mult18": MULT18X18D blocks} (each unit's operand widths: the widest operation bound to it)."""
+    ops, vals, _ = ops_of(g, ii)
+    s = modulo_schedule(ops, ii, None, inputs=[v.name for v in g.inputs])
+    node = {n.name: n for n in g.nodes}
+    widths: dict = {}
+    for (k, u, _), nn in s.slots.items():
+        kind, n = g.kinds[k], node[nn]
+        w = widths.setdefault((k, u), [0] * len(kind.ins))
+        for i, r in enumerate(n.reads):
+            if r is not None:
+                w[i] = max(w[i], _read_width(vals[base(r)], kind.ins[i]))
+    mult18 = sum(g.kinds[k].mult18(tuple(w)) for (k, _), w in widths.items() if g.kinds[k].mult18)
+    return {"units": dict(s.units), "mult18": mult18}
+
+
+def budget_ii(g: Graph, budget: dict, error=ValueError) -> int:
+    """The smallest II whose fewest units fit budget: {"units": {kind: most units}, "max_mult18":
+    most MULT18X18D blocks} (either or both). The units of a kind of n operations at II are
+    ceil(n / II), which no other binding at that II undercuts, so the first II that fits is the
+    fastest point of the budget; past the sequential II nothing gets smaller."""
+    unknown = set(budget.get("units", {})) - set(g.kinds)
+    if unknown:
+        raise error(f"budget: no unit kind {', '.join(sorted(unknown))} in this graph "
+                    f"(its kinds: {', '.join(sorted({n.kind for n in g.nodes}))})")
+    seq = sequential_ii(g)
+    count: dict = {}
+    for n in g.nodes:
+        count[n.kind] = count.get(n.kind, 0) + 1
+    # no II below the units budget's ResMII fits it
+    low = max([1] + [-(-count[k] // max(n, 1)) for k, n in budget.get("units", {}).items()])
+    for ii in range(min(low, seq), seq + 1):
+        r = resources(g, ii)
+        if all(r["units"].get(k, 0) <= n for k, n in budget.get("units", {}).items()) and \
+                r["mult18"] <= budget.get("max_mult18", r["mult18"]):
+            return ii
+    r = resources(g, seq)
+    raise error(f"budget {budget}: not met even at the sequential II {seq} (units "
+                + ", ".join(f"{n} {k}" for k, n in sorted(r["units"].items())) + f", {r['mult18']} MULT18)")
+
+
 @dataclass
 class Built:
     text: str
@@ -354,8 +405,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
             for p in sorted(sl):
                 r = sl[p].reads[i]
                 if r is not None:
-                    # an unsigned value read as signed needs a zero above it
-                    ws.append(vals[base(r)].width + (1 if sg and not vals[base(r)].signed else 0))
+                    ws.append(_read_width(vals[base(r)], sg))
             if not ws:
                 continue
             W = max(ws)

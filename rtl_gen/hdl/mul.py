@@ -118,6 +118,16 @@ def dsp_count(aw: int, bw: int, drop_below: int = 0, square: bool = False) -> in
                                                square=square) if d is not None)
 
 
+def inferred_mult18(aw: int, bw: int) -> int:
+    """MULT18X18D blocks that Yosys 0.23's synth_ecp5 spends on a plain `a * b` of an aw-bit and
+    a bw-bit operand, signed or not: each operand is cut into 18-bit pieces, and a last piece of
+    one bit is added in LUTs (19 x 19: one block, 20 x 20: four). Measured on 24 widths from
+    1 x 10 to 54 x 54; tests/gen/test_mult18_rule.py checks it against Yosys."""
+    def n(w: int) -> int:
+        return w // DSP_W + (1 if w % DSP_W >= 2 else 0)
+    return n(aw) * n(bw)
+
+
 def mult18(name: str, width: int, a: str, aw: int, b: str, bw: int) -> list[str]:
     """One MULT18X18D, unsigned, product in its output register (TN1267's REG_OUTPUT on CLK0,
     CE0; no reset, like the fabric register it stands for; GSR off for the same reason). The

@@ -23,6 +23,7 @@ operation), at II 2 each unit serves both legs, and further up one unit serves s
 from __future__ import annotations
 
 from ...hdl.modulo import Graph, Kind, Node, Unit, Val
+from ...hdl.mul import inferred_mult18
 from ...hdl.module import priority_function
 from ...hdl.signal import clog2, sext, zext
 from ..cordic import graph as cordic_graph
@@ -57,8 +58,10 @@ def _kinds(b: Biped) -> dict:
     lat = lambda ii: 1 if ii == 1 else 2  # noqa: E731
     # the signed squares x^2, z^2; the unsigned products of lengths (at most 18 x 18 bits for
     # ik8: one MULT18 each)
-    K["smul"] = Kind("smul", lat, (True, True), (False,), lambda U: mul(U, True))
-    K["umul"] = Kind("umul", lat, (False, False), (False,), lambda U: mul(U, False))
+    K["smul"] = Kind("smul", lat, (True, True), (False,), lambda U: mul(U, True),
+                     mult18=lambda ws: inferred_mult18(*ws))
+    K["umul"] = Kind("umul", lat, (False, False), (False,), lambda U: mul(U, False),
+                     mult18=lambda ws: inferred_mult18(*ws))
 
     def front(U: Unit) -> None:
         x, y, z, l1, l2 = (U.arg(i) for i in range(5))
