@@ -35,6 +35,8 @@ k, the two values of M + 1 bits around k pi/2).
 """
 from __future__ import annotations
 
+import copy
+import functools
 from fractions import Fraction
 
 from ... import abi
@@ -121,19 +123,22 @@ def atan_terms_needed(m: int) -> int:
 
 def nearest_approach(m: int) -> Fraction:
     """min over k >= 1 with k pi/2 < 2^DOMAIN_LOG2 of |x - k pi/2| over values x of m + 1
-    significant bits (the two around k pi/2)."""
+    significant bits (the two around k pi/2). In integers: k pi/2 = T 2^-S with PI's numerator,
+    and the last place of T's binade is U = 2^(bits(T) - 1 - m), so the two values are T rounded
+    down and up to a multiple of U (the same exact result as with fractions, in a fiftieth of
+    the time: each format's generation reads this for every width)."""
+    p, s = PI.numerator, PI.denominator.bit_length()   # PI = p 2^-(s - 1)
+    assert PI.denominator == 1 << (s - 1)
     best = None
     k = 1
-    while k * PI / 2 < (1 << DOMAIN_LOG2):
-        t = k * PI / 2
-        e = (t.numerator // t.denominator).bit_length() - 1 if t >= 1 else -1  # 2^e <= t
-        ulp = Fraction(1, 1 << (m - e)) if m - e >= 0 else Fraction(1 << (e - m))
-        lo = (t / ulp).numerator // (t / ulp).denominator
-        for x in (lo * ulp, (lo + 1) * ulp):
-            d = abs(x - t)
-            best = d if best is None or d < best else best
+    while k * p < 1 << (DOMAIN_LOG2 + s):
+        t = k * p                                       # k pi/2 = t 2^-s
+        u = 1 << (t.bit_length() - 1 - m)
+        r = t % u
+        d = min(r, u - r)
+        best = d if best is None or d < best else best
         k += 1
-    return best
+    return Fraction(best, 1 << s)
 
 
 def q_of(m: int) -> int:
@@ -169,6 +174,14 @@ def fr_of(m: int) -> int:
 
 
 def constants() -> dict:
+    """The tables every format's sin/cos/atan read (a copy: the caller may change it). Computed
+    once per run: the reduction's bounds take about a second of exact arithmetic, and one
+    format's generation asks three times."""
+    return copy.deepcopy(_constants())
+
+
+@functools.lru_cache(maxsize=None)
+def _constants() -> dict:
     # every table at one length (zeros beyond a series' MAX_TERMS), so one Horner loop serves all
     sin_c = [rne(Fraction(1, fact(2 * n + 1)), Q) if n < MAX_TERMS else 0 for n in range(SERIES_LEN)]
     cos_c = [rne(Fraction(1, fact(2 * n)), Q) if n < MAX_TERMS else 0 for n in range(SERIES_LEN)]
