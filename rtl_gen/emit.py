@@ -148,16 +148,16 @@ def with_ii(generate):
     return run
 
 
-def ii_list(spec: dict, error=ValueError) -> tuple:
+def ii_list(spec: dict, error=ValueError, key: str = "ii") -> tuple:
     """A spec's "ii": the points its dataflow graph is also built at, each an II (an integer >= 1),
     "seq" (one unit of every kind: the II of the kind with the most operations), or a budget
     {"units": {kind: most units, ...}, "max_mult18": most MULT18X18D blocks} (either key or
     both): the smallest II whose units fit it (hdl/modulo.budget_ii). rtl_gen's --ii replaces
     the list for one command (with_ii)."""
-    ii = list(_II_POINTS) if _II_POINTS is not None else spec.get("ii", [])
+    ii = list(_II_POINTS) if _II_POINTS is not None else spec.get(key, [])
     if not isinstance(ii, list) or len(set(json.dumps(x, sort_keys=True) for x in ii)) != len(ii) or \
             any(not (x == "seq" or _count(x) or _budget_ok(x)) for x in ii):
-        raise error("key 'ii' must be a list of distinct entries, each an integer of at least 1, \"seq\", "
+        raise error(f"key '{key}' must be a list of distinct entries, each an integer of at least 1, \"seq\", "
                     "or a budget {\"units\": {kind: integer >= 1, ...}, \"max_mult18\": integer >= 0}, "
                     f"not {ii!r}")
     return tuple(ii)

@@ -45,7 +45,7 @@ class Family:
 
 FAMILIES = [Family("cordic", cordic, "cordic", True), Family("biped", biped, "biped", True),
             Family("dh", dh, "dh", True),
-            Family("fp", fp, "fp"), Family("fpdh", fpdh, "fpdh"), Family("arm2", arm2, "arm2")]
+            Family("fp", fp, "fp", True), Family("fpdh", fpdh, "fpdh"), Family("arm2", arm2, "arm2")]
 BY_NAME = {f.name: f for f in FAMILIES}
 
 

@@ -316,7 +316,9 @@ if(KH_WITH_RTL)
     endif()
     # the same closed form modulo-scheduled at the spec's IIs (fk5_ii), units shared
     foreach(v ${KH_CORE_${f}_VARIANTS})
-      if(NOT v MATCHES "^fk5_ii[0-9]+$")
+      # in `make test` fp24's (the seed's 24-bit format), whose points run the same binder as
+      # every format's; the others' with KH_COSIM_ALL
+      if(NOT v MATCHES "^fk5_ii[0-9]+$" OR (NOT f STREQUAL "fp24" AND NOT KH_COSIM_ALL))
         continue()
       endif()
       set(t cosim_fp_${f}_${v})

@@ -123,3 +123,27 @@ def test_rtl_gen_ii_option_refuses_bad_points_with_status_2(tmp_path, point, msg
     r = _gen(tmp_path, point)
     assert r.returncode == 2 and msg in r.stderr, (r.returncode, r.stderr)
     assert not (tmp_path / "ik8" / "manifest.json").exists()
+
+
+def _fp32_points(tmp_path, *ii):
+    args = [sys.executable, "-m", "rtl_gen", "fp", os.path.join(genhdr.ROOT, "specs", "fp", "fp32.json"),
+            "--out", str(tmp_path)] + (["--ii", *ii] if ii else [])
+    r = subprocess.run(args, capture_output=True, text=True, cwd=genhdr.ROOT)
+    assert r.returncode == 0, r.stderr
+    d = tmp_path / "fp32"
+    with open(d / "manifest.json") as f:
+        v = json.load(f)["variants"]
+    blocks = {k: len(re.findall(r"^\s*MULT18X18D #", (d / f"kh_fp_fp32_{k}_core.v").read_text(), re.M))
+              for k in ("mul", "add", "sincos")}
+    return {x["ii"]: sum(n * blocks[k] for k, n in x["operators"].items()) for k, x in v.items()
+            if k.startswith("fk5_ii")}
+
+
+def test_fp32_kernel_within_the_seeds_48_mult18_at_the_smallest_ii_that_fits(tmp_path):
+    # specs/fp/fp32.json asks for {"max_mult18": 48}, seed 002's Table 4 budget: the blocks of
+    # the unit cores the chosen point instantiates fit, those of the II below do not
+    points = _fp32_points(tmp_path / "spec")
+    budget_ii = min(points)
+    assert points[budget_ii] <= 48
+    below = _fp32_points(tmp_path / "below", str(budget_ii - 1))
+    assert below[budget_ii - 1] > 48

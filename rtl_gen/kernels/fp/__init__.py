@@ -8,6 +8,7 @@ kernels of the 5-DOF arm (pipelined, and scheduled on 4 multipliers, 2 adders, 4
 from __future__ import annotations
 
 import os
+import re
 
 from ... import emit, manifest, robot
 from ...layout import layout as item_layout
@@ -21,16 +22,22 @@ def add_arguments(p) -> None:
     p.add_argument("specs", nargs="*")
 
 
+def blocks_of(text: str) -> int:
+    """The MULT18X18D instances of a generated core (its ECP5 branch, hdl/mul.mult18)."""
+    return len(re.findall(r"^\s*MULT18X18D #", text, re.M))
+
+
 def write_cores(f: units.FpFormat, banner: str, d: str) -> dict:
     """The bare unit cores (add, sub, mul and the one sin/cos core) of format f into d:
-    {kind: (file name, latency)}, for the units' tops and for the kernels built on them."""
+    {kind: (file name, latency, MULT18X18D blocks)}, for the units' tops and for the kernels
+    built on them."""
     out = {}
     for op in units.OPS:
         core, cl = units.emit_core(f, op, banner)
-        out[op] = (f"kh_fp_{f.name}_{op}_core.v", cl)
+        out[op] = (f"kh_fp_{f.name}_{op}_core.v", cl, blocks_of(core))
         emit.write(os.path.join(d, out[op][0]), core)
     sc, scl = verilog_trig.emit_sincos_core(f, banner)
-    out["sincos"] = (f"kh_fp_{f.name}_sincos_core.v", scl)
+    out["sincos"] = (f"kh_fp_{f.name}_sincos_core.v", scl, blocks_of(sc))
     emit.write(os.path.join(d, out["sincos"][0]), sc)
     return out
 
@@ -93,12 +100,14 @@ def generate(args) -> int:
             # robot, to refuse another, and the constants in the format (64-bit patterns as hex)
             fk5_facts = {"robot": rb.name, "robot_file": os.path.abspath(rb.path),
                          **{k: f"0x{v:x}" for k, v in consts.items()}}
-            for ii in f.fk5_ii:
+            blocks = {k: cores[k][2] for k in ("mul", "add", "sincos")}
+            fk5_graph = modulo.graph(f, fk5.flow(consts), ul, blocks)
+            for ii in sorted({emit.resolve_ii(fk5_graph, x) for x in f.fk5_ii}):
                 v = f"fk5_ii{ii}"
                 modules[v] = f"kh_fp_{f.name}_{v}"
                 files, sources[v], lat[v], used = modulo.emit(
                     f, modules[v], banner + f"\nrobot: {os.path.relpath(rb.path)}", fk5.flow(consts), ul, ii,
-                    f"seed 002's closed form at II {ii}")
+                    f"seed 002's closed form at II {ii}", blocks)
                 emit.write_files(d, files)
                 modulo_units[v] = (ii, used)
             sym = f"KH_FP_{f.name.upper()}_FK5"

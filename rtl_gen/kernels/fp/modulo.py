@@ -16,7 +16,7 @@ from .flow import Flow, emit_top
 from .units import FpFormat
 
 
-def _unit_kind(f: FpFormat, op: str, lat: int) -> gm.Kind:
+def _unit_kind(f: FpFormat, op: str, lat: int, blocks: int) -> gm.Kind:
     N = f.n
     core = f"kh_fp_{f.name}_{op}_core"
 
@@ -33,16 +33,19 @@ def _unit_kind(f: FpFormat, op: str, lat: int) -> gm.Kind:
             U.wire(f"    {core} {U.t('u')} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), .i_a({U.arg(0)}), "
                    f".i_b({U.arg(1)}), .o_valid({vu}), .o_y({U.net(0)}));")
 
+    m18 = (lambda ws: blocks) if blocks else None  # noqa: E731  (a unit core's blocks, whatever it reads)
     if op == "sincos":
-        return gm.Kind(op, lat, (False,), (False, False, False), build)
-    return gm.Kind(op, lat, (False, False), (False,), build)
+        return gm.Kind(op, lat, (False,), (False, False, False), build, m18)
+    return gm.Kind(op, lat, (False, False), (False,), build, m18)
 
 
 def _nan(f: FpFormat) -> str:
     return f"{{1'b0, {{{f.e}{{1'b1}}}}, 1'b1, {f.m - 1}'d0}}"
 
 
-def graph(f: FpFormat, flow: Flow, lat: dict) -> gm.Graph:
+def graph(f: FpFormat, flow: Flow, lat: dict, blocks: dict | None = None) -> gm.Graph:
+    """flow as a graph of the format's unit cores: lat, their latencies by kind; blocks, the
+    MULT18X18D instances in each (what a budget's max_mult18 counts; none: not counted)."""
     N = f.n
     n_out = len(flow.outs)
     trig = [res for res, op, _, _ in flow.nodes if op == "sincos"]
@@ -54,7 +57,7 @@ def graph(f: FpFormat, flow: Flow, lat: dict) -> gm.Graph:
             U.reg(j, f"{U.t('dom')} ? {_nan(f)} : {U.arg(j)}")
         U.reg(n_out, U.t("dom"))
 
-    kinds = {k: _unit_kind(f, k, lat[k]) for k in ("mul", "add", "sincos")}
+    kinds = {k: _unit_kind(f, k, lat[k], (blocks or {}).get(k, 0)) for k in ("mul", "add", "sincos")}
     kinds["out"] = gm.Kind("out", 1, (False,) * (n_out + len(trig)), (False,) * (n_out + 1), out)
     consts = {k: (gm.Val(k, N), v) for k, v in flow.consts.items()}
     nodes = []
@@ -76,13 +79,13 @@ def graph(f: FpFormat, flow: Flow, lat: dict) -> gm.Graph:
     return g
 
 
-def emit(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: int, what: str
-         ) -> tuple[dict[str, str], list[str], tuple[int, int], dict[str, int]]:
+def emit(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: int, what: str,
+         blocks: dict | None = None) -> tuple[dict[str, str], list[str], tuple[int, int], dict[str, int]]:
     """`module` (flow.emit_top's top, its input taken in phase 0) and `module`_core at interval
     ii: ({file name: text}, the sources it needs, the unit cores kh_fp_<fmt>_<kind>_core.v of
     the kinds it uses among them, (the core's latency, the top's from the input handshake to
     m_valid), units per kind)."""
-    core = gm.emit_core(graph(f, flow, lat), f"{module}_core", banner, ii)
+    core = gm.emit_core(graph(f, flow, lat, blocks), f"{module}_core", banner, ii)
     units = {k: n for k, n in core.units.items() if k != "out"}
     top, tl = emit_top(f, module, f"{module}_core", banner, flow, core.latency, what, take=True)
     files = {f"{module}.v": top, f"{module}_core.v": core.text}

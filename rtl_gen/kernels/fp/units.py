@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ... import abi
+from ... import abi, emit
 from ...hdl import mul
 from ...hdl.module import clz_function, end_module, module_header, stream_ports
 from ...hdl.pipeline import StallPipe, credit_fifo
@@ -41,7 +41,7 @@ class FpFormat:
     round_stages: int = 1          # add/sub/mul: round and pack in 1 stage, or 2 (for the clock)
     sincos_sum_stages: int = 1     # sin/cos: a product's partial products summed where used, or in a stage of their own
     operand_copies: bool = False   # kernels: each unit its own copy of an operand register it shares
-    fk5_ii: tuple = ()             # seed 002's kernel also modulo-scheduled at these IIs (kernels/fp/modulo.py)
+    fk5_ii: tuple = ()             # seed 002's kernel also modulo-scheduled at these points (emit.ii_list)
 
     @property
     def n(self) -> int:
@@ -69,8 +69,8 @@ def from_file(path: str) -> FpFormat:
     operand_copies, optional, default false: in the pipelined kernels, units that take one value
     at one delay each get their own copy of its last register, kept through synthesis
     (kernels/fp/flow.py), for placement; more flip-flops, the same cycles;
-    fk5_ii, optional, with fk5_robot: the kernel also at these initiation intervals (2 and up),
-    on shared units (kernels/fp/modulo.py), as variants fk5_ii<II>.)"""
+    fk5_ii, optional, with fk5_robot: the kernel also at these points (emit.ii_list: an II, seq
+    or a budget), on shared units (kernels/fp/modulo.py), as variants fk5_ii<II>.)"""
     import json
     with open(path) as fh:
         try:
@@ -103,13 +103,14 @@ def from_file(path: str) -> FpFormat:
     oc = d.get("operand_copies", False)
     if not isinstance(oc, bool):
         raise SpecError(f"{path}: 'operand_copies' must be true or false, not {oc!r}")
-    ii = d.get("fk5_ii", [])
-    if not isinstance(ii, list) or any(not isinstance(x, int) or isinstance(x, bool) or x < 2 for x in ii) \
-            or len(set(ii)) != len(ii):
-        raise SpecError(f"{path}: 'fk5_ii' must be a list of distinct integers of at least 2, not {ii!r}")
+    try:
+        # (rtl_gen fp --ii gives the points of the formats with a robot only)
+        ii = emit.ii_list(d, SpecError, key="fk5_ii") if rb is not None or "fk5_ii" in d else ()
+    except SpecError as x:
+        raise SpecError(f"{path}: {x}") from None
     if ii and rb is None:
         raise SpecError(f"{path}: 'fk5_ii' needs 'fk5_robot'")
-    return FpFormat(name, e, m, ftz, rb, rs, ss, oc, tuple(sorted(ii)))
+    return FpFormat(name, e, m, ftz, rb, rs, ss, oc, ii)
 
 
 def spec_dict(f: FpFormat) -> dict:

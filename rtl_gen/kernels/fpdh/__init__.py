@@ -33,8 +33,8 @@ def _fpdh_rtl(f, prog: dict, tag: str, d: str, banner: str) -> dict:
     """The DH chain's pipeline (kernels/fp/flow.py) and the unit cores it instantiates, into d;
     returns its module, sources, ports, latencies and operator counts."""
     cores = write_cores(f, banner, d)
-    lat = {k: cl for k, (_, cl) in cores.items()}
-    files = [fn for fn, _ in cores.values()]
+    lat = {k: cl for k, (_, cl, _) in cores.items()}
+    files = [fn for fn, _, _ in cores.values()]
     fl = program.dataflow(prog)
     core, cl = flow.emit_core(f, f"kh_fpdh_{tag}_pipe_core", banner, fl, lat)
     top, tl = flow.emit_top(f, f"kh_fpdh_{tag}_pipe", f"kh_fpdh_{tag}_pipe_core", banner, fl, cl,
