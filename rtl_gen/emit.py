@@ -87,10 +87,24 @@ def core_dir(out: str, name: str) -> str:
 
 
 BUDGET_KEYS = ("units", "max_mult18")
+POINT_KEYS = BUDGET_KEYS + ("ii", "mhz")
 
 
 def _count(x) -> bool:
     return isinstance(x, int) and not isinstance(x, bool) and x >= 1
+
+
+def _point_ok(x) -> bool:
+    """A point written as an object: {"ii": II or "seq"} or a budget, and optionally "mhz", the
+    clock its operations are chained for."""
+    if not isinstance(x, dict) or not x or not set(x) <= set(POINT_KEYS):
+        return False
+    if "mhz" in x and not (isinstance(x["mhz"], (int, float)) and not isinstance(x["mhz"], bool) and x["mhz"] > 0):
+        return False
+    if "ii" in x:
+        return set(x) <= {"ii", "mhz"} and (x["ii"] == "seq" or _count(x["ii"]))
+    b = {k: v for k, v in x.items() if k != "mhz"}
+    return _budget_ok(b)
 
 
 def _budget_ok(x) -> bool:
@@ -110,30 +124,49 @@ def ii_argument(p) -> None:
     p.add_argument("--ii", dest="ii_points", nargs="+", type=ii_point, metavar="POINT",
                    help="build the dataflow graph at these points instead of the spec's \"ii\": an II, "
                         "seq, or a budget KIND=UNITS[,...] and/or mult18=BLOCKS (the smallest II that "
-                        "fits it), e.g. --ii 2 seq mult18=4 smul=1,umul=1")
+                        "fits it), each with mhz=MHZ to chain its operations for that clock (ii=N,mhz=F), "
+                        "e.g. --ii 2 seq mult18=4 smul=1,umul=1 ii=1,mhz=100")
 
 
 def ii_point(text: str):
-    """One point of --ii: "7", "seq", or "smul=1,umul=1,mult18=4" (a budget, as in a spec)."""
+    """One point of --ii: "7", "seq", "smul=1,umul=1,mult18=4" (a budget, as in a spec), or
+    either with mhz=F, the clock to chain for ("ii=1,mhz=100", "mult18=4,mhz=50")."""
     import argparse
     if text == "seq":
         return "seq"
     if text.isdigit() and int(text) >= 1:
         return int(text)
-    budget: dict = {}
+    bad = argparse.ArgumentTypeError(
+        f"'{text}': expected an II (an integer >= 1), seq, or comma-separated KIND=UNITS, mult18=BLOCKS, "
+        "ii=II|seq and mhz=MHZ")
+    point: dict = {}
     for part in text.split(","):
         k, eq, n = part.partition("=")
-        if not eq or not k or not n.isdigit() or k in budget.get("units", {}) or \
-                (k == "mult18" and "max_mult18" in budget):
-            raise argparse.ArgumentTypeError(
-                f"'{text}': expected an II (an integer >= 1), seq, or KIND=UNITS and mult18=BLOCKS, comma-separated")
-        if k == "mult18":
-            budget["max_mult18"] = int(n)
+        if not eq or not k or k in point or k in point.get("units", {}) or \
+                (k == "mult18" and "max_mult18" in point):
+            raise bad
+        if k == "mhz":
+            try:
+                point["mhz"] = float(n) if "." in n else int(n)
+            except ValueError:
+                raise bad from None
+            if point["mhz"] <= 0:
+                raise argparse.ArgumentTypeError(f"'{text}': the clock is more than 0 MHz")
+        elif k == "ii":
+            if n != "seq" and not (n.isdigit() and int(n) >= 1):
+                raise bad
+            point["ii"] = n if n == "seq" else int(n)
+        elif not n.isdigit():
+            raise bad
+        elif k == "mult18":
+            point["max_mult18"] = int(n)
         else:
             if int(n) < 1:
                 raise argparse.ArgumentTypeError(f"'{text}': a kind's units are at least 1")
-            budget.setdefault("units", {})[k] = int(n)
-    return budget
+            point.setdefault("units", {})[k] = int(n)
+    if not _point_ok(point):
+        raise bad
+    return point
 
 
 def with_ii(generate):
@@ -156,9 +189,10 @@ def ii_list(spec: dict, error=ValueError, key: str = "ii") -> tuple:
     the list for one command (with_ii)."""
     ii = list(_II_POINTS) if _II_POINTS is not None else spec.get(key, [])
     if not isinstance(ii, list) or len(set(json.dumps(x, sort_keys=True) for x in ii)) != len(ii) or \
-            any(not (x == "seq" or _count(x) or _budget_ok(x)) for x in ii):
+            any(not (x == "seq" or _count(x) or _point_ok(x)) for x in ii):
         raise error(f"key '{key}' must be a list of distinct entries, each an integer of at least 1, \"seq\", "
-                    "or a budget {\"units\": {kind: integer >= 1, ...}, \"max_mult18\": integer >= 0}, "
+                    "a budget {\"units\": {kind: integer >= 1, ...}, \"max_mult18\": integer >= 0}, "
+                    "or {\"ii\": II or \"seq\"}, each object with \"mhz\": a clock to chain for if wanted, "
                     f"not {ii!r}")
     return tuple(ii)
 
@@ -166,11 +200,26 @@ def ii_list(spec: dict, error=ValueError, key: str = "ii") -> tuple:
 def resolve_ii(g, x, error=GenError) -> int:
     """The II of one entry of ii_list for graph g."""
     from .hdl import modulo
+    if isinstance(x, dict):
+        if "ii" in x:
+            return resolve_ii(g, x["ii"], error)
+        return modulo.budget_ii(g, {k: v for k, v in x.items() if k != "mhz"}, error)
     if x == "seq":
         return modulo.sequential_ii(g)
-    if isinstance(x, dict):
-        return modulo.budget_ii(g, x, error)
     return x
+
+
+def resolve_point(g, x, error=GenError) -> tuple:
+    """(II, clock in MHz or 0) of one entry of ii_list for graph g."""
+    return resolve_ii(g, x, error), (x.get("mhz", 0) if isinstance(x, dict) else 0)
+
+
+def point_variant(ii: int, mhz: float) -> str:
+    """The variant name of a point: ii<N>, chained ii<N>_c<MHz> (a fraction's point as p)."""
+    if not mhz:
+        return f"ii{ii}"
+    m = f"{mhz:g}".replace(".", "p")
+    return f"ii{ii}_c{m}"
 
 
 def graph_variants(d: str, g, prefix: str, banner_: str, ins, outs, iis, what: str, facts: dict,
@@ -178,15 +227,20 @@ def graph_variants(d: str, g, prefix: str, banner_: str, ins, outs, iis, what: s
     """The graph g built at each II of iis (ii_list) as <prefix>_ii<N> (the streaming top) and
     <prefix>_ii<N>_core, written into d with the files extra ({name: text}) they need; returns
     {"ii<N>": manifest.Variant} with the units of each kind as its operators."""
-    from .hdl import modulo
+    from .hdl import delay, modulo
     out = {}
-    for ii in sorted({resolve_ii(g, x) for x in iis}):
-        v, mod = f"ii{ii}", f"{prefix}_ii{ii}"
-        core = modulo.emit_core(g, f"{mod}_core", banner_, ii)
+    for ii, mhz in sorted({resolve_point(g, x) for x in iis}):
+        v = point_variant(ii, mhz)
+        mod = f"{prefix}_{v}"
+        try:
+            clock = delay.budget_ns(mhz) if mhz else None
+            core = modulo.emit_core(g, f"{mod}_core", banner_, ii, clock=clock)
+        except ValueError as e:
+            raise GenError(f"{what}, II {ii}{f' at {mhz:g} MHz' if mhz else ''}: {e}") from None
         top, latency = modulo.emit_top(mod, f"{mod}_core", banner_, ins, outs, g, core.latency,
-                                       f"{what} at II {ii}: units " +
-                                       ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
+                                       f"{what} at II {ii}" + (f", chained for {mhz:g} MHz" if mhz else "")
+                                       + ": units " + ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
         files = {f"{mod}.v": top, f"{mod}_core.v": core.text, **(extra or {})}
         write_files(d, files)
-        out[v] = manifest.Variant(mod, list(files), latency, ii, operators=dict(core.units), **facts)
+        out[v] = manifest.Variant(mod, list(files), latency, ii, operators=dict(core.units), clock_mhz=mhz, **facts)
     return out

@@ -46,6 +46,7 @@ class Variant:
     ports: list[Port]
     operators: dict[str, int] = field(default_factory=dict)  # the generator's own count, if it keeps one
     layout: str = ""    # the item layout the ports follow (rtl_gen/layout.py; kh_<layout>_layout in C)
+    clock_mhz: float = 0  # the clock its operations were chained for (hdl/delay.py); 0: none
 
     def inputs(self) -> list[Port]:
         return [p for p in self.ports if p.dir == "in"]

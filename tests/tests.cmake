@@ -83,9 +83,10 @@ if(KH_WITH_RTL)
       set(mode_id 2)
     endif()
     foreach(variant ${KH_CORE_${core}_VARIANTS})
-      # the dataflow graph's ii<N> variants of cv32 in `make test` (1, 2, a middle II and seq);
-      # every core's with KH_COSIM_ALL (make test-long): each is one more model to build
-      if(variant MATCHES "^ii[0-9]+$" AND NOT KH_COSIM_ALL AND NOT core STREQUAL "cv32")
+      # the dataflow graph's ii<N> variants of cv32 in `make test` (1, 2, a middle II, seq, and
+      # chained for 100 MHz at II 1 and 2: ii<N>_c100); every core's with KH_COSIM_ALL (make
+      # test-long): each is one more model to build
+      if(variant MATCHES "^ii[0-9]+" AND NOT KH_COSIM_ALL AND NOT core STREQUAL "cv32")
         continue()
       endif()
       set(t cosim_cordic_${core}_${variant})

@@ -56,6 +56,10 @@ class Kind:
     # the ECP5 MULT18X18D blocks of one unit, from its operand widths (one per operand, 0 for
     # one it does not read): what a --max-mult18 budget counts (none: the kind has no product)
     mult18: Callable | None = None
+    # ns from operands to result of one unit's logic on the target (hdl/delay.py), from its
+    # operand widths: with a clock (emit_core's clock), a kind that has one is built without its
+    # output register (latency 0) and the scheduler chains it within a cycle where it fits
+    delay: Callable | None = None
 
 
 @dataclass
@@ -82,8 +86,9 @@ class Unit:
     multiplexed and extended), parameters by phase, and its output registers."""
 
     def __init__(self, name: str, kind: Kind, slots: dict, ii: int, phase, lines: list, seq: list,
-                 cleared: list, used: set, once: dict):
+                 cleared: list, used: set, once: dict, comb: bool = False):
         self.name, self.kind, self.slots, self.ii, self._once = name, kind, slots, ii, once
+        self.comb = comb   # chained: outputs are wires, valid in the cycle the operands are
         self._nets: set = set()
         self._inner: list = []
         self._phase, self._lines, self._seq, self._cleared, self._used = phase, lines, seq, cleared, used
@@ -114,6 +119,8 @@ class Unit:
 
     def inner(self, base: str, width: int, expr: str, signed: bool = False) -> str:
         """A register of the unit's own, loaded with expr in every enabled cycle."""
+        if self.comb:
+            raise ValueError(f"kind '{self.kind.name}': a register of its own, so it cannot be chained")
         name = self.t(base)
         self._inner.append((f"    reg {'signed ' if signed else ''}[{width - 1}:0] {name};", f"{name} <= {expr};"))
         return name
@@ -135,7 +142,10 @@ class Unit:
         placement keeps next to its reader)."""
         if not self.used(j):
             return
-        if clear:
+        if self.comb:
+            self._nets.add(j)
+            self._lines.append(f"    assign {self.out(j)} = {expr};")
+        elif clear:
             self._cleared.append((self.out(j), self.out_width(j), expr))
         else:
             self._seq.append(f"{self.out(j)} <= {expr};")
@@ -209,9 +219,17 @@ def latency(k: Kind, ii: int) -> int:
     return k.latency(ii) if callable(k.latency) else k.latency
 
 
-def ops_of(g: Graph, ii: int = 1) -> tuple[list[Op], dict[str, Val], dict[str, str]]:
+def chained(k: Kind, clock: float | None) -> bool:
+    """Whether units of kind k are built without output registers: a clock is given and the kind
+    has a delay model."""
+    return clock is not None and k.delay is not None
+
+
+def ops_of(g: Graph, ii: int = 1, clock: float | None = None) -> tuple[list[Op], dict[str, Val], dict[str, str]]:
     """The graph as operations for the scheduler at interval ii, every value by name, and each
-    node-made value's node."""
+    node-made value's node; with clock (ns), the chained kinds' operations at latency 0 with
+    their delays (a shared unit's operand multiplexer included: hdl/delay.mux)."""
+    from . import delay as dl
     vals = {v.name: v for v in g.inputs}
     vals.update({n: v for n, (v, _) in g.consts.items()})
     made: dict[str, str] = {}
@@ -233,7 +251,11 @@ def ops_of(g: Graph, ii: int = 1) -> tuple[list[Op], dict[str, Val], dict[str, s
                 vals[v.name], made[v.name] = v, n.name
         reads = tuple(dict.fromkeys(made.get(base(r), base(r)) for r in n.reads
                                     if r is not None and base(r) not in g.consts))
-        ops.append(Op(n.name, n.kind, latency(k, ii), reads))
+        if chained(k, clock):
+            ws = tuple(_read_width(vals[base(r)], k.ins[i]) if r is not None else 0 for i, r in enumerate(n.reads))
+            ops.append(Op(n.name, n.kind, 0, reads, k.delay(ws) + (dl.mux(ii) if ii > 1 else 0.0)))
+        else:
+            ops.append(Op(n.name, n.kind, latency(k, ii), reads))
     for _, v in g.outputs:
         if v not in vals:
             raise ValueError(f"output reads '{v}', which nothing makes")
@@ -304,12 +326,14 @@ class Built:
     schedule: Schedule
 
 
-def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = None) -> Built:
+def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = None,
+              clock: float | None = None) -> Built:
     """The bare core `module` at interval ii. Ports: clk, rst, en, i_valid, i_<input>, o_take
     (high in the cycles in which it takes an item: i_valid outside them is ignored), o_valid,
-    o_<output>."""
-    ops, vals, made = ops_of(g, ii)
-    s = modulo_schedule(ops, ii, units, inputs=[v.name for v in g.inputs])
+    o_<output>. clock (ns): the kinds with a delay model chained within a cycle where they fit
+    (schedule/modulo.py), registers where they do not."""
+    ops, vals, made = ops_of(g, ii, clock)
+    s = modulo_schedule(ops, ii, units, inputs=[v.name for v in g.inputs], clock=clock)
     node = {n.name: n for n in g.nodes}
     ready = {v.name: 0 for v in g.inputs}
     src = {v.name: f"i_{v.name}" for v in g.inputs}
@@ -317,7 +341,9 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         ready[vn] = s.ready[nn]
     t_out = max([ready[v] for _, v in g.outputs])
     if t_out < 1:
-        raise ValueError("a graph whose outputs are its inputs has nothing to build")
+        if not any(chained(k, clock) for k in g.kinds.values()):
+            raise ValueError("a graph whose outputs are its inputs has nothing to build")
+        t_out = 1   # chained within the taking cycle: the outputs from registers in the next
     last = dict(ready)
     for n in g.nodes:
         for r in n.reads:
@@ -397,7 +423,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     for (k, u) in sorted(slots_of):
         kind, sl, name = g.kinds[k], slots_of[(k, u)], uname(k, u)
         lines, uq, uc = [], [], []
-        U = Unit(name, kind, sl, ii, ph, lines, uq, uc, used_of[(k, u)], once)
+        U = Unit(name, kind, sl, ii, ph, lines, uq, uc, used_of[(k, u)], once, chained(kind, clock))
         U.read_widths = {}
         for i, sg in enumerate(kind.ins):
             alts: dict[str, list[int]] = {}

@@ -16,7 +16,15 @@ always succeeds: a kind with u units and n <= u * II operations has a free slot 
 cycles of any start. II = 1 with the fewest units gives every operation a unit of its own at its
 earliest cycle (the ASAP pipeline); a large II with one unit per kind, the folded core.
 
-ResMII, the smallest II a unit budget allows, is max over kinds of ceil(n / u) (res_mii)."""
+ResMII, the smallest II a unit budget allows, is max over kinds of ceil(n / u) (res_mii).
+
+Chaining (clock given, in ns): an operation has a delay, the time of its logic from operands to
+result, besides its latency, the registers after that logic. One of latency 0 makes its result
+in the cycle it starts, delay ns after its last operand arrives there, so a reader may start in
+the same cycle (chained) if its own logic still fits before the clock edge; otherwise the
+reader starts in the next cycle and reads the value from a register (the binder's holding
+chain), arriving at 0 ns. A value from a register or an input arrives at 0 ns of its ready
+cycle. Without a clock every delay counts 0, as before."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -29,6 +37,7 @@ class Op:
     kind: str
     latency: int
     reads: tuple[str, ...] = ()   # operation names or graph inputs
+    delay: float = 0.0            # ns of logic before the first register or the result (chaining)
 
 
 @dataclass
@@ -40,6 +49,7 @@ class Schedule:
     ready: dict[str, int]         # operation or input -> cycle its value is ready
     length: int = 0               # cycles from an item's start to its last result
     slots: dict = field(default_factory=dict)  # (kind, unit, start mod II) -> operation
+    arrival: dict = field(default_factory=dict)  # value -> ns into its ready cycle it is there
 
     def lifetime(self, ops: list[Op]) -> dict[str, int]:
         """Cycles each value must be held after it is ready: until its last reader starts."""
@@ -78,12 +88,20 @@ def _check(ops: list[Op], inputs: set[str]) -> None:
         names.add(o.name)
 
 
-def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs=()) -> Schedule:
-    """The modulo schedule of ops (in an order where every operand comes first) at interval ii."""
+def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs=(),
+             clock: float | None = None) -> Schedule:
+    """The modulo schedule of ops (in an order where every operand comes first) at interval ii;
+    with clock (ns), operations chained within a cycle where their delays fit."""
     inputs = set(inputs)
     _check(ops, inputs)
     if ii < 1:
         raise ValueError(f"II {ii}: at least 1")
+    if clock is not None:
+        if clock <= 0:
+            raise ValueError(f"clock {clock} ns: more than 0")
+        slow = [o.name for o in ops if o.delay > clock]
+        if slow:
+            raise ValueError(f"operations longer than the {clock} ns clock: {', '.join(slow[:5])}")
     count = _count(ops)
     units = dict(units) if units is not None else {k: ceil(n / ii) for k, n in count.items()}
     if res_mii(ops, units) > ii:
@@ -93,11 +111,14 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
         for r in o.reads:
             if r in readers:
                 readers[r].append(o)
-    height: dict[str, int] = {}
+    # the path to the end in cycles, a chained operation counting its share of a clock
+    step = {o.name: (o.latency or (o.delay / clock if clock else 0)) for o in ops}
+    height: dict[str, float] = {}
     for o in reversed(ops):
-        height[o.name] = o.latency + max((height[u.name] for u in readers[o.name]), default=0)
+        height[o.name] = step[o.name] + max((height[u.name] for u in readers[o.name]), default=0)
     order = {o.name: i for i, o in enumerate(ops)}
     ready = {x: 0 for x in inputs}
+    arrival = {x: 0.0 for x in inputs}
     start, unit, slots = {}, {}, {}
     pending = sorted(ops, key=lambda o: (-height[o.name], order[o.name]))
     # an operation waits for its operands: take them in priority order among those whose
@@ -106,15 +127,20 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
         o = next(p for p in pending if all(r in ready for r in p.reads))
         pending.remove(o)
         t = max((ready[r] for r in o.reads), default=0)
+        # ns into cycle t at which the last operand is there
+        at = max((arrival[r] for r in o.reads if ready[r] == t), default=0.0) if clock else 0.0
+        if clock and at + o.delay > clock:
+            t, at = t + 1, 0.0   # from the registers, in the next cycle
         for _ in range(ii):
             free = [u for u in range(units[o.kind]) if (o.kind, u, t % ii) not in slots]
             if free:
                 break
-            t += 1
+            t, at = t + 1, 0.0
         else:
             raise AssertionError(f"no slot for {o.name}: {count[o.kind]} operations on {units[o.kind]} units at II {ii}")
         start[o.name], unit[o.name] = t, free[0]
         slots[(o.kind, free[0], t % ii)] = o.name
         ready[o.name] = t + o.latency
+        arrival[o.name] = at + o.delay if clock and o.latency == 0 else 0.0
     length = max((ready[o.name] for o in ops), default=0)
-    return Schedule(ii, units, start, unit, ready, length, slots)
+    return Schedule(ii, units, start, unit, ready, length, slots, arrival)

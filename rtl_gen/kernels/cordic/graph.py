@@ -19,6 +19,7 @@ hyperbolic core and the multiplier gain are built by verilog.py only.
 """
 from __future__ import annotations
 
+from ...hdl import delay
 from ...hdl.modulo import Graph, Kind, Node, Unit, Val, emit_core
 from ...hdl.signal import clog2, lit, place, round_shift, sext
 from .spec import Cordic
@@ -64,6 +65,13 @@ def _shifted(U: Unit, c: Cordic, base: str, v: str, k: int) -> str:
     return U.t(base)
 
 
+def _delay(widths: tuple) -> float:
+    """Every unit of a CORDIC graph is, on its longest path, one add/subtract of its widest
+    operand (the pre-rotation's negation, an iteration, a gain-tree adder, the rounding's
+    increment): the iteration's measured delay, which the simpler ones do not exceed."""
+    return delay.addsub(max(widths))
+
+
 def _kind_pre(c: Cordic) -> Kind:
     IW, ZW, G = c.IW, c.ZW, c.G
 
@@ -104,7 +112,7 @@ def _kind_pre(c: Cordic) -> Kind:
 
     ins = (True, True) if c.mode == "cv" else (True, True, True)
     outs = (True, True, True, False, False, False) + ((False,) if c.mode == "cv" else ())
-    return Kind("pre", 1, ins, outs, build)
+    return Kind("pre", 1, ins, outs, build, delay=_delay)
 
 
 def _kind_it(c: Cordic, k_iters: int) -> Kind:
@@ -155,7 +163,7 @@ def _kind_it(c: Cordic, k_iters: int) -> Kind:
                 U.reg(3 + j, e, clear=v == "z")
 
     return Kind(f"it{k_iters}", 1, (True, True, True, False, False, False),
-                (True, True, True, False, False, False), build)
+                (True, True, True, False, False, False), build, delay=_delay)
 
 
 def _kind_gadd(c: Cordic) -> Kind:
@@ -176,7 +184,7 @@ def _kind_gadd(c: Cordic) -> Kind:
             _addsub(U, U.t("g"), a, b, U.by_slot("gs", 1, lambda p: f"1'b{p['sub']}"), TW)
             U.reg(0, U.t("g"))
 
-    return Kind("gadd", 1, (True, True), (True,), build)
+    return Kind("gadd", 1, (True, True), (True,), build, delay=_delay)
 
 
 def _kind_round(c: Cordic, mw: int) -> Kind:
@@ -202,8 +210,8 @@ def _kind_round(c: Cordic, mw: int) -> Kind:
                 U.reg(j, t(f"r{v}"))
 
     if c.mode == "cv":
-        return Kind("round", 1, (True, True, False), (False, True), build)
-    return Kind("round", 1, (True, True), (True, True), build)
+        return Kind("round", 1, (True, True, False), (False, True), build, delay=_delay)
+    return Kind("round", 1, (True, True), (True, True), build, delay=_delay)
 
 
 def kinds(c: Cordic) -> dict:

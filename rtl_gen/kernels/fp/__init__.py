@@ -100,6 +100,9 @@ def generate(args) -> int:
             # robot, to refuse another, and the constants in the format (64-bit patterns as hex)
             fk5_facts = {"robot": rb.name, "robot_file": os.path.abspath(rb.path),
                          **{k: f"0x{v:x}" for k, v in consts.items()}}
+            if any(isinstance(x, dict) and "mhz" in x for x in f.fk5_ii):
+                raise emit.GenError(f"{f.name}: fk5_ii: chaining (mhz) needs a delay model of the "
+                                    "floating-point units, which they do not have yet")
             blocks = {k: cores[k][2] for k in ("mul", "add", "sincos")}
             fk5_graph = modulo.graph(f, fk5.flow(consts), ul, blocks)
             for ii in sorted({emit.resolve_ii(fk5_graph, x) for x in f.fk5_ii}):
