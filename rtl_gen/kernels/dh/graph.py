@@ -2,7 +2,8 @@
 interval: the program of arith.py operation by operation, bit-exact with hls/kernels/kh_dh_fk.c.
 
 Operations (each one register stage, as in the pipelined core, verilog_pipe.py):
-  lim       the joints' limit checks: the out-of-range mask and its OR
+  lim       the joints' limit checks: the out-of-range mask
+  lany      its OR, a cycle later
   plen      a prismatic joint's length (q << LSH) + offset
   za, zred, zcmp, zpre   a joint angle: offset; n_red steps of 2 pi; the compares with +-pi/2;
             the pi pre-rotation (Z_0 and its flag)
@@ -46,11 +47,14 @@ def _kinds(c: DhCore, tag: str) -> dict:
         for j, jt in enumerate(c.joints):
             q = U.arg(j)
             bits.append(f"({q} < {lit(Wi, jt['lo'], signed=True)}) | ({q} > {lit(Wi, jt['hi'], signed=True)})")
-        m = U.t("m")
-        U.wire(f"    wire [{n - 1}:0] {m} = {{" + ", ".join(reversed(bits)) + "};")
-        U.reg(0, m)
-        U.reg(1, f"|{m}")
-    K["lim"] = Kind("lim", 1, (True,) * n, (False, False), lim)
+        U.reg(0, "{" + ", ".join(reversed(bits)) + "}")
+    K["lim"] = Kind("lim", 1, (True,) * n, (False,), lim)
+
+    def lany(U: Unit) -> None:
+        # the OR of the registered mask, a cycle after the comparisons: with both in one cycle
+        # the graph at II 1 placed at 134.5 MHz, its longest path the comparisons and this OR
+        U.reg(0, f"|{U.arg(0)}")
+    K["lany"] = Kind("lany", 1, (False,), (False,), lany)
 
     def plen(U: Unit) -> None:
         q = U.t("q")
@@ -189,7 +193,8 @@ def graph(c: DhCore, tag: str) -> Graph:
         nodes.append(Node(nm, kind, tuple(reads), vals, params or {}))
         return [v.name for v in vals]
 
-    mask, anyoor = node("lim", q, (("m", n, False), ("a", 1, False)))
+    mask, = node("lim", q, (("m", n, False),))
+    anyoor, = node("lany", (mask,), (("a", 1, False),))
     dlen = {}
     for j, jt in enumerate(c.joints):
         if jt["prismatic"]:
