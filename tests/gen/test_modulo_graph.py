@@ -140,7 +140,7 @@ def test_every_generated_cordic_ii_variant_takes_one_item_every_ii_cycles(gen):
     assert seen, "the shipped specs list IIs (specs/cordic/*.json, key ii)"
 
 
-def test_ii_lists_take_integers_and_seq_only():
+def test_ii_lists_take_integers_and_seq_and_refuse_other_scalars():
     from rtl_gen import emit
     assert emit.ii_list({"ii": [1, "seq", 8]}) == (1, "seq", 8)
     assert emit.ii_list({}) == ()

@@ -20,19 +20,26 @@ prove() {
                  sat -verify -prove-asserts miter" > "$work/log" 2>&1
 }
 
+# A module whose text, its name aside, is one already proved at a width is that proof's function
+# at that width: each (body, width) pair is proved once (the cores' modules differ in name only).
+declare -A proved
 n=0
 for d in "$gen"/*/; do
     k=$(basename "$d")
     f=$d/kh_dh_${k}_addsub.v
     [ -f "$f" ] || continue
     m=kh_dh_${k}_addsub
+    body=$(sed "s/$m/MODULE/g" "$f" | grep -v '^ *//' | sha1sum | cut -c1-16)
     widths=$(grep -o "${m} #(.W([0-9]*))" "$d/kh_dh_${k}_pipe.v" | grep -o '[0-9]*))' | tr -d ')' | sort -un)
     [ -n "$widths" ] || { echo "FAIL $k: no add/subtract instances found"; exit 1; }
     for w in $widths; do
-        if ! prove "$f" "$m" "$w"; then
-            echo "FAIL $k W=$w: the two bodies differ"; cat "$work/log"; exit 1
+        if [ -z "${proved[$body.$w]:-}" ]; then
+            if ! prove "$f" "$m" "$w"; then
+                echo "FAIL $k W=$w: the two bodies differ"; cat "$work/log"; exit 1
+            fi
+            proved[$body.$w]=$k
+            n=$((n + 1))
         fi
-        n=$((n + 1))
     done
     echo "ok $k: widths $(echo $widths | tr ' ' ',')"
 done
@@ -46,4 +53,4 @@ grep -q "CI(1'b0)" "$work/broken.v" || { echo "FAIL: could not build the broken 
 if prove "$any" "$m" 8 "$work/broken.v"; then
     echo "FAIL: the proof accepts a broken body"; exit 1
 fi
-echo "addsub_equiv: $n (module, width) pairs proved equal; the broken control is rejected"
+echo "addsub_equiv: $n (module body, width) pairs proved equal, every core's among them; the broken control is rejected"
