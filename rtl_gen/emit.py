@@ -90,8 +90,9 @@ BUDGET_KEYS = ("units", "max_mult18")
 POINT_KEYS = BUDGET_KEYS + ("ii", "mhz")
 
 
-def _count(x) -> bool:
-    return isinstance(x, int) and not isinstance(x, bool) and x >= 1
+def _count(x, least: int = 1) -> bool:
+    """An integer (not a bool) of at least least."""
+    return isinstance(x, int) and not isinstance(x, bool) and x >= least
 
 
 def _point_ok(x) -> bool:
@@ -111,8 +112,7 @@ def _budget_ok(x) -> bool:
     return isinstance(x, dict) and x and set(x) <= set(BUDGET_KEYS) and \
         ("units" not in x or (isinstance(x["units"], dict) and x["units"] and
                               all(isinstance(k, str) and _count(n) for k, n in x["units"].items()))) and \
-        ("max_mult18" not in x or (isinstance(x["max_mult18"], int) and not isinstance(x["max_mult18"], bool)
-                                   and x["max_mult18"] >= 0))
+        ("max_mult18" not in x or _count(x["max_mult18"], 0))
 
 
 # the points of rtl_gen's --ii, which replace every spec's "ii" for one command (with_ii)

@@ -262,12 +262,17 @@ def ops_of(g: Graph, ii: int = 1, clock: float | None = None) -> tuple[list[Op],
     return ops, vals, made
 
 
-def sequential_ii(g: Graph) -> int:
-    """The II at which every kind has one unit: the number of operations of the largest kind."""
+def kind_counts(g: Graph) -> dict[str, int]:
+    """The operations of each kind."""
     count: dict[str, int] = {}
     for n in g.nodes:
         count[n.kind] = count.get(n.kind, 0) + 1
-    return max(count.values())
+    return count
+
+
+def sequential_ii(g: Graph) -> int:
+    """The II at which every kind has one unit: the number of operations of the largest kind."""
+    return max(kind_counts(g).values())
 
 
 def _read_width(v: Val, signed: bool) -> int:
@@ -302,20 +307,25 @@ def budget_ii(g: Graph, budget: dict, error=ValueError) -> int:
     if unknown:
         raise error(f"budget: no unit kind {', '.join(sorted(unknown))} in this graph "
                     f"(its kinds: {', '.join(sorted({n.kind for n in g.nodes}))})")
-    seq = sequential_ii(g)
-    count: dict = {}
-    for n in g.nodes:
-        count[n.kind] = count.get(n.kind, 0) + 1
-    # no II below the units budget's ResMII fits it
-    low = max([1] + [-(-count[k] // max(n, 1)) for k, n in budget.get("units", {}).items()])
-    for ii in range(min(low, seq), seq + 1):
-        r = resources(g, ii)
-        if all(r["units"].get(k, 0) <= n for k, n in budget.get("units", {}).items()) and \
-                r["mult18"] <= budget.get("max_mult18", r["mult18"]):
-            return ii
+    count = kind_counts(g)
+    seq = max(count.values())
+
+    def fits(r: dict) -> bool:
+        return all(r["units"].get(k, 0) <= n for k, n in budget.get("units", {}).items()) and \
+            r["mult18"] <= budget.get("max_mult18", r["mult18"])
+
+    # one unit of every kind, each as wide as the widest operation of its kind, is the least any
+    # II takes: a budget it does not fit is refused before any other II is scheduled
     r = resources(g, seq)
-    raise error(f"budget {budget}: not met even at the sequential II {seq} (units "
-                + ", ".join(f"{n} {k}" for k, n in sorted(r["units"].items())) + f", {r['mult18']} MULT18)")
+    if not fits(r):
+        raise error(f"budget {budget}: not met even at the sequential II {seq} (units "
+                    + ", ".join(f"{n} {k}" for k, n in sorted(r["units"].items())) + f", {r['mult18']} MULT18)")
+    # no II below the units budget's ResMII fits it
+    low = max([1] + [-(-count[k] // n) for k, n in budget.get("units", {}).items()])
+    for ii in range(min(low, seq), seq):
+        if fits(resources(g, ii)):
+            return ii
+    return seq
 
 
 @dataclass
