@@ -439,6 +439,11 @@ if(KH_WITH_RTL)
   find_program(KH_YOSYS yosys REQUIRED)
   add_test(NAME rtl_addsub_equiv COMMAND bash ${CMAKE_SOURCE_DIR}/tests/rtl/addsub_equiv.sh ${KH_GEN_DIR}/dh)
   set_tests_properties(rtl_addsub_equiv PROPERTIES LABELS "cosim")
+  # the synthesis flow's parser takes every generated file the cosimulations' Verilator takes
+  add_test(NAME rtl_yosys_reads_every_generated_file
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/lint_rtl.py --yosys-only --yosys ${KH_YOSYS}
+                   --gen ${KH_GEN_DIR})
+  set_tests_properties(rtl_yosys_reads_every_generated_file PROPERTIES LABELS "cosim")
   # units taking one value at one delay keep a register each through Yosys (rtl_gen/kernels/fp/flow.py)
   add_test(NAME rtl_fp_flow_shared_operand_has_a_register_per_unit_after_yosys
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/rtl/check_fp_flow_copies.py ${KH_YOSYS}

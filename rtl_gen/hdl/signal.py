@@ -6,6 +6,7 @@ A word is two's complement when signed. Every helper here is checked against Pyt
 tests/gen/test_hdl_signal.py."""
 from __future__ import annotations
 
+import re
 from fractions import Fraction
 
 
@@ -54,10 +55,26 @@ def lit(width: int, value: int, signed: bool = False) -> str:
     return f"{width}'d{value}"
 
 
+_PART_SELECT = re.compile(r"^(\w+)\[(\d+):(\d+)\]$")
+
+
+def sign_bit(expr: str, frm: int) -> str:
+    """The top bit of a frm-bit name or part-select `name[hi:lo]`, as a select of the name
+    itself: Verilog-2005 has no select of a part-select (Verilator takes `a[5:0][5]`, Yosys
+    refuses it)."""
+    m = _PART_SELECT.match(expr)
+    if m is None:
+        assert re.fullmatch(r"\w+", expr), f"sign_bit of {expr!r}: a name or a part-select"
+        return f"{expr}[{frm - 1}]"
+    name, hi, lo = m.group(1), int(m.group(2)), int(m.group(3))
+    assert hi - lo + 1 == frm, (expr, frm)
+    return f"{name}[{hi}]"
+
+
 def sext(expr: str, frm: int, to: int) -> str:
     """A frm-bit expression (a name or a part-select) sign-extended to `to` bits."""
     assert to >= frm, (expr, frm, to)
-    return expr if to == frm else f"{{{{{to - frm}{{{expr}[{frm - 1}]}}}}, {expr}}}"
+    return expr if to == frm else f"{{{{{to - frm}{{{sign_bit(expr, frm)}}}}}, {expr}}}"
 
 
 def zext(expr: str, frm: int, to: int) -> str:

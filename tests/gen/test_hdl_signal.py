@@ -145,6 +145,26 @@ def test_sext_zext_place_extend_as_twos_complement(tmp_path):
 
 
 @needs_yosys
+def test_sext_of_a_part_select_takes_the_selected_sign_bit(tmp_path):
+    """Yosys refuses a bit-select of a part-select (`w[5:0][5]`), which Verilator takes; the
+    sign comes from the name itself, at the select's top bit."""
+    rng = random.Random(4)
+    shapes = [(12, 7, 2, 11), (9, 5, 0, 9), (20, 13, 6, 30)]   # (input width, frm, lo, to)
+    ports, body, shows = [], [], []
+    for k, (w, frm, lo, to) in enumerate(shapes):
+        expr = f"i{k}[{lo + frm - 1}:{lo}]"
+        assert sig.sign_bit(expr, frm) == f"i{k}[{lo + frm - 1}]"
+        ports += [f"input wire [{w - 1}:0] i{k}", f"output wire [{to - 1}:0] s{k}"]
+        body.append(f"    assign s{k} = {sig.sext(expr, frm, to)};")
+        shows.append(f"s{k}")
+    cases = [{f"i{k}": rng.randrange(1 << w) for k, (w, _, _, _) in enumerate(shapes)} for _ in range(40)]
+    for case, res in zip(cases, yosys_eval(tmp_path, ports, body, cases, shows)):
+        for k, (w, frm, lo, to) in enumerate(shapes):
+            field = (case[f"i{k}"] >> lo) & ((1 << frm) - 1)
+            assert res[f"s{k}"] == to_signed(field, frm) % (1 << to)
+
+
+@needs_yosys
 @pytest.mark.parametrize("rounding", ["rne", "trunc"])
 def test_round_shift_rounds_as_the_python_model(tmp_path, rounding):
     rng = random.Random(4)
