@@ -182,12 +182,18 @@ class Unit:
         return name
 
 
+# the multiplexer input bits written since the last emit_core began: width x (alternatives - 1)
+# of every operand and parameter multiplexer (Built.mux_bits), the binder's measure
+MUX_BITS = [0]
+
+
 def mux(L: list, name: str, width: int, signed: bool, alts: dict, phase) -> None:
     """name = the expression of alts ({expression: phases}) for the phase ph: a plain wire for
     one expression; the last expression also covers the phases no operation uses. A case on ph:
     a balanced multiplexer, where a chain of ?: would put one level of logic per alternative in
     the path."""
     exprs = list(alts)
+    MUX_BITS[0] += width * (len(exprs) - 1)
     if len(exprs) == 1:
         L.append(f"    wire {'signed ' if signed else ''}[{width - 1}:0] {name} = {exprs[0]};")
         return
@@ -233,6 +239,7 @@ def ops_of(g: Graph, ii: int = 1, clock: float | None = None) -> tuple[list[Op],
     vals = {v.name: v for v in g.inputs}
     vals.update({n: v for n, (v, _) in g.consts.items()})
     made: dict[str, str] = {}
+    out_index: dict[str, int] = {}
     ops = []
     for n in g.nodes:
         k = g.kinds[n.kind]
@@ -249,13 +256,30 @@ def ops_of(g: Graph, ii: int = 1, clock: float | None = None) -> tuple[list[Op],
                 if v.name in vals:
                     raise ValueError(f"value '{v.name}' made twice")
                 vals[v.name], made[v.name] = v, n.name
+        for j, v in enumerate(n.outs):
+            if v is not None:
+                out_index[v.name] = j
         reads = tuple(dict.fromkeys(made.get(base(r), base(r)) for r in n.reads
                                     if r is not None and base(r) not in g.consts))
+        # the binder's view of each operand: the unit output (or input) it comes from, in which
+        # form (a prefix, a narrower value of a wider output), and its bits
+        operands = []
+        for i, r in enumerate(n.reads):
+            if r is None:
+                continue
+            b, v = base(r), vals[base(r)]
+            pre = r[:1] if r != b else ""
+            if b in g.consts:
+                operands.append((i, None, (b, pre), v.width))
+            else:
+                operands.append((i, made.get(b, b), (out_index.get(b, 0), pre, v.width, v.signed), v.width))
+        key = repr(sorted(n.params.items()))
         if chained(k, clock):
             ws = tuple(_read_width(vals[base(r)], k.ins[i]) if r is not None else 0 for i, r in enumerate(n.reads))
-            ops.append(Op(n.name, n.kind, 0, reads, k.delay(ws) + (dl.mux(ii) if ii > 1 else 0.0)))
+            ops.append(Op(n.name, n.kind, 0, reads, k.delay(ws) + (dl.mux(ii) if ii > 1 else 0.0),
+                          tuple(operands), key))
         else:
-            ops.append(Op(n.name, n.kind, latency(k, ii), reads))
+            ops.append(Op(n.name, n.kind, latency(k, ii), reads, 0.0, tuple(operands), key))
     for _, v in g.outputs:
         if v not in vals:
             raise ValueError(f"output reads '{v}', which nothing makes")
@@ -334,6 +358,7 @@ class Built:
     latency: int                  # cycles from the taking cycle to o_valid
     units: dict                   # kind -> units
     schedule: Schedule
+    mux_bits: int = 0             # multiplexer input bits (MUX_BITS)
 
 
 def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = None,
@@ -344,6 +369,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     (schedule/modulo.py), registers where they do not."""
     ops, vals, made = ops_of(g, ii, clock)
     s = modulo_schedule(ops, ii, units, inputs=[v.name for v in g.inputs], clock=clock)
+    MUX_BITS[0] = 0
     node = {n.name: n for n in g.nodes}
     ready = {v.name: 0 for v in g.inputs}
     src = {v.name: f"i_{v.name}" for v in g.inputs}
@@ -514,7 +540,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     L.append(f"    assign o_valid = v[{n - 1}];")
     L += [f"    assign o_{p} = {use(v, t_out)};" for p, v in g.outputs]
     L += end_module()
-    return Built("\n".join(L) + "\n", n, dict(s.units), s)
+    return Built("\n".join(L) + "\n", n, dict(s.units), s, MUX_BITS[0])
 
 
 def emit_top(module: str, core: str, banner: str, ins: list, outs: list, g: Graph, core_latency: int,

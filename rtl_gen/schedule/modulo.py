@@ -18,6 +18,18 @@ earliest cycle (the ASAP pipeline); a large II with one unit per kind, the folde
 
 ResMII, the smallest II a unit budget allows, is max over kinds of ceil(n / u) (res_mii).
 
+Binding: an operation goes to the unit of its kind, free in its slot, that adds the fewest
+multiplexer input bits. A unit running several operations multiplexes each operand over the
+distinct sources its operations read (a source: a unit's output register in the cycle its value
+is ready, or the value's holding register; one read by all is a plain wire) and its parameters
+(a CORDIC iteration's shift) over the distinct parameter sets. Cost of a unit: the bits of each
+operand whose source the unit does not read there yet, and the operation's widest operand if its
+parameters are new to the unit; a unit without operations half of what a unit with nothing in
+common would, after a unit of the same cost; ties go to the lowest unit. The operations that share a unit
+then tend to be the same step of parallel chains (iteration j of several vectors rotated by
+one angle), which reads its operands from the same units, rather than consecutive steps of one
+chain, each with its own shift. Operations without operand information take the lowest free unit.
+
 Chaining (clock given, in ns): an operation has a delay, the time of its logic from operands to
 result, besides its latency, the registers after that logic. One of latency 0 makes its result
 in the cycle it starts, delay ns after its last operand arrives there, so a reader may start in
@@ -38,6 +50,10 @@ class Op:
     latency: int
     reads: tuple[str, ...] = ()   # operation names or graph inputs
     delay: float = 0.0            # ns of logic before the first register or the result (chaining)
+    # for the binder (below): per operand (position, source in reads or None for a constant,
+    # which of the source's results and in what form, bits), and the parameters as a key
+    operands: tuple = ()
+    params: str = ""
 
 
 @dataclass
@@ -120,6 +136,30 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
     ready = {x: 0 for x in inputs}
     arrival = {x: 0.0 for x in inputs}
     start, unit, slots = {}, {}, {}
+    kind_of = {o.name: o.kind for o in ops}
+    alts: dict = {}      # (kind, unit, operand position) -> the sources that operand reads
+    psets: dict = {}     # (kind, unit) -> the parameter keys of its operations
+
+    def source(r, tag, t: int):
+        if r is None:
+            return ("c", tag)    # a constant: a literal
+        if r in kind_of and t == ready[r]:
+            return ("u", kind_of[r], unit[r], tag)
+        return ("h", r, tag, (t - ready[r] - 1) // ii if t > ready[r] else -1)
+
+    def cost(o: Op, u: int, t: int):
+        if (o.kind, u) not in psets:
+            # an empty unit: every unit of the kind is filled in the end, and what an operation
+            # saves by opening one, those that join it later may pay. Half the cost of a unit
+            # with nothing in common (sanchez5 d32 at II 2, multiplexer input bits: lowest free
+            # unit 34,564; an empty unit free 14,251; at full cost 21,875; at half 1,527)
+            return (0.5 * (sum(w for *_, w in o.operands) + max((w for *_, w in o.operands), default=1)), 1)
+        c = sum(w for i, r, tag, w in o.operands
+                if alts.get((o.kind, u, i)) and source(r, tag, t) not in alts[(o.kind, u, i)])
+        if o.params not in psets[(o.kind, u)]:
+            c += max((w for *_, w in o.operands), default=1)
+        return (c, 0)
+
     pending = sorted(ops, key=lambda o: (-height[o.name], order[o.name]))
     # an operation waits for its operands: take them in priority order among those whose
     # operands are all scheduled (the graph's order guarantees one always is)
@@ -138,8 +178,14 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
             t, at = t + 1, 0.0
         else:
             raise AssertionError(f"no slot for {o.name}: {count[o.kind]} operations on {units[o.kind]} units at II {ii}")
-        start[o.name], unit[o.name] = t, free[0]
-        slots[(o.kind, free[0], t % ii)] = o.name
+        u = free[0]
+        if o.operands or o.params:
+            u = min(free, key=lambda x: (cost(o, x, t), x))
+            for i, r, tag, _ in o.operands:
+                alts.setdefault((o.kind, u, i), set()).add(source(r, tag, t))
+            psets.setdefault((o.kind, u), set()).add(o.params)
+        start[o.name], unit[o.name] = t, u
+        slots[(o.kind, u, t % ii)] = o.name
         ready[o.name] = t + o.latency
         arrival[o.name] = at + o.delay if clock and o.latency == 0 else 0.0
     length = max((ready[o.name] for o in ops), default=0)

@@ -179,3 +179,56 @@ def test_dh_graph_gives_every_operation_a_unit_at_ii_1_and_shares_at_2(name, cor
     assert count["vit0"] * (core.N - 1) == count["vit"], "each turned pair: one first and N - 1 further iterations"
     assert count.get("zit", 0) == (core.N - 1) * sum(1 for j in core.joints if not j["prismatic"])
     assert n_rot >= 1
+
+
+def _bind_kinds() -> dict:
+    def add(u):
+        k = u.by_slot("k", 8, lambda p: f"8'd{p['k']}")
+        u.reg(0, f"{u.arg(0)} + {k}")
+
+    def wait(u):
+        u.reg(0, u.arg(0))
+    return {"add": Kind("add", 1, (False,), (False,), add), "w": Kind("w", 1, (False,), (False,), wait)}
+
+
+def test_binder_gives_a_unit_one_step_of_two_lagged_chains():
+    """Chains A and B of six steps (step j adds j), B a cycle behind A; at II 2 the six adders
+    can each run step j of both chains: one constant, and the operand from the unit of step
+    j - 1 for both. Only step 0 multiplexes its operand (input a, or B's wait register)."""
+    nodes, prev = [Node("w0", "w", ("b",), (Val("wb", 8),))], {"A": "a", "B": "wb"}
+    for j in range(6):
+        for c in "AB":
+            nodes.append(Node(f"{c}{j}", "add", (prev[c],), (Val(f"{c}s{j}", 8),), {"k": j}))
+            prev[c] = f"{c}s{j}"
+    g = Graph([Val("a", 8), Val("b", 8)], nodes, [("ya", prev["A"]), ("yb", prev["B"])], _bind_kinds())
+    b = emit_core(g, "m", "banner", 2)
+    unit = b.schedule.unit
+    assert all(unit[f"A{j}"] == unit[f"B{j}"] for j in range(6)), unit
+    assert b.mux_bits == 8, "one 8-bit two-way multiplexer, step 0's operand"
+    assert len(re.findall(r"wire \[7:0\] k_addu\d+ = 8'd\d;", b.text)) == 6
+
+
+def test_binder_cuts_the_multiplexers_of_a_dh_d32_graph(monkeypatch):
+    """sanchez5 at d32, II 2 and 3: the binder's multiplexer input bits against the lowest free
+    unit's (operations without operand information). Measured 1,527 against 34,564 at II 2
+    and 19,533 against 55,297 at II 3; asserted: at most a fifth and two fifths."""
+    import dataclasses
+
+    from rtl_gen import robot
+    from rtl_gen.hdl import modulo as gm
+    from rtl_gen.kernels.dh import arith as dh_arith
+    from rtl_gen.kernels.dh import graph as dh_graph
+    core = dh_arith.build(dh_arith.load_spec(os.path.join(genhdr.ROOT, "specs", "dh", "d32.json")),
+                          robot.load_any(os.path.join(genhdr.ROOT, "specs", "robots", "sanchez5.yaml")))
+    g = dh_graph.graph(core, "t")
+    bound = {2: 0.2, 3: 0.4}
+    bound_bits = {ii: emit_core(g, "m", "banner", ii).mux_bits for ii in bound}
+    ops_of = gm.ops_of
+
+    def blind(*a, **k):
+        ops, vals, made = ops_of(*a, **k)
+        return [dataclasses.replace(o, operands=(), params="") for o in ops], vals, made
+    monkeypatch.setattr(gm, "ops_of", blind)
+    for ii, f in bound.items():
+        lowest = emit_core(g, "m", "banner", ii).mux_bits
+        assert bound_bits[ii] <= f * lowest, (ii, bound_bits[ii], lowest)
