@@ -52,6 +52,10 @@ class Biped:
             "iterations": spec["iterations"], "guard": spec["guard"], "angle_frac": self.AF,
             "angle_guard": spec.get("angle_guard", 4), "gain": "csd",
             "rounding": spec.get("rounding", "rne")})
+        # the graph's vectorings (graph.py): the kernel reads their angles only, and the gain
+        # scales the magnitude alone (the directions come from the signs of y), so they are
+        # built without the gain's adders; the angles equal those of cv, bit for bit
+        self.cv_angle = cordic.build({**self.cv.spec, "name": f"{self.name}_cva", "gain": "none"})
         self.pi_q = exact.pi(self.AF)          # pi in Q3.AF
         self.aw = self.AF + 4                  # Q3.AF output words
         self.seed_unit = 10 ** 7               # the seed's output unit: 1e-7 rad

@@ -232,7 +232,7 @@ def graph(b: Biped) -> Graph:
     w = _Widths(b)
     WI, WL, H = b.WI, b.WL, w.R // 2
     kinds, omax, emin = _kinds(b)
-    cv = cordic_graph.kinds(b.cv)
+    cv = cordic_graph.kinds(b.cv_angle)
     assert not set(cv) & set(kinds)
     kinds.update(cv)
     inputs = [Val(n[2:], wd, n[2] in "xyz") for n, wd in top_inputs(b)]
@@ -292,7 +292,7 @@ def graph(b: Biped) -> Graph:
             roots[k] = T(f"s{k}")
         for tag, ins in (("c1", (T("vas"), T("vbs"))), ("cx", (T("xas"), T("xbs"))),
                          ("c5", (roots["5"], T("c5s"))), ("c6", (T("c6s"), roots["6"]))):
-            cn, (_, ang) = cordic_graph.subgraph(b.cv, T(tag + "_"), ins)
+            cn, (_, ang) = cordic_graph.subgraph(b.cv_angle, T(tag + "_"), ins)
             nodes += cn
             res[(s, tag)] = ang
         nodes.append(Node(T("final"), "final", (res[(s, "c1")], res[(s, "cx")], res[(s, "c5")], res[(s, "c6")],
