@@ -63,7 +63,10 @@ if(KH_WITH_RTL)
     # the floating-point DH chain: both test robots in fp24, seed 002's robot in fp32, and each
     # test robot at one of the shared-unit IIs
     cosim_fpdh_fpdh_std_fp32 cosim_fpdh_fpdh_mod_fp32 cosim_fpdh_fpdh_std_fp24_ii2
-    cosim_fpdh_fpdh_mod_fp24_ii13)
+    cosim_fpdh_fpdh_mod_fp24_ii13
+    # the biped at the seed's accuracy: the pipeline and the folded core are ik8's generators at
+    # other widths; its graph's sequential point stays
+    cosim_biped_ik8s_pipe cosim_biped_ik8s_fold)
   function(kh_cosim_in_make_test test out)
     if(KH_COSIM_ALL OR NOT test IN_LIST KH_COSIM_LONG_ONLY)
       set(${out} ON PARENT_SCOPE)
@@ -201,6 +204,10 @@ if(KH_WITH_RTL)
         continue()
       endif()
       set(t cosim_biped_${k}_${variant})
+      kh_cosim_in_make_test(${t} kept)
+      if(NOT kept)
+        continue()
+      endif()
       set(top ${KH_CORE_${k}_${variant}_MODULE})
       set(vsrc ${KH_CORE_${k}_${variant}_SOURCES})
       string(TOUPPER ${k} K)

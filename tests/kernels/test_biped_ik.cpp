@@ -13,6 +13,7 @@
 #include "biped_bounds.h"
 #include "kh_biped_ik16.h"
 #include "kh_biped_ik8.h"
+#include "kh_biped_ik8s.h"
 #include "kh_ref_biped.hpp"
 
 namespace {
@@ -150,9 +151,10 @@ TEST(BipedIk8, SeedExampleInUnitsOf1e7Rad)
     EXPECT_NEAR(t2, 22885015, 1);
 }
 
-TEST(BipedIk8, ExhaustiveSideViewForFiveLegPairsWithin1e6Rad)
+// The sweeps of the 8-bit format, for any configuration of it: each checks flags exactly and
+// returns the largest errors per angle.
+void side_view(const kh_biped_cfg& c, double b)
 {
-    const kh_biped_cfg& c = KH_BIPED_IK8;
     const int pairs[][2] = {{64, 64}, {50, 70}, {100, 80}, {120, 127}, {200, 90}};
     for (auto& p : pairs) {
         MaxErr M;
@@ -161,21 +163,21 @@ TEST(BipedIk8, ExhaustiveSideViewForFiveLegPairsWithin1e6Rad)
         char name[48];
         std::snprintf(name, sizeof name, "every (x, z), l1 %d l2 %d", p[0], p[1]);
         M.print(name);
-        M.expect_within(kBound, c);
+        M.expect_within(b, c);
         EXPECT_GT(M.n[2], 1000u) << "reachable points were tested";
     }
 }
 
-TEST(BipedIk8, ExhaustiveFrontViewWithin1e6Rad)
+void front_view(const kh_biped_cfg& c, double b)
 {
     MaxErr M;
     for (int y = -128; y < 128; y++)
-        for (int z = -128; z < 128; z++) check_leg(KH_BIPED_IK8, 5, y, z, 60, 60, M);
+        for (int z = -128; z < 128; z++) check_leg(c, 5, y, z, 60, 60, M);
     M.print("every (y, z)");
-    M.expect_within(kBound, KH_BIPED_IK8);
+    M.expect_within(b, c);
 }
 
-TEST(BipedIk8, FullExtensionAndFullFoldNeighbourhoods)
+void reach_edges(const kh_biped_cfg& c, double b)
 {
     // lR = l1 + l2 and lR = |l1 - l2| exactly (on an axis, or on integer points of the circle), and
     // one LSB inside and outside
@@ -187,23 +189,22 @@ TEST(BipedIk8, FullExtensionAndFullFoldNeighbourhoods)
                     const int r = d + dd;
                     if (r <= 0 || r > 127) continue;
                     for (auto [x, z] : {std::pair{0, -r}, std::pair{r, 0}, std::pair{0, r}, std::pair{-r, 0}})
-                        check_leg(KH_BIPED_IK8, x, 7, z, l1, l2, M);
+                        check_leg(c, x, 7, z, l1, l2, M);
                     // lattice points exactly on the circle of radius r
                     for (int x = -r; x <= r; x++) {
                         const int zz = r * r - x * x, z = (int)std::lround(std::sqrt((double)zz));
-                        if (z * z == zz) check_leg(KH_BIPED_IK8, x, 7, -z, l1, l2, M);
+                        if (z * z == zz) check_leg(c, x, 7, -z, l1, l2, M);
                     }
                 }
     M.print("|l1 +- l2| = lR and +-1");
-    M.expect_within(kBound, KH_BIPED_IK8);
+    M.expect_within(b, c);
 }
 
-TEST(BipedIk8, RandomFullInputsBothLegsWithin1e6Rad)
+void random_legs(const kh_biped_cfg& c, double b, int n)
 {
-    const kh_biped_cfg& c = KH_BIPED_IK8;
     std::mt19937_64 g(2026);
     MaxErr M;
-    for (int i = 0; i < 1000000; i++) {
+    for (int i = 0; i < n; i++) {
         kh_ik_leg_in in[2];
         for (auto& l : in) {
             l.x = (int)(g() % 256) - 128;
@@ -222,9 +223,34 @@ TEST(BipedIk8, RandomFullInputsBothLegsWithin1e6Rad)
             check_leg(c, in[k].x, in[k].y, in[k].z, in[k].l1, in[k].l2, M);
         }
     }
-    M.print("1e6 random inputs, both legs");
-    M.expect_within(kBound, c);
+    M.print("random inputs, both legs");
+    M.expect_within(b, c);
 }
+
+TEST(BipedIk8, ExhaustiveSideViewForFiveLegPairsWithin1e6Rad) { side_view(KH_BIPED_IK8, kBound); }
+TEST(BipedIk8, ExhaustiveFrontViewWithin1e6Rad) { front_view(KH_BIPED_IK8, kBound); }
+TEST(BipedIk8, FullExtensionAndFullFoldNeighbourhoods) { reach_edges(KH_BIPED_IK8, kBound); }
+TEST(BipedIk8, RandomFullInputsBothLegsWithin1e6Rad) { random_legs(KH_BIPED_IK8, kBound, 1000000); }
+
+// ik8s: the seed's format at the seed's accuracy. Its written bound per angle lies within the
+// seed's Table 1 (absolute maximum errors of its chip: theta1 2.45e-6, theta2 5.63e-6, theta5
+// 7.79e-4, theta6 7.54e-4, theta7 1.13e-5 rad), and the measured errors within the written bound
+// (expect_within checks both; the looser seed figure is the b it gets).
+constexpr double kSeedTable1[5] = {2.45e-6, 5.63e-6, 7.79e-4, 7.54e-4, 1.13e-5};
+
+TEST(BipedIk8s, WrittenBoundsWithinTheSeedsTable1)
+{
+    for (int i = 0; i < 5; i++) {
+        std::printf("[biped] ik8s written bound, angle %d: %.3e rad (seed Table 1: %.3g)\n", i,
+                    kh::bounds::biped(KH_BIPED_IK8S, i), kSeedTable1[i]);
+        EXPECT_LE(kh::bounds::biped(KH_BIPED_IK8S, i), kSeedTable1[i]);
+    }
+}
+
+TEST(BipedIk8s, ExhaustiveSideViewWithinTheWrittenBound) { side_view(KH_BIPED_IK8S, kSeedTable1[2]); }
+TEST(BipedIk8s, ExhaustiveFrontViewWithinTheWrittenBound) { front_view(KH_BIPED_IK8S, kSeedTable1[1]); }
+TEST(BipedIk8s, ReachEdgesWithinTheWrittenBound) { reach_edges(KH_BIPED_IK8S, kSeedTable1[2]); }
+TEST(BipedIk8s, RandomInputsWithinTheWrittenBound) { random_legs(KH_BIPED_IK8S, kSeedTable1[2], 300000); }
 
 TEST(BipedIk8, InputsOutsideTheFormatAreOutOfRangeNeverWrapped)
 {
