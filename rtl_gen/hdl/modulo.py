@@ -60,6 +60,9 @@ class Kind:
     # operand widths: with a clock (emit_core's clock), a kind that has one is built without its
     # output register (latency 0) and the scheduler chains it within a cycle where it fits
     delay: Callable | None = None
+    # False: every operation has a unit of its own at any II (a register copy placed beside its
+    # one reader, which sharing would undo); such a kind sets no II
+    shared: bool = True
 
 
 @dataclass
@@ -295,8 +298,19 @@ def kind_counts(g: Graph) -> dict[str, int]:
 
 
 def sequential_ii(g: Graph) -> int:
-    """The II at which every kind has one unit: the number of operations of the largest kind."""
-    return max(kind_counts(g).values())
+    """The II at which every shared kind has one unit: the operations of the largest."""
+    return max(n for k, n in kind_counts(g).items() if g.kinds[k].shared)
+
+
+def _units(g: Graph, ops: list, ii: int, units: dict | None) -> dict:
+    """The units per kind: given (a budget's), or the fewest the II allows; a kind that is not
+    shared has one per operation either way."""
+    count: dict = {}
+    for o in ops:
+        count[o.kind] = count.get(o.kind, 0) + 1
+    out = dict(units) if units is not None else {k: -(-n // ii) for k, n in count.items()}
+    out.update({k: n for k, n in count.items() if not g.kinds[k].shared})
+    return out
 
 
 def _read_width(v: Val, signed: bool) -> int:
@@ -309,7 +323,7 @@ def resources(g: Graph, ii: int) -> dict:
     """What the graph takes at interval ii with the fewest units: {"units": kind -> units,
     "mult18": MULT18X18D blocks} (each unit's operand widths: the widest operation bound to it)."""
     ops, vals, _ = ops_of(g, ii)
-    s = modulo_schedule(ops, ii, None, inputs=[v.name for v in g.inputs])
+    s = modulo_schedule(ops, ii, _units(g, ops, ii, None), inputs=[v.name for v in g.inputs])
     node = {n.name: n for n in g.nodes}
     widths: dict = {}
     for (k, u, _), nn in s.slots.items():
@@ -332,7 +346,7 @@ def budget_ii(g: Graph, budget: dict, error=ValueError) -> int:
         raise error(f"budget: no unit kind {', '.join(sorted(unknown))} in this graph "
                     f"(its kinds: {', '.join(sorted({n.kind for n in g.nodes}))})")
     count = kind_counts(g)
-    seq = max(count.values())
+    seq = sequential_ii(g)
 
     def fits(r: dict) -> bool:
         return all(r["units"].get(k, 0) <= n for k, n in budget.get("units", {}).items()) and \
@@ -368,7 +382,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     o_<output>. clock (ns): the kinds with a delay model chained within a cycle where they fit
     (schedule/modulo.py), registers where they do not."""
     ops, vals, made = ops_of(g, ii, clock)
-    s = modulo_schedule(ops, ii, units, inputs=[v.name for v in g.inputs], clock=clock)
+    s = modulo_schedule(ops, ii, _units(g, ops, ii, units), inputs=[v.name for v in g.inputs], clock=clock)
     MUX_BITS[0] = 0
     node = {n.name: n for n in g.nodes}
     ready = {v.name: 0 for v in g.inputs}

@@ -25,7 +25,8 @@ is ready, or the value's holding register; one read by all is a plain wire) and 
 (a CORDIC iteration's shift) over the distinct parameter sets. Cost of a unit: the bits of each
 operand whose source the unit does not read there yet, and the operation's widest operand if its
 parameters are new to the unit; a unit without operations half of what a unit with nothing in
-common would, after a unit of the same cost; ties go to the lowest unit. The operations that share a unit
+common would, after a unit of the same cost; ties go to the lowest unit. A kind with a unit per
+operation gives each its own. The operations that share a unit
 then tend to be the same step of parallel chains (iteration j of several vectors rotated by
 one angle), which reads its operands from the same units, rather than consecutive steps of one
 chain, each with its own shift. Operations without operand information take the lowest free unit.
@@ -152,7 +153,8 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
             # an empty unit: every unit of the kind is filled in the end, and what an operation
             # saves by opening one, those that join it later may pay. Half the cost of a unit
             # with nothing in common (sanchez5 d32 at II 2, multiplexer input bits: lowest free
-            # unit 34,564; an empty unit free 14,251; at full cost 21,875; at half 1,527)
+            # unit 34,564; an empty unit free 14,251; at full cost 21,875; at half 1,527, measured
+            # before the DH graph's control-bit copies)
             return (0.5 * (sum(w for *_, w in o.operands) + max((w for *_, w in o.operands), default=1)), 1)
         c = sum(w for i, r, tag, w in o.operands
                 if alts.get((o.kind, u, i)) and source(r, tag, t) not in alts[(o.kind, u, i)])
@@ -179,7 +181,11 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
         else:
             raise AssertionError(f"no slot for {o.name}: {count[o.kind]} operations on {units[o.kind]} units at II {ii}")
         u = free[0]
-        if o.operands or o.params:
+        if units[o.kind] >= count[o.kind]:
+            # a unit per operation: none shares (the lowest never used)
+            u = next(x for x in free if (o.kind, x) not in psets)
+            psets[(o.kind, u)] = {o.params}
+        elif o.operands or o.params:
             u = min(free, key=lambda x: (cost(o, x, t), x))
             for i, r, tag, _ in o.operands:
                 alts.setdefault((o.kind, u, i), set()).add(source(r, tag, t))

@@ -173,7 +173,9 @@ def test_dh_graph_gives_every_operation_a_unit_at_ii_1_and_shares_at_2(name, cor
     for n in g.nodes:
         count[n.kind] = count.get(n.kind, 0) + 1
     assert emit_core(g, "m", "banner", 1).units == count
-    assert emit_core(g, "m", "banner", 2).units == {k: ceil(v / 2) for k, v in count.items()}
+    # the joints' control-bit copies (sgc) keep a unit each at every II
+    assert emit_core(g, "m", "banner", 2).units == {k: v if k == "sgc" else ceil(v / 2) for k, v in count.items()}
+    assert emit_core(g, "m", "banner", 1).text.count("// sgcu") == count["sgc"] > 0
     # every joint rotation turns its live vectors through N iterations, one vit0 then vit
     n_rot = sum(1 for o in core.ops if o.kind in (OP_ROT_JOINT, OP_ROT_CONST))
     assert count["vit0"] * (core.N - 1) == count["vit"], "each turned pair: one first and N - 1 further iterations"
@@ -210,8 +212,8 @@ def test_binder_gives_a_unit_one_step_of_two_lagged_chains():
 
 def test_binder_cuts_the_multiplexers_of_a_dh_d32_graph(monkeypatch):
     """sanchez5 at d32, II 2 and 3: the binder's multiplexer input bits against the lowest free
-    unit's (operations without operand information). Measured 1,527 against 34,564 at II 2
-    and 19,533 against 55,297 at II 3; asserted: at most a fifth and two fifths."""
+    unit's (operations without operand information). Measured 1,526 against 34,611 at II 2
+    and 20,801 against 55,393 at II 3; asserted: at most a fifth and two fifths."""
     import dataclasses
 
     from rtl_gen import robot

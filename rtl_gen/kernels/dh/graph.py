@@ -120,6 +120,13 @@ def _kinds(c: DhCore, tag: str) -> dict:
         U.wire(f"    wire {U.t('ns')} = !{sg};")
         U.reg(0, _asm(U, asm, u, vs, sg, IW, "nu"))
         U.reg(1, _asm(U, asm, v, us, U.t("ns"), IW, "nv"))
+    def sgc(U: Unit) -> None:
+        U.reg(0, U.arg(0))
+    # a copy of a joint angle's direction bit (or pre-rotation flag) for one turned vector: the
+    # bit drives the add/subtract controls of both adders of every vector the joint turns, and
+    # from one register across the die that was the d32 graph's critical path (sanchez5 at II 2,
+    # 112.61 MHz: 3.91 ns of routing from the flag's register); a register per reader sits beside it
+    K["sgc"] = Kind("sgc", 1, (False,), (False,), sgc, shared=False)
     K["vit0"] = Kind("vit0", 1, (True, True, False, False), (True, True), lambda U: vit(U, True))
     K["vit"] = Kind("vit", 1, (True, True, False), (True, True), lambda U: vit(U, False))
 
@@ -235,10 +242,15 @@ def graph(c: DhCore, tag: str) -> Graph:
             sig_of = lambda j: ("one" if (op.sigma >> j) & 1 else "zero", bool((op.sigma >> j) & 1))  # noqa: E731
             pre_read = "zero"
         cur = {i: [state[i][u], state[i][v]] for i in turning}
+
+        def mine(x: str) -> str:
+            """A joint's control bit as one turned vector reads it: its own copy."""
+            return node("sgc", (x,), (("s", 1, False),))[0] if op.kind == OP_ROT_JOINT and len(turning) > 1 else x
         for j in range(N):
-            sg, known = sig_of(j)
+            sg0, known = sig_of(j)
             nxt = {}
             for i in turning:
+                sg = sg0
                 U, V = cur[i]
                 if j == 0 and op.kind != OP_ROT_JOINT and op.pre:
                     U, V = U.inv(), V.inv()
@@ -248,9 +260,10 @@ def graph(c: DhCore, tag: str) -> Graph:
                               _Comp(const=V.const + us if known else V.const - us)]
                     continue
                 if j == 0:
-                    nu, nv = node("vit0", (read(U), read(V), sg, pre_read), (("u", IW, True), ("v", IW, True)))
+                    nu, nv = node("vit0", (read(U), read(V), mine(sg), mine(pre_read)),
+                                  (("u", IW, True), ("v", IW, True)))
                 else:
-                    nu, nv = node("vit", (read(U), read(V), sg), (("u", IW, True), ("v", IW, True)), {"j": j})
+                    nu, nv = node("vit", (read(U), read(V), mine(sg)), (("u", IW, True), ("v", IW, True)), {"j": j})
                 nxt[i] = [_Comp(name=nu), _Comp(name=nv)]
             cur = nxt
         # gain: sign_k (X >> shift_k) summed in a tree, paired as the pipelined core pairs them
