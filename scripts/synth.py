@@ -101,8 +101,10 @@ def operators(verilog, top, d):
     """Word-level operators before fine mapping: adders/subtractors (comparators included, as a
     comparison is a subtraction) and multipliers, to set beside the seed's own count."""
     stat = os.path.join(d, "coarse_stat.txt")
+    # counted in the top module alone: the phase-counter copies a graph keeps in a module of their
+    # own for placement (rtl_gen/hdl/modulo.py) are control, and stay out (its own counter is in)
     run(["yosys", "-q", "-p", f"read_verilog {READ} {verilog}; hierarchy -top {top}; proc; flatten; opt; "
-         f"wreduce; opt_clean; tee -o {stat} stat"], os.path.join(d, "coarse.log"), d)
+         f"wreduce; opt_clean; tee -o {stat} stat {top}"], os.path.join(d, "coarse.log"), d)
     c = cells(open(stat).read())
     return {"adders_subtractors": sum(c.get(k, 0) for k in ARITH), "multipliers": c.get("$mul", 0),
             "by_type": {k: c[k] for k in ARITH + ("$mul",) if k in c}}
@@ -111,7 +113,8 @@ def operators(verilog, top, d):
 def generic(verilog, top, d):
     stat = os.path.join(d, "generic_stat.txt")
     ltp = os.path.join(d, "generic_ltp.txt")
-    script = (f"read_verilog {READ} {verilog}; synth -flatten -top {top}; dfflegalize -cell $_DFF_P_ 01; "
+    script = (f"read_verilog {READ} {verilog}; setattr -mod -unset keep_hierarchy; synth -flatten -top {top}; "
+              f"dfflegalize -cell $_DFF_P_ 01; "
               f"abc -g NAND; opt_clean; tee -o {stat} stat; tee -q -o {ltp} ltp -noff")
     secs = run(["yosys", "-q", "-p", script], os.path.join(d, "generic.log"), d)
     c = cells(open(stat).read())
@@ -216,7 +219,10 @@ def ecp5_netlist(verilog, top, d, build, freq, seed, meta, speed, reuse, router,
     js = os.path.join(d, "ecp5.json")
     stat = os.path.join(d, "ecp5_stat.txt")
     wrap = os.path.join(d, "kh_ooc_wrap.v")
-    bare = (["yosys", "-q", "-p", f"read_verilog {ECP5_READ} {verilog}; synth_ecp5 -top {top}; tee -o {stat} stat"],
+    # flattened before it is counted: a module Yosys keeps (a graph's phase-counter copies,
+    # rtl_gen/hdl/modulo.py) would otherwise be counted once on its own and again in the totals
+    bare = (["yosys", "-q", "-p", f"read_verilog {ECP5_READ} {verilog}; synth_ecp5 -top {top}; setattr -mod -unset keep_hierarchy; flatten; "
+             f"tee -o {stat} stat"],
             os.path.join(d, "synth_ecp5_core.log"))
     newest = max(os.path.getmtime(f) for f in verilog.split())
     bare_current = os.path.exists(stat) and os.path.getmtime(stat) > newest

@@ -207,7 +207,7 @@ def mux(L: list, name: str, width: int, signed: bool, alts: dict, phase) -> None
         return
     L.append(f"    reg {'signed ' if signed else ''}[{width - 1}:0] {name};")
     L.append("    always @(*) begin")
-    L.append("        case (ph)")
+    L.append(f"        case ({phase.name})")
     pw = phase.width
     for e in exprs[:-1]:
         L.append(f"        {', '.join(f'{pw}{chr(39)}d{p}' for p in alts[e])}: {name} = {e};")
@@ -217,11 +217,32 @@ def mux(L: list, name: str, width: int, signed: bool, alts: dict, phase) -> None
 
 
 class _Phase:
-    def __init__(self, ii: int):
-        self.ii, self.width = ii, max(clog2(ii), 1)
+    def __init__(self, ii: int, name: str = "ph"):
+        self.ii, self.width, self.name = ii, max(clog2(ii), 1), name
 
     def __call__(self, p: int) -> str:
-        return f"ph == {self.width}'d{p}" if self.ii > 1 else "1'b1"
+        return f"{self.name} == {self.width}'d{p}" if self.ii > 1 else "1'b1"
+
+
+# Above this many units, each unit has a copy of the phase counter of its own. From one counter
+# the phase reached every multiplexer of the sanchez5 d32 graph at II 2 (about 500 units): 6.07
+# ns of routing, 91.55 MHz placed. A copy is an instance of a module Yosys keeps (identical
+# registers in one module would be merged back into one), so placement can put each beside its
+# unit. The smaller graphs (a CORDIC core, seed 002's kernel: up to 40 units) keep one counter.
+PHASE_COPY_UNITS = 64
+
+
+def phase_module(name: str, banner: str, width: int, ii: int) -> str:
+    """The phase counter as a module of its own: 0 while idle, else 0, 1, .., ii - 1 in turn."""
+    L = module_header(name, banner, ["input  wire clk", "input  wire rst", "input  wire en", "input  wire idle",
+                                     port("output", "ph", width).replace("wire", "reg")])
+    L.insert(L.index(f"module {name} ("), "(* keep_hierarchy *)")
+    L += ["    always @(posedge clk) begin",
+          f"        if (rst) ph <= {width}'d0;",
+          f"        else if (en) ph <= idle || ph == {width}'d{ii - 1} ? {width}'d0 : ph + {width}'d1;",
+          "    end"]
+    L += end_module()
+    return "\n".join(L) + "\n"
 
 
 def latency(k: Kind, ii: int) -> int:
@@ -373,6 +394,7 @@ class Built:
     units: dict                   # kind -> units
     schedule: Schedule
     mux_bits: int = 0             # multiplexer input bits (MUX_BITS)
+    files: dict = field(default_factory=dict)   # modules it instantiates: {file name: text}
 
 
 def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = None,
@@ -406,6 +428,9 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     slots_of: dict[tuple[str, int], dict[int, Node]] = {}
     for (k, u, p), nn in s.slots.items():
         slots_of.setdefault((k, u), {})[p] = node[nn]
+    copies = ii > 1 and len(slots_of) > PHASE_COPY_UNITS
+    phase_of = {ku: (_Phase(ii, f"ph_{ku[0]}u{ku[1]}") if copies else ph) for ku in slots_of}
+    phases_used: set = set()
     taken = {base(r) for n in g.nodes for r in n.reads if r is not None} | {v for _, v in g.outputs}
     used_of: dict[tuple[str, int], set] = {}
     for (k, u), sl in slots_of.items():
@@ -473,7 +498,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     for (k, u) in sorted(slots_of):
         kind, sl, name = g.kinds[k], slots_of[(k, u)], uname(k, u)
         lines, uq, uc = [], [], []
-        U = Unit(name, kind, sl, ii, ph, lines, uq, uc, used_of[(k, u)], once, chained(kind, clock))
+        U = Unit(name, kind, sl, ii, phase_of[(k, u)], lines, uq, uc, used_of[(k, u)], once, chained(kind, clock))
         U.read_widths = {}
         for i, sg in enumerate(kind.ins):
             alts: dict[str, list[int]] = {}
@@ -493,8 +518,10 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
                 v, e = vals[base(r)], use(r, s.start[sl[p].name])
                 ext = e if v.width == W else (sext(e, v.width, W) if v.signed else zext(e, v.width, W))
                 alts.setdefault(ext, []).append(p)
-            mux(lines, U.arg(i), W, sg, alts, ph)
+            mux(lines, U.arg(i), W, sg, alts, phase_of[(k, u)])
         kind.build(U)
+        if copies and any(phase_of[(k, u)].name in x for x in lines):
+            phases_used.add((k, u))
         decl += [d for d, _ in U._inner]
         seq += [a for _, a in U._inner]
         for j, sg in enumerate(kind.outs):
@@ -514,8 +541,24 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         w = vals[x].width
         decl.append(f"    reg {'signed ' if vals[x].signed else ''}{f'[{w - 1}:0] ' if w > 1 else ''}"
                     + ", ".join(f"h_{x}_{j}" for j in range(K)) + ";")
-        hold.append((ph(ready[x] % ii), [f"h_{x}_0 <= {src[x]};"] + [f"h_{x}_{j} <= h_{x}_{j - 1};" for j in range(1, K)]))
+        # loaded on the phase copy of the unit that makes the value (beside it), an input's on ph
+        ku = (node[made[x]].kind, s.unit[made[x]]) if x in made else None
+        hp = phase_of[ku] if ku is not None else ph
+        if hp is not ph and ii > 1:
+            phases_used.add(ku)
+        hold.append((hp(ready[x] % ii), [f"h_{x}_0 <= {src[x]};"] + [f"h_{x}_{j} <= h_{x}_{j - 1};" for j in range(1, K)]))
     n = t_out
+    take = "i_valid && o_take" if ii > 1 else "i_valid"
+    nxt = f"{{v[{n - 2}:0], {take}}}" if n > 1 else take
+    files = {}
+    if copies:
+        files[f"{module}_ph.v"] = phase_module(f"{module}_ph", banner, ph.width, ii)
+        body += ["    // the phase counter's copies, one beside each unit that reads it (PHASE_COPY_UNITS)",
+                 f"    wire ph_idle = {nxt} == {n}'d0;"]
+        for ku in sorted(phases_used):
+            pn = phase_of[ku].name
+            body += [f"    wire [{ph.width - 1}:0] {pn};",
+                     f"    {module}_ph {pn}_i (.clk(clk), .rst(rst), .en(en), .idle(ph_idle), .ph({pn}));"]
     L += decl
     L.append(f"    reg [{n - 1}:0] v;   // item valid, cycle by cycle")
     for x in once.values():
@@ -524,8 +567,6 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     L.append("    /* verilator lint_off UNUSEDSIGNAL */  // a shared unit makes every bit of its kind; an operation may use fewer")
     L += body
     L.append("    /* verilator lint_on UNUSEDSIGNAL */")
-    take = "i_valid && o_take" if ii > 1 else "i_valid"
-    nxt = f"{{v[{n - 2}:0], {take}}}" if n > 1 else take
     L.append("    always @(posedge clk) begin")
     L.append("        if (rst) begin")
     L.append(f"            v <= {n}'d0;")
@@ -554,7 +595,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     L.append(f"    assign o_valid = v[{n - 1}];")
     L += [f"    assign o_{p} = {use(v, t_out)};" for p, v in g.outputs]
     L += end_module()
-    return Built("\n".join(L) + "\n", n, dict(s.units), s, MUX_BITS[0])
+    return Built("\n".join(L) + "\n", n, dict(s.units), s, MUX_BITS[0], files)
 
 
 def emit_top(module: str, core: str, banner: str, ins: list, outs: list, g: Graph, core_latency: int,

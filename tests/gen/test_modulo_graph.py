@@ -234,3 +234,19 @@ def test_binder_cuts_the_multiplexers_of_a_dh_d32_graph(monkeypatch):
     for ii, f in bound.items():
         lowest = emit_core(g, "m", "banner", ii).mux_bits
         assert bound_bits[ii] <= f * lowest, (ii, bound_bits[ii], lowest)
+
+
+def test_a_large_graph_gives_each_multiplexing_unit_a_phase_counter_of_its_own():
+    """Past PHASE_COPY_UNITS units one counter's fan-out reached every multiplexer of the die
+    (docs/dataflow.md); each unit that reads the phase then has its own copy, a module instance
+    (kept apart through synthesis); a smaller graph keeps the one counter."""
+    from rtl_gen.hdl import modulo as gm
+    small = emit_core(chain(2 * gm.PHASE_COPY_UNITS), "m", "banner", 2)
+    assert small.files == {} and "m_ph " not in small.text
+    big = emit_core(chain(2 * gm.PHASE_COPY_UNITS + 2), "m", "banner", 2)
+    assert list(big.files) == ["m_ph.v"] and "(* keep_hierarchy *)" in big.files["m_ph.v"]
+    copies = re.findall(r"m_ph (ph_addu\d+)_i \(", big.text)
+    muxing = {u for u in re.findall(r"case \((ph_addu\d+)\)|\((ph_addu\d+) == ", big.text) for u in u if u}
+    assert copies and set(copies) == muxing, "a copy for each unit that reads the phase, and only those"
+    assert not re.search(r"\(ph == 1'd\d\) \?", big.text.split("// the phase counter's copies")[0]), \
+        "no unit multiplexes on the shared counter"

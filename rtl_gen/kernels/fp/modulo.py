@@ -88,5 +88,5 @@ def emit(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: int, 
     core = gm.emit_core(graph(f, flow, lat, blocks), f"{module}_core", banner, ii)
     units = {k: n for k, n in core.units.items() if k != "out"}
     top, tl = emit_top(f, module, f"{module}_core", banner, flow, core.latency, what, take=True)
-    files = {f"{module}.v": top, f"{module}_core.v": core.text}
+    files = {f"{module}.v": top, f"{module}_core.v": core.text, **core.files}
     return files, list(files) + [f"kh_fp_{f.name}_{k}_core.v" for k in sorted(units)], (core.latency, tl), units
