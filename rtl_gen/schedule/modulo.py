@@ -106,9 +106,11 @@ def _check(ops: list[Op], inputs: set[str]) -> None:
 
 
 def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs=(),
-             clock: float | None = None) -> Schedule:
+             clock: float | None = None, late=()) -> Schedule:
     """The modulo schedule of ops (in an order where every operand comes first) at interval ii;
-    with clock (ns), operations chained within a cycle where their delays fit."""
+    with clock (ns), operations chained within a cycle where their delays fit. late: kinds with
+    a unit per operation whose operations start as late as their readers allow (a copy of a
+    value made beside each reader: held once at its source rather than once per copy)."""
     inputs = set(inputs)
     _check(ops, inputs)
     if ii < 1:
@@ -194,5 +196,15 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
         slots[(o.kind, u, t % ii)] = o.name
         ready[o.name] = t + o.latency
         arrival[o.name] = at + o.delay if clock and o.latency == 0 else 0.0
+    for o in reversed(ops):
+        if o.kind not in late or not readers[o.name]:
+            continue
+        if units[o.kind] < count[o.kind] or o.latency < 1:
+            raise ValueError(f"kind '{o.kind}' starts late only with a unit per operation and registered results")
+        t = min(start[u.name] for u in readers[o.name]) - o.latency
+        if t > start[o.name]:
+            del slots[(o.kind, unit[o.name], start[o.name] % ii)]
+            start[o.name], ready[o.name] = t, t + o.latency
+            slots[(o.kind, unit[o.name], t % ii)] = o.name
     length = max((ready[o.name] for o in ops), default=0)
     return Schedule(ii, units, start, unit, ready, length, slots, arrival)

@@ -121,3 +121,24 @@ def test_refuses_what_is_not_a_schedulable_graph():
         schedule([Op("a", "add", 1)], 0)
     with pytest.raises(ValueError, match="no unit of kind 'mul'"):
         schedule([Op("a", "mul", 1)], 4, {"add": 1})
+
+
+def test_a_late_kind_starts_where_its_first_reader_needs_it():
+    """A value copied beside each reader (a kind with a unit per operation) is made as late as
+    its readers allow: one latency before the earliest reader, so its operand, not each copy,
+    is the value held across the gap. A kind that is shared, or not registered, is refused."""
+    ops = [Op("a", "add", 3, ("x",)), Op("b", "add", 3, ("a",)), Op("c", "cp", 1, ("x",)),
+           Op("d", "cp", 1, ("x",)), Op("e", "use", 1, ("b", "c")), Op("f", "use", 1, ("e", "d"))]
+    early = schedule(ops, 1, inputs=["x"])
+    assert (early.start["c"], early.start["d"]) == (0, 0)
+    s = schedule(ops, 1, inputs=["x"], late={"cp"})
+    assert_legal(ops, s, ["x"])
+    assert s.start["e"] == 6 and s.start["f"] == 7, "the readers keep their ASAP starts"
+    assert (s.start["c"], s.start["d"]) == (5, 6), "one cycle (the copy's latency) before each reader"
+    s2 = schedule(ops, 2, {"add": 1, "cp": 2, "use": 1}, inputs=["x"], late={"cp"})
+    assert_legal(ops, s2, ["x"])
+    assert all(s2.ready[c] == min(s2.start[r.name] for r in ops if c in r.reads) for c in ("c", "d"))
+    with pytest.raises(ValueError, match="unit per operation"):
+        schedule(ops, 2, {"add": 1, "cp": 1, "use": 1}, inputs=["x"], late={"cp"})
+    with pytest.raises(ValueError, match="registered"):
+        schedule([Op("c", "cp", 0, ("x",)), Op("e", "use", 1, ("c",))], 1, inputs=["x"], late={"cp"})
