@@ -242,5 +242,6 @@ def graph_variants(d: str, g, prefix: str, banner_: str, ins, outs, iis, what: s
                                        + ": units " + ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
         files = {f"{mod}.v": top, f"{mod}_core.v": core.text, **core.files, **(extra or {})}
         write_files(d, files)
-        out[v] = manifest.Variant(mod, list(files), latency, ii, operators=dict(core.units), clock_mhz=mhz, **facts)
+        out[v] = manifest.Variant(mod, list(files), latency, ii, operators=dict(core.units), clock_mhz=mhz,
+                                   take_wait=core.take_wait, **facts)
     return out

@@ -47,6 +47,8 @@ class Variant:
     operators: dict[str, int] = field(default_factory=dict)  # the generator's own count, if it keeps one
     layout: str = ""    # the item layout the ports follow (rtl_gen/layout.py; kh_<layout>_layout in C)
     clock_mhz: float = 0  # the clock its operations were chained for (hdl/delay.py); 0: none
+    take_wait: int = 0  # cycles an idle core may hold an offered item before it takes it (a core
+                        # whose phase counters run free takes an item when the phase comes to 0)
 
     def inputs(self) -> list[Port]:
         return [p for p in self.ports if p.dir == "in"]
@@ -101,7 +103,7 @@ class CoreDesc:
 
     def to_cmake(self, core_dir: str) -> str:
         """The same facts as CMake variables KH_CORE_<name>_*: DIR, KIND, HEADER, SYMBOL, VARIANTS, and per
-        variant <v>_MODULE, <v>_SOURCES (absolute paths), <v>_LATENCY, <v>_II; the params that are
+        variant <v>_MODULE, <v>_SOURCES (absolute paths), <v>_LATENCY, <v>_II, <v>_TAKE_WAIT; the params that are
         numbers, strings or flat lists as P_<key>."""
         p = f"KH_CORE_{self.name}"
         L = [f"# {line}" for line in self.generated_by.splitlines()]
@@ -111,7 +113,8 @@ class CoreDesc:
         for v, x in self.variants.items():
             srcs = " ".join(os.path.join(os.path.abspath(core_dir), s) for s in x.sources)
             L += [f'set({p}_{v}_MODULE "{x.module}")', f"set({p}_{v}_SOURCES {srcs})",
-                  f"set({p}_{v}_LATENCY {x.latency})", f"set({p}_{v}_II {x.ii})"]
+                  f"set({p}_{v}_LATENCY {x.latency})", f"set({p}_{v}_II {x.ii})",
+                  f"set({p}_{v}_TAKE_WAIT {x.take_wait})"]
         for k, val in sorted(self.params.items()):
             if isinstance(val, bool):
                 L.append(f"set({p}_P_{k} {'ON' if val else 'OFF'})")

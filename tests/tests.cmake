@@ -108,7 +108,7 @@ if(KH_WITH_RTL)
       target_compile_definitions(${t} PRIVATE
         KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_CFG=${KH_CORE_${core}_SYMBOL}
         KH_CFG_H="${KH_CORE_${core}_HEADER}" KH_MODE=${mode_id} KH_PIPE=${pipe} KH_CYCLES=${cycles}
-        KH_II=${KH_CORE_${core}_${variant}_II} KH_TEST_NAME=${tname})
+        KH_II=${KH_CORE_${core}_${variant}_II} KH_TAKE_WAIT=${KH_CORE_${core}_${variant}_TAKE_WAIT} KH_TEST_NAME=${tname})
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       kh_cosim(${t} TOP ${top} SOURCES ${KH_CORE_${core}_${variant}_SOURCES})
@@ -172,7 +172,7 @@ if(KH_WITH_RTL)
       target_compile_definitions(${t} PRIVATE
         KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_CFG=${KH_CORE_${k}_SYMBOL} KH_CFG_H="${KH_CORE_${k}_HEADER}"
         KH_PIPE=${pipe} KH_CYCLES=${cycles} KH_FOLD_LATENCY=${fold_lat} KH_TEST_NAME=${tn} KH_MODEL_CFR=${model}
-        KH_II=${KH_CORE_${k}_${variant}_II}
+        KH_II=${KH_CORE_${k}_${variant}_II} KH_TAKE_WAIT=${KH_CORE_${k}_${variant}_TAKE_WAIT}
         "KH_DRIVE_JOINTS=${drive}")
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
@@ -227,7 +227,8 @@ if(KH_WITH_RTL)
       add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_biped_cosim.cpp)
       target_compile_definitions(${t} PRIVATE
         KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_CFG=${KH_CORE_${k}_SYMBOL} KH_CFG_H="${KH_CORE_${k}_HEADER}"
-        KH_PIPE=${pipe} KH_CYCLES=${cycles} KH_II=${KH_CORE_${k}_${variant}_II} KH_TEST_NAME=${tn})
+        KH_PIPE=${pipe} KH_CYCLES=${cycles} KH_II=${KH_CORE_${k}_${variant}_II}
+        KH_TAKE_WAIT=${KH_CORE_${k}_${variant}_TAKE_WAIT} KH_TEST_NAME=${tn})
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       set(args "")
@@ -335,7 +336,8 @@ if(KH_WITH_RTL)
       add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_fk5_cosim.cpp)
       target_compile_definitions(${t} PRIVATE
         KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_FMT=${F}_FMT KH_FMT_H="${KH_CORE_${f}_HEADER}" KH_SYM=${F}
-        KH_CYCLES=${KH_CORE_${f}_${v}_LATENCY} KH_II=${KH_CORE_${f}_${v}_II} KH_TEST_NAME=CosimFp${FN}${VN})
+        KH_CYCLES=${KH_CORE_${f}_${v}_LATENCY} KH_II=${KH_CORE_${f}_${v}_II}
+        KH_TAKE_WAIT=${KH_CORE_${f}_${v}_TAKE_WAIT} KH_TEST_NAME=CosimFp${FN}${VN})
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
       target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
       kh_cosim(${t} TOP ${top} SOURCES ${KH_CORE_${f}_${v}_SOURCES})
@@ -387,7 +389,7 @@ if(KH_WITH_RTL)
       add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_fp_dh_cosim.cpp)
       target_compile_definitions(${t} PRIVATE KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_NJ=${KH_CORE_${tag}_P_n_joints}
         KH_FPDH_JSON="${d}/${KH_CORE_${tag}_CONFIG}" KH_CYCLES=${KH_CORE_${tag}_${v}_LATENCY}
-        KH_II=${KH_CORE_${tag}_${v}_II} KH_TEST_NAME=CosimFpDh_${tag}_${v})
+        KH_II=${KH_CORE_${tag}_${v}_II} KH_TAKE_WAIT=${KH_CORE_${tag}_${v}_TAKE_WAIT} KH_TEST_NAME=CosimFpDh_${tag}_${v})
       target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim)
       target_link_libraries(${t} PRIVATE kh_hls kh_dh_host GTest::gtest)
       kh_cosim(${t} TOP ${top} SOURCES ${KH_CORE_${tag}_${v}_SOURCES})

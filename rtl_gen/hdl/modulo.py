@@ -12,8 +12,9 @@ its operands and parameters multiplexed on the phase counter ph.
 
 Timing (the same contract as kernels/fp/modulo.py): an item is taken in a cycle with ph = 0,
 its cycle 0; the counter waits at 0 while nothing is in flight, so an idle core takes an item at
-once. A unit's output register holds a value during its ready cycle only (the unit may run
-another operation in the next cycle); a value read later comes from its holding chain, loaded in
+once (a graph with phase copies, PHASE_COPY_UNITS, runs them free instead). A unit's output
+register holds a value during its ready cycle only (the unit may run another operation in the
+next cycle); a value read later comes from its holding chain, loaded in
 phase ready mod II, each register holding the value II cycles. The outputs are read at the cycle
 the last one is ready, which is the cycle o_valid is high: every output is a register.
 """
@@ -61,7 +62,8 @@ class Kind:
     # output register (latency 0) and the scheduler chains it within a cycle where it fits
     delay: Callable | None = None
     # False: every operation has a unit of its own at any II (a register copy placed beside its
-    # one reader, which sharing would undo); such a kind sets no II
+    # one reader, which sharing would undo); such a kind sets no II, and its operations start as
+    # late as their readers allow, so that the value is held once at its source, not per copy
     shared: bool = True
 
 
@@ -228,18 +230,23 @@ class _Phase:
 # the phase reached every multiplexer of the sanchez5 d32 graph at II 2 (about 500 units): 6.07
 # ns of routing, 91.55 MHz placed. A copy is an instance of a module Yosys keeps (identical
 # registers in one module would be merged back into one), so placement can put each beside its
-# unit. The smaller graphs (a CORDIC core, seed 002's kernel: up to 40 units) keep one counter.
+# unit. The copies run free from reset: with the counter's wait at 0 while idle, the idle test
+# (a NOR of every valid bit) reached every copy instead, 4 LUT levels and 4.33 ns of routing,
+# 101.70 MHz. So an idle core of this size takes an item when the phase comes round to 0, up to
+# II - 1 cycles late. The smaller graphs (a CORDIC core, seed 002's kernel: up to 40 units) keep
+# one counter that waits.
 PHASE_COPY_UNITS = 64
 
 
 def phase_module(name: str, banner: str, width: int, ii: int) -> str:
-    """The phase counter as a module of its own: 0 while idle, else 0, 1, .., ii - 1 in turn."""
-    L = module_header(name, banner, ["input  wire clk", "input  wire rst", "input  wire en", "input  wire idle",
+    """The phase counter as a module of its own: 0 after reset, then 0, 1, .., ii - 1 in turn,
+    running free (an idle input would reach every copy: see PHASE_COPY_UNITS)."""
+    L = module_header(name, banner, ["input  wire clk", "input  wire rst", "input  wire en",
                                      port("output", "ph", width).replace("wire", "reg")])
     L.insert(L.index(f"module {name} ("), "(* keep_hierarchy *)")
     L += ["    always @(posedge clk) begin",
           f"        if (rst) ph <= {width}'d0;",
-          f"        else if (en) ph <= idle || ph == {width}'d{ii - 1} ? {width}'d0 : ph + {width}'d1;",
+          f"        else if (en) ph <= ph == {width}'d{ii - 1} ? {width}'d0 : ph + {width}'d1;",
           "    end"]
     L += end_module()
     return "\n".join(L) + "\n"
@@ -323,6 +330,11 @@ def sequential_ii(g: Graph) -> int:
     return max(n for k, n in kind_counts(g).items() if g.kinds[k].shared)
 
 
+def _late(g: Graph) -> set:
+    """The kinds whose operations start as late as their readers allow: those not shared."""
+    return {k for k, kind in g.kinds.items() if not kind.shared}
+
+
 def _units(g: Graph, ops: list, ii: int, units: dict | None) -> dict:
     """The units per kind: given (a budget's), or the fewest the II allows; a kind that is not
     shared has one per operation either way."""
@@ -344,7 +356,7 @@ def resources(g: Graph, ii: int) -> dict:
     """What the graph takes at interval ii with the fewest units: {"units": kind -> units,
     "mult18": MULT18X18D blocks} (each unit's operand widths: the widest operation bound to it)."""
     ops, vals, _ = ops_of(g, ii)
-    s = modulo_schedule(ops, ii, _units(g, ops, ii, None), inputs=[v.name for v in g.inputs])
+    s = modulo_schedule(ops, ii, _units(g, ops, ii, None), inputs=[v.name for v in g.inputs], late=_late(g))
     node = {n.name: n for n in g.nodes}
     widths: dict = {}
     for (k, u, _), nn in s.slots.items():
@@ -395,6 +407,8 @@ class Built:
     schedule: Schedule
     mux_bits: int = 0             # multiplexer input bits (MUX_BITS)
     files: dict = field(default_factory=dict)   # modules it instantiates: {file name: text}
+    take_wait: int = 0            # cycles an idle core may hold an offered item before taking it:
+                                  # up to II - 1 when its phase copies run free, else 0
 
 
 def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = None,
@@ -404,7 +418,8 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     o_<output>. clock (ns): the kinds with a delay model chained within a cycle where they fit
     (schedule/modulo.py), registers where they do not."""
     ops, vals, made = ops_of(g, ii, clock)
-    s = modulo_schedule(ops, ii, _units(g, ops, ii, units), inputs=[v.name for v in g.inputs], clock=clock)
+    s = modulo_schedule(ops, ii, _units(g, ops, ii, units), inputs=[v.name for v in g.inputs], clock=clock,
+                        late=_late(g))
     MUX_BITS[0] = 0
     node = {n.name: n for n in g.nodes}
     ready = {v.name: 0 for v in g.inputs}
@@ -553,12 +568,12 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     files = {}
     if copies:
         files[f"{module}_ph.v"] = phase_module(f"{module}_ph", banner, ph.width, ii)
-        body += ["    // the phase counter's copies, one beside each unit that reads it (PHASE_COPY_UNITS)",
-                 f"    wire ph_idle = {nxt} == {n}'d0;"]
+        body += ["    // the phase counter's copies, one beside each unit that reads it, all running free"
+                 " (PHASE_COPY_UNITS)"]
         for ku in sorted(phases_used):
             pn = phase_of[ku].name
             body += [f"    wire [{ph.width - 1}:0] {pn};",
-                     f"    {module}_ph {pn}_i (.clk(clk), .rst(rst), .en(en), .idle(ph_idle), .ph({pn}));"]
+                     f"    {module}_ph {pn}_i (.clk(clk), .rst(rst), .en(en), .ph({pn}));"]
     L += decl
     L.append(f"    reg [{n - 1}:0] v;   // item valid, cycle by cycle")
     for x in once.values():
@@ -576,7 +591,8 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     L.append("        end else if (en) begin")
     L.append(f"            v <= {nxt};")
     if ii > 1:
-        L.append(f"            ph <= {nxt} == {n}'d0 || ph == {ph.width}'d{ii - 1} ? {ph.width}'d0 : ph + {ph.width}'d1;")
+        idle = "" if copies else f"{nxt} == {n}'d0 || "
+        L.append(f"            ph <= {idle}ph == {ph.width}'d{ii - 1} ? {ph.width}'d0 : ph + {ph.width}'d1;")
     L += [f"            {r} <= {e};" for r, _, e in cleared]
     L.append("        end")
     L.append("    end")
@@ -595,7 +611,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     L.append(f"    assign o_valid = v[{n - 1}];")
     L += [f"    assign o_{p} = {use(v, t_out)};" for p, v in g.outputs]
     L += end_module()
-    return Built("\n".join(L) + "\n", n, dict(s.units), s, MUX_BITS[0], files)
+    return Built("\n".join(L) + "\n", n, dict(s.units), s, MUX_BITS[0], files, ii - 1 if copies else 0)
 
 
 def emit_top(module: str, core: str, banner: str, ins: list, outs: list, g: Graph, core_latency: int,

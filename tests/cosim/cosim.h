@@ -237,6 +237,16 @@ inline void print_rate(const char* what, const Result& r)
                 (unsigned long long)r.mismatches, r.seconds > 0 ? r.received / r.seconds : 0.0);
 }
 
+// n items offered back to back to a core of interval ii and latency lat take (n - 1) ii + lat + 1
+// cycles, plus the wait before the first is taken: none, or up to take_wait cycles (the
+// manifest's take_wait: a core whose phase counters run free takes an item in phase 0).
+inline void expect_stream_cycles(const Result& r, uint64_t n, uint64_t ii, uint64_t lat, uint64_t take_wait)
+{
+    const uint64_t least = (n - 1) * ii + lat + 1;
+    EXPECT_GE(r.cycles, least) << "n items in (n - 1) II + latency + 1 cycles at the fastest";
+    EXPECT_LE(r.cycles, least + take_wait) << "and the first item taken at most take_wait cycles late";
+}
+
 // Streams ins through a freshly reset core under o and asserts what every cosimulation test
 // asserts: no hang, every result delivered, every result equal to the C model's.
 template <class A>

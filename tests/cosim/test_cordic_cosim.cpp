@@ -7,6 +7,9 @@
 //   KH_PIPE                 1 = streaming (the pipeline, or a dataflow graph at II KH_II), 0 = folded
 //   KH_CYCLES               generator's latency (streaming) or cycles per result (folded)
 //   KH_II                   the manifest's initiation interval
+#ifndef KH_TAKE_WAIT
+#define KH_TAKE_WAIT 0  // the manifest's take_wait: a core that takes an offered item at once
+#endif
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -198,7 +201,7 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
 #if KH_PIPE
     // first result after the declared latency, then one result every II cycles
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
-    EXPECT_EQ(r.cycles, (n - 1) * KH_II + KH_CYCLES + 1) << "n results in (n - 1) II + latency + 1 cycles";
+    kh::cosim::expect_stream_cycles(r, n, KH_II, KH_CYCLES, KH_TAKE_WAIT);
     std::printf("[cosim] measured latency %llu cycles, %llu results in %llu cycles (II = %d)\n",
                 (unsigned long long)r.first_latency, (unsigned long long)n,
                 (unsigned long long)r.cycles, (int)KH_II);

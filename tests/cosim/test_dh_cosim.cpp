@@ -2,6 +2,9 @@
 // once per robot, arithmetic spec and variant with KH_VTOP / KH_VTOP_H, KH_CFG / KH_CFG_H,
 // KH_PIPE (1 streaming: a pipeline or the dataflow graph at II KH_II; 0 folded), KH_II, KH_MODEL_CFR (1: the CFR-CORDIC model kh_dh_fk_cfr), KH_CYCLES (latency; folded: clocks per pose, with KH_FOLD_LATENCY),
 // KH_TEST_NAME.
+#ifndef KH_TAKE_WAIT
+#define KH_TAKE_WAIT 0  // the manifest's take_wait: a core that takes an offered item at once
+#endif
 #include <gtest/gtest.h>
 
 #include <array>
@@ -171,7 +174,7 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
 #if KH_PIPE
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
-    EXPECT_EQ(r.cycles, (n - 1) * KH_II + KH_CYCLES + 1) << "n poses in (n - 1) II + latency + 1 cycles";
+    kh::cosim::expect_stream_cycles(r, n, KH_II, KH_CYCLES, KH_TAKE_WAIT);
     std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = %d)\n",
                 (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles, (int)KH_II);
 #else

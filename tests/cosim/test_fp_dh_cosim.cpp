@@ -4,6 +4,9 @@
 // format and variant, with KH_VTOP / KH_VTOP_H, KH_NJ (joints), KH_FPDH_JSON (the configuration
 // the generator wrote beside the Verilog), KH_CYCLES (the top's latency), KH_II (cycles per pose)
 // and KH_TEST_NAME.
+#ifndef KH_TAKE_WAIT
+#define KH_TAKE_WAIT 0  // the manifest's take_wait: a core that takes an offered item at once
+#endif
 #include <gtest/gtest.h>
 
 #include <array>
@@ -149,7 +152,7 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     auto r = h.run(random_inputs(n, 5), o);
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
-    EXPECT_EQ(r.cycles, (n - 1) * KH_II + KH_CYCLES + 1) << "a pose every KH_II cycles after the first";
+    kh::cosim::expect_stream_cycles(r, n, KH_II, KH_CYCLES, KH_TAKE_WAIT);
     std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = %d)\n",
                 (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles, (int)KH_II);
 }

@@ -5,6 +5,9 @@
 // kernel, with KH_VTOP / KH_VTOP_H, KH_FMT_H, KH_FMT, KH_SYM (the header's KH_FP_<NAME>),
 // KH_CYCLES (the top's latency), KH_II (cycles per pose: 1 for the pipeline, KH_CYCLES for the
 // scheduled kernel, II for a modulo-scheduled one) and KH_TEST_NAME.
+#ifndef KH_TAKE_WAIT
+#define KH_TAKE_WAIT 0  // the manifest's take_wait: a core that takes an offered item at once
+#endif
 #include <gtest/gtest.h>
 
 #include <array>
@@ -132,7 +135,7 @@ TEST(KH_TEST_NAME, LatencyAndThroughputMatchTheGenerator)
     auto r = h.run(random_inputs(n, 5), o);
     ASSERT_EQ(r.mismatches, 0u) << r.first_mismatch;
     EXPECT_EQ(r.first_latency, (uint64_t)KH_CYCLES);
-    EXPECT_EQ(r.cycles, (n - 1) * KH_II + KH_CYCLES + 1) << "a pose every KH_II cycles after the first";
+    kh::cosim::expect_stream_cycles(r, n, KH_II, KH_CYCLES, KH_TAKE_WAIT);
     std::printf("[cosim] measured latency %llu cycles, %llu poses in %llu cycles (II = %d)\n",
                 (unsigned long long)r.first_latency, (unsigned long long)n, (unsigned long long)r.cycles, (int)KH_II);
 }

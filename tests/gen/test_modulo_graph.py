@@ -250,3 +250,39 @@ def test_a_large_graph_gives_each_multiplexing_unit_a_phase_counter_of_its_own()
     assert copies and set(copies) == muxing, "a copy for each unit that reads the phase, and only those"
     assert not re.search(r"\(ph == 1'd\d\) \?", big.text.split("// the phase counter's copies")[0]), \
         "no unit multiplexes on the shared counter"
+
+
+def test_phase_copies_run_free_and_one_counter_waits_while_idle():
+    """The idle test (a NOR of every valid bit) reached every copy and set the clock of the
+    sanchez5 d32 core at II 2 (docs/dataflow.md), so the copies count from reset with no idle
+    input; one shared counter still waits at 0 while nothing is in flight."""
+    from rtl_gen.hdl import modulo as gm
+    big = emit_core(chain(2 * gm.PHASE_COPY_UNITS + 2), "m", "banner", 2)
+    ph = big.files["m_ph.v"]
+    assert "idle" not in ph and "ph <= ph == 1'd1 ? 1'd0 : ph + 1'd1;" in ph
+    assert "idle" not in big.text and ".idle(" not in big.text
+    small = emit_core(chain(2 * gm.PHASE_COPY_UNITS), "m", "banner", 2)
+    assert "ph <= ph == 1'd1 ? 1'd0 : ph + 1'd1;" in big.text, "the copies' source runs free too"
+    assert re.search(r"ph <= .+ == \d+'d0 \|\| ph == 1'd1 \? 1'd0 : ph \+ 1'd1;", small.text), \
+        "the one counter returns to 0 when nothing is in flight"
+
+
+def test_dh_control_bit_copies_are_made_one_latency_before_their_reader():
+    """The joints' control-bit copies (sgc, a unit each) start as late as their readers allow,
+    so the bit is held once at its source instead of in every copy's chain."""
+    from rtl_gen.kernels.dh import graph as dh_graph
+    core = dict(_dh_cores())["sanchez5.yaml"]
+    g = dh_graph.graph(core, "t")
+    reads = {}
+    for nd in g.nodes:
+        for r in nd.reads:
+            reads.setdefault(r, []).append(nd.name)
+    for ii in (1, 2, 3):
+        b = emit_core(g, "m", "banner", ii)
+        s = b.schedule
+        copies = [nd for nd in g.nodes if nd.kind == "sgc"]
+        assert copies
+        for nd in copies:
+            readers = [r for o in nd.outs if o for r in reads.get(o.name, [])]
+            assert readers, nd.name
+            assert s.ready[nd.name] == min(s.start[r] for r in readers), (ii, nd.name)

@@ -108,11 +108,11 @@ def generate(args) -> int:
             for ii in sorted({emit.resolve_ii(fk5_graph, x) for x in f.fk5_ii}):
                 v = f"fk5_ii{ii}"
                 modules[v] = f"kh_fp_{f.name}_{v}"
-                files, sources[v], lat[v], used = modulo.emit(
+                files, sources[v], lat[v], used, wait = modulo.emit(
                     f, modules[v], banner + f"\nrobot: {os.path.relpath(rb.path)}", fk5.flow(consts), ul, ii,
                     f"seed 002's closed form at II {ii}", blocks)
                 emit.write_files(d, files)
-                modulo_units[v] = (ii, used)
+                modulo_units[v] = (ii, used, wait)
             sym = f"KH_FP_{f.name.upper()}_FK5"
             extra = [f"/* the scheduled kernel: one pose per {sf['cycles']} cycles from the input handshake */",
                      f"#define KH_FP_{f.name.upper()}_FK5_SCHED_CYCLES {sf['cycles']}",
@@ -126,8 +126,9 @@ def generate(args) -> int:
                  for op, x in lays.items()}
         variants = {op: manifest.Variant(modules[op], sources[op], lat[op][1], 1, **facts[op])
                     for op in modules if op != "fk5_sched" and op not in modulo_units}
-        for v, (ii, used) in modulo_units.items():
-            variants[v] = manifest.Variant(modules[v], sources[v], lat[v][1], ii, operators=used, **facts[v])
+        for v, (ii, used, wait) in modulo_units.items():
+            variants[v] = manifest.Variant(modules[v], sources[v], lat[v][1], ii, operators=used, take_wait=wait,
+                                           **facts[v])
         if sched_facts:
             # one pose at a time: the next is accepted once this one's results are taken
             variants["fk5_sched"] = manifest.Variant(

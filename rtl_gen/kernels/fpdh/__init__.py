@@ -51,10 +51,11 @@ def _fpdh_modulo(f, prog: dict, tag: str, d: str, banner: str, ii: int, rtl: dic
     """The DH chain at interval ii on shared units (kernels/fp/modulo.py), into d, beside the
     pipeline rtl (whose unit cores it uses)."""
     module = f"kh_fpdh_{tag}_ii{ii}"
-    files, sources, (_, tl), used = modulo.emit(f, module, banner, program.dataflow(prog), rtl["unit_latency"], ii,
+    files, sources, (_, tl), used, wait = modulo.emit(f, module, banner, program.dataflow(prog), rtl["unit_latency"], ii,
                                            f"the robot's floating-point DH chain at II {ii}")
     emit.write_files(d, files)
-    return manifest.Variant(module, sources, tl, ii, rtl["ports"], operators=used, layout=rtl["layout"])
+    return manifest.Variant(module, sources, tl, ii, rtl["ports"], operators=used, layout=rtl["layout"],
+                            take_wait=wait)
 
 
 def generate(args) -> int:
