@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The generator's floating-point spec (rtl_gen/kernels/fp/units.py from_file): a bad value is refused
 # with exit status 2 and a message naming the key, and nothing is written; round_stages = 2 makes
-# each of add, sub and mul one cycle longer than round_stages = 1 and leaves sin, cos and atan
-# as they are (the latencies the generator records for the kernels' schedules);
+# each of add, sub and mul one cycle longer than round_stages = 1, add and sub one more with
+# subnormals (their leading zeros registered before the exponent's test), and leaves sin, cos
+# and atan as they are (the latencies the generator records for the kernels' schedules);
 # sincos_sum_stages = 2 makes sin and cos of (8,23) four cycles longer and leaves the rest; the
 # shipped fp32 specs' pipelined seed-002 kernels take at most the seed's 67 cycles
 # (docs/contracts.md).
@@ -38,10 +39,10 @@ refuse '{"name": "t_j", "e": 8, "m": 23, "operand_copies": "yes"}' operand_copie
 refuse '{"name": "t_e", "e": 1, "m": 23}' e e
 refuse '{"name": "t_f", "e": 8, "m": 53}' m f
 
-# option OPT VALUE E M FTZ: generate format t_OPT with OPT = VALUE into $work/OPT_VALUE
+# option OPT VALUE E M FTZ [TAG]: generate format t_OPT with OPT = VALUE into $work/OPT[TAG]_VALUE
 option() {
     printf '{"name": "t_%s", "e": %s, "m": %s, "ftz": %s, "%s": %s}\n' $1 $3 $4 $5 $1 $2 > "$work/t_$1.json"
-    (cd "$src" && "$py" -m rtl_gen fp "$work/t_$1.json" --out "$work/$1_$2") > "$work/log" 2>&1 ||
+    (cd "$src" && "$py" -m rtl_gen fp "$work/t_$1.json" --out "$work/$1${6:-}_$2") > "$work/log" 2>&1 ||
         { fail "$1 $2: generator failed"; cat "$work/log"; }
 }
 # lat OPT VALUE OP: OP's core latency in that format, from its manifest
@@ -56,11 +57,16 @@ longer() {
     done
 }
 
-# round_stages, in a format with subnormals
+# round_stages, in a format with subnormals and in one without
 option round_stages 1 6 9 false
 option round_stages 2 6 9 false
-longer round_stages 1 add sub mul
+longer round_stages 2 add sub
+longer round_stages 1 mul
 longer round_stages 0 sin cos atan
+option round_stages 1 6 9 true _ftz
+option round_stages 2 6 9 true _ftz
+longer round_stages_ftz 1 add sub mul
+longer round_stages_ftz 0 sin cos atan
 # sincos_sum_stages: in (8,23) sin/cos (q = 33 bits) three Horner steps multiply operands wider
 # than one 18-bit block (the accumulator has 21..33 bits there) and r S is 34 x 34 bits: four
 # products of several partial products, a stage more each; the other units have no such sum

@@ -42,6 +42,7 @@ class FpFormat:
     sincos_sum_stages: int = 1     # sin/cos: a product's partial products summed where used, or in a stage of their own
     operand_copies: bool = False   # kernels: each unit its own copy of an operand register it shares
     fk5_ii: tuple = ()             # seed 002's kernel also modulo-scheduled at these points (emit.ii_list)
+    dh_ii: tuple = ()              # (robot, (II, ...)) pairs: the DH chains built in this format (rtl_gen fpdh)
 
     @property
     def n(self) -> int:
@@ -58,11 +59,15 @@ class SpecError(ValueError):
 
 def from_file(path: str) -> FpFormat:
     """A format spec: {"name": ..., "e": 2..11, "m": 4..52, "ftz": bool, "fk5_robot": name,
-    "round_stages": 1 | 2, "sincos_sum_stages": 1 | 2, "operand_copies": bool, "fk5_ii": [II, ...]}
+    "round_stages": 1 | 2, "sincos_sum_stages": 1 | 2, "operand_copies": bool, "fk5_ii": [II, ...],
+    "dh_ii": {robot: [II, ...]}}
     (the bounds of kh_fp_fmt_ok, so that every value is exactly a double;
     fk5_robot, optional: generate seed 002's kernels for that robot in this format;
     round_stages, optional, default 1: add/sub/mul round and pack in one stage, or in two, one
-    cycle more each for a shorter path to the clock;
+    cycle more each for a shorter path to the clock; with 2 and subnormals (ftz false), also
+    the adder's leading zeros are registered before their test against the exponent (one
+    cycle more), and sin/cos compute the shift below the normals a stage ahead of it (no cycle
+    more);
     sincos_sum_stages, optional, default 1: in sin/cos, a product made of several partial
     products (a Horner step's z acc, r S) is summed in the stage that uses the sum (1), or
     summed in a stage of its own (2), one cycle more for each such product;
@@ -70,7 +75,10 @@ def from_file(path: str) -> FpFormat:
     at one delay each get their own copy of its last register, kept through synthesis
     (kernels/fp/flow.py), for placement; more flip-flops, the same cycles;
     fk5_ii, optional, with fk5_robot: the kernel also at these points (emit.ii_list: an II, seq
-    or a budget), on shared units (kernels/fp/modulo.py), as variants fk5_ii<II>.)"""
+    or a budget), on shared units (kernels/fp/modulo.py), as variants fk5_ii<II>;
+    dh_ii, optional: robot (a built-in name) -> [II, ...], each 2 and up: rtl_gen fpdh builds in
+    this format the DH chains of these robots only, each beside its pipeline also at these IIs
+    on shared units.)"""
     import json
     with open(path) as fh:
         try:
@@ -78,7 +86,7 @@ def from_file(path: str) -> FpFormat:
         except json.JSONDecodeError as ex:
             raise SpecError(f"{path}: not JSON: {ex}") from ex
     extra = set(d) - {"name", "e", "m", "ftz", "fk5_robot", "round_stages", "sincos_sum_stages",
-                   "operand_copies", "fk5_ii"}
+                   "operand_copies", "fk5_ii", "dh_ii"}
     if extra:
         raise SpecError(f"{path}: unknown keys {sorted(extra)}")
     name, e, m, ftz = d.get("name"), d.get("e"), d.get("m"), d.get("ftz", False)
@@ -110,14 +118,22 @@ def from_file(path: str) -> FpFormat:
         raise SpecError(f"{path}: {x}") from None
     if ii and rb is None:
         raise SpecError(f"{path}: 'fk5_ii' needs 'fk5_robot'")
-    return FpFormat(name, e, m, ftz, rb, rs, ss, oc, ii)
+    dh = d.get("dh_ii", {})
+    if "dh_ii" in d and (not isinstance(dh, dict) or not dh):
+        raise SpecError(f"{path}: 'dh_ii' must map robot names to lists of IIs (2 and up), not {dh!r}")
+    for r, iis in dh.items():
+        if not isinstance(iis, list) or not iis or any(not isinstance(x, int) or isinstance(x, bool) or x < 2
+                                                       for x in iis):
+            raise SpecError(f"{path}: 'dh_ii' of {r}: a list of IIs, each an integer of 2 and up, not {iis!r}")
+    return FpFormat(name, e, m, ftz, rb, rs, ss, oc, ii, tuple((r, tuple(iis)) for r, iis in dh.items()))
 
 
 def spec_dict(f: FpFormat) -> dict:
     """The format as its spec file gives it (for the banners), fk5_robot aside."""
     return {"name": f.name, "e": f.e, "m": f.m, "ftz": f.ftz, "round_stages": f.round_stages,
             "sincos_sum_stages": f.sincos_sum_stages, "operand_copies": f.operand_copies,
-            **({"fk5_ii": list(f.fk5_ii)} if f.fk5_ii else {})}
+            **({"fk5_ii": list(f.fk5_ii)} if f.fk5_ii else {}),
+            **({"dh_ii": {r: list(iis) for r, iis in f.dh_ii}} if f.dh_ii else {})}
 
 
 def header(f: FpFormat, banner: str, latencies: dict, extra: list | None = None) -> str:
@@ -315,8 +331,17 @@ def _add_core(f: FpFormat, U: StallPipe, sub: bool) -> str:
     # subnormals, to keep the exponent at 1)
     U.funcs += clz_function(f"clz{WA}", WA)
     W(f"wire [{LW - 1}:0] lz = clz{WA}(r3_sum[{WA - 1}:0]);")
-    W(f"wire signed [{EW - 1}:0] ex_s = {{{EW - E}'d0, r3_ex}};")
-    W(f"wire signed [{EW - 1}:0] lz_s = {{{EW - LW}'d0, lz}};")
+    src = "r3"
+    if not f.ftz and f.round_stages == 2:
+        # for the clock: the leading zeros registered, then their test against the exponent
+        R("q4_lz", LW, "lz")
+        for n, w in (("sum", WA + 1), ("ex", E), ("sx", 1), ("sp", 1), ("sv", N)):
+            R(f"q4_{n}", w, f"r3_{n}")
+        U.next_stage()
+        src = "q4"
+    lzv = "q4_lz" if src == "q4" else "lz"
+    W(f"wire signed [{EW - 1}:0] ex_s = {{{EW - E}'d0, {src}_ex}};")
+    W(f"wire signed [{EW - 1}:0] lz_s = {{{EW - LW}'d0, {lzv}}};")
     if f.ftz:
         R("r4_sh", LW, "lz")
         R("r4_e", EW, "r3_sum[" + str(WA) + "] ? ex_s + " + f"{EW}'sd1 : ex_s - lz_s", signed=True)
@@ -325,10 +350,10 @@ def _add_core(f: FpFormat, U: StallPipe, sub: bool) -> str:
         W("/* verilator lint_off UNUSEDSIGNAL */  // ex - 1 < lz <= WA when it is used")
         W(f"wire [{EW - 1}:0] em1 = ex_s - {EW}'sd1;")
         W("/* verilator lint_on UNUSEDSIGNAL */")
-        R("r4_sh", LW, f"lim ? em1[{LW - 1}:0] : lz")
-        R("r4_e", EW, f"r3_sum[{WA}] ? ex_s + {EW}'sd1 : lim ? {EW}'sd1 : ex_s - lz_s", signed=True)
+        R("r4_sh", LW, f"lim ? em1[{LW - 1}:0] : {lzv}")
+        R("r4_e", EW, f"{src}_sum[{WA}] ? ex_s + {EW}'sd1 : lim ? {EW}'sd1 : ex_s - lz_s", signed=True)
     for n, w in (("sum", WA + 1), ("sx", 1), ("sp", 1), ("sv", N)):
-        R(f"r4_{n}", w, f"r3_{n}")
+        R(f"r4_{n}", w, f"{src}_{n}")
     U.next_stage()
     # st5: normalize: the significand at the top of WA bits, then round bit and sticky
     W(f"wire [{WA - 1}:0] nl = r4_sum[{WA - 1}:0] << r4_sh;")

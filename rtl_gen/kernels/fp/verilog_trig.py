@@ -46,18 +46,34 @@ def _unpack(f: FpFormat, P: Stages, x: str, SW: int) -> None:
       f"{lit(SW, bias + M, signed=True)};")
 
 
-def _below_normals(P: Stages, NW: int, n: str = "ns", e: str = "es") -> None:
-    """In an open stage: the NW-bit significand n with exponent e of a result below the
-    smallest normal shifted right by 1 - e (sticky into its last bit), e raised to 1."""
-    W, S, v = P.wire, P.set, P.v
+def _below_amount(P: Stages, NW: int, rse: str, x: str = "", none: str = "") -> str:
+    """In an open stage: wire P.w('rs' + x), the right shift 1 - e, given as the signed
+    expression rse, clamped to 0 .. NW + 1, that takes an NW-bit significand of exponent e to
+    the exponent 1; none, if given, is the test for no shift (e >= 1; else rse <= 0). Its name."""
+    W = P.wire
     RW = clog2(NW + 2)
+    W(f"wire signed [{SW - 1}:0] {P.w('rse' + x)} = {rse};")
+    r = P.w("rse" + x)
+    none = none or f"{r} <= {lit(SW, 0, signed=True)}"
+    W(f"wire [{RW - 1}:0] {P.w('rs' + x)} = {none} ? {RW}'d0 : {r} > {lit(SW, NW + 1, signed=True)} ? "
+      f"{RW}'d{NW + 1} : {r}[{RW - 1}:0];")
+    return P.w("rs" + x)
+
+
+def _below_normals(P: Stages, NW: int, n: str = "ns", e: str = "es", ahead: str = "") -> None:
+    """In an open stage: the NW-bit significand n with exponent e of a result below the
+    smallest normal shifted right by 1 - e (sticky into its last bit), e raised to 1. With
+    ahead, the registered value of that name is the shift, set by _below_amount in the stage
+    before (for the clock: the amount's subtraction and clamp, then the shift)."""
+    W, S, v = P.wire, P.set, P.v
     es = v(e)
     x = "" if n == "ns" else n   # the wires of a second shift in the same stage
-    W(f"wire signed [{SW - 1}:0] {P.w('rse' + x)} = {lit(SW, 1, signed=True)} - {es};")
-    rse = P.w("rse" + x)
-    W(f"wire [{RW - 1}:0] {P.w('rs' + x)} = {es} >= {lit(SW, 1, signed=True)} ? {RW}'d0 : {rse} > {lit(SW, NW + 1, signed=True)} ? "
-      f"{RW}'d{NW + 1} : {rse}[{RW - 1}:0];")
-    W(f"wire [{2 * NW + 1}:0] {P.w('t' + x)} = {{{v(n)}, 1'b0, {NW + 1}'d0}} >> {P.w('rs' + x)};")
+    if ahead:
+        rs = v(ahead)
+        P.drop(ahead)
+    else:
+        rs = _below_amount(P, NW, f"{lit(SW, 1, signed=True)} - {es}", x, f"{es} >= {lit(SW, 1, signed=True)}")
+    W(f"wire [{2 * NW + 1}:0] {P.w('t' + x)} = {{{v(n)}, 1'b0, {NW + 1}'d0}} >> {rs};")
     t = P.w("t" + x)
     S(n, NW, f"{{{t}[{2 * NW + 1}:{NW + 3}], {t}[{NW + 2}] || (|{t}[{NW + 1}:0])}}")
     S(e, SW, f"{es} >= {lit(SW, 1, signed=True)} ? {es} : {lit(SW, 1, signed=True)}", signed=True)
@@ -339,7 +355,17 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
         W("/* verilator lint_on UNUSEDSIGNAL */")
     p = P.w("p")
     S("ns", 2 * q + 1, f"{p}[{2 * q}] ? {p}[{2 * q}:0] : {{{p}[{2 * q - 1}:0], 1'b0}}")
-    S("es", SW, f"{v('er')} + {lit(SW, bias, signed=True)} - ({p}[{2 * q}] ? {lit(SW, 0, signed=True)} : {lit(SW, 1, signed=True)})", signed=True)
+    es_next = f"{v('er')} + {lit(SW, bias, signed=True)} - ({p}[{2 * q}] ? {lit(SW, 0, signed=True)} : {lit(SW, 1, signed=True)})"
+    S("es", SW, es_next, signed=True)
+    # round_stages = 2 (for the clock): the shift below the normals is computed here, a stage
+    # ahead of the shift itself
+    ahead = not f.ftz and f.round_stages == 2
+    if ahead:
+        # 1 - e for either value of the product's top bit, from er alone; the bit picks one
+        er = v("er")
+        r1 = _below_amount(P, 2 * q + 1, f"{lit(SW, 1 - bias, signed=True)} - {er}", "1")
+        r0 = _below_amount(P, 2 * q + 1, f"{lit(SW, 2 - bias, signed=True)} - {er}", "0")
+        S("rsa", clog2(2 * q + 3), f"{p}[{2 * q}] ? {r1} : {r0}")
     aC = v("aC")
     S("nc", q + 1, f"{aC}[{q}] ? {aC} : {{{aC}[{q - 1}:0], 1'b0}}")
     S("ec", SW, f"{lit(SW, bias, signed=True)} - ({aC}[{q}] ? {lit(SW, 0, signed=True)} : {lit(SW, 1, signed=True)})", signed=True)
@@ -351,7 +377,7 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     NW = 2 * q + 1
     if not f.ftz:
         P.begin()
-        _below_normals(P, NW)
+        _below_normals(P, NW, ahead="rsa" if ahead else "")
         if bias < 2:
             _below_normals(P, q + 1, "nc", "ec")
         P.end()
