@@ -60,6 +60,9 @@ if(KH_WITH_RTL)
     cosim_dh_ur5_d12_cfr cosim_dh_panda_d12_cfr cosim_dh_ur5_d12_serial cosim_dh_panda_d12_serial
     # seed 002's kernel in binary64: the fp64 operators and the kernel in four other formats stay
     cosim_fp_fp64_fk5_pipe cosim_fp_fp64_fk5_sched
+    # and in fp32p, binary32 on deeper units (their cosimulations stay): the builders are the
+    # other formats'; fp32p's atan is fp32's, line for line (round_stages leaves atan as it is)
+    cosim_fp_fp32p_fk5_pipe cosim_fp_fp32p_fk5_sched cosim_fp_fp32p_atan
     # the floating-point DH chain: both test robots in fp24, seed 002's robot in fp32, and each
     # test robot at one of the shared-unit IIs
     cosim_fpdh_fpdh_std_fp32 cosim_fpdh_fpdh_mod_fp32 cosim_fpdh_fpdh_std_fp24_ii2
@@ -266,8 +269,11 @@ if(KH_WITH_RTL)
       string(TOUPPER ${op} OP)
       set(t cosim_fp_${f}_${op})
       set(top ${KH_CORE_${f}_${op}_MODULE})
+      kh_cosim_in_make_test(${t} kept)
       foreach(b ${KH_FP_BRANCHES_${f}})
-        if(b STREQUAL "plain")
+        if(NOT kept)
+          break()
+        elseif(b STREQUAL "plain")
           set(m "")
         elseif(op STREQUAL "add" OR op STREQUAL "sub")
           continue()  # no product: both branches are one
@@ -377,8 +383,20 @@ if(KH_WITH_RTL)
     target_link_libraries(${t} PRIVATE kh_hls kh_dh_host GTest::gtest)
     kh_cosim(${t} TOP ${top} SOURCES ${KH_CORE_${tag}_pipe_SOURCES})
   endforeach()
-  foreach(tag fpdh_std_fp24 fpdh_mod_fp24)
-    foreach(v ii2 ii13)
+  # and the points of fp32p's dh_ii (specs/fp/fp32p.json), as cmake/rtl_gen.cmake generated them:
+  # the test robots' builder on binary32 units, in `make test-long`
+  foreach(tag puma560_fp32p panda_fp32p)
+    foreach(v ${KH_CORE_${tag}_VARIANTS})
+      if(v MATCHES "^ii[0-9]+$")
+        list(APPEND KH_COSIM_LONG_ONLY cosim_fpdh_${tag}_${v})
+      endif()
+    endforeach()
+  endforeach()
+  foreach(tag fpdh_std_fp24 fpdh_mod_fp24 puma560_fp32p panda_fp32p)
+    foreach(v ${KH_CORE_${tag}_VARIANTS})
+      if(NOT v MATCHES "^ii[0-9]+$")
+        continue()
+      endif()
       set(d ${KH_CORE_${tag}_DIR})
       set(t cosim_fpdh_${tag}_${v})
       kh_cosim_in_make_test(${t} kept)

@@ -35,7 +35,15 @@ def _names(paths, key):
 
 ROBOT_FILES = _names(ROBOTS, lambda f: yaml.load(f, Loader=yaml.BaseLoader)["name"])
 FMT_FILES = _names(FP_SPECS, lambda f: json.load(f)["name"])
-CHAINS = [(r, f) for r in sorted(ROBOT_FILES) for f in sorted(FMT_FILES)]
+def _built(robot: str, fmt: str) -> bool:
+    """Whether rtl_gen fpdh builds this robot's chain in this format: a format spec with dh_ii
+    (docs/fp.md) is built for the robots it names only."""
+    with open(FMT_FILES[fmt]) as f:
+        dh = json.load(f).get("dh_ii")
+    return dh is None or robot in dh
+
+
+CHAINS = [(r, f) for r in sorted(ROBOT_FILES) for f in sorted(FMT_FILES) if _built(r, f)]
 chains = pytest.mark.parametrize("robot,fmt", CHAINS, ids=[f"{r}_{f}" for r, f in CHAINS])
 
 

@@ -17,7 +17,7 @@ from ..fp import flow, modulo, units, write_cores
 from . import program
 
 HELP = "floating-point DH chains: robots x format specs"
-SPECS = ["--rtl", "--fmt", "specs/fp/fp32.json", "--robot", "specs/robots/*.yaml"]
+SPECS = ["--rtl", "--fmt", "specs/fp/fp32.json", "specs/fp/fp32p.json", "--robot", "specs/robots/*.yaml"]
 
 
 def add_arguments(p) -> None:
@@ -64,12 +64,17 @@ def generate(args) -> int:
     if any(ii < 2 for ii in args.ii):
         raise emit.GenError(f"fpdh: --ii takes intervals of 2 and up (II 1 is the pipeline), not {args.ii}")
     for sp, f in emit.specs(args.fmt, units.from_file):
+        dh_ii = dict(f.dh_ii)
+        built = 0
         for rb in args.robots:
             try:
                 r = robot.load_any(rb)
+                if dh_ii and r.name not in dh_ii:
+                    continue  # the format's dh_ii names the robots it is built for
                 prog = program.build(f, r)
             except (robot.RobotError, ValueError) as e:
                 raise emit.GenError(str(e)) from None
+            built += 1
             tag = core_name(r.name, f.name)
             d = emit.core_dir(args.out, tag)
             banner = emit.banner(os.path.relpath(sp), units.spec_dict(f)) + \
@@ -85,7 +90,7 @@ def generate(args) -> int:
                 rtl = _fpdh_rtl(f, prog, tag, d, banner)
                 variants["pipe"] = manifest.Variant(rtl["module"], rtl["sources"], rtl["latency"], 1, rtl["ports"],
                                                     operators=dict(rtl["operators"]), layout=rtl["layout"])
-                for ii in args.ii:
+                for ii in sorted(set(args.ii) | set(dh_ii.get(r.name, ()))):
                     variants[f"ii{ii}"] = _fpdh_modulo(f, prog, tag, d, banner, ii, rtl)
             params = {k: v for k, v in cfg.items() if k not in ("name", "kind", "generated_by")}
             params["robot"] = r.name
@@ -93,6 +98,9 @@ def generate(args) -> int:
                 params["pipe_core_latency"] = rtl["core_latency"]
             manifest.write(manifest.CoreDesc(kind="fpdh", name=tag, params=params, config=config,
                                              generated_by=banner, variants=variants), d, emit.write)
+        if dh_ii and not built:
+            raise emit.GenError(f"fpdh: {os.path.relpath(sp)} builds the DH chains of {', '.join(dh_ii)} only "
+                                f"(its dh_ii), none of which is among the robots given")
     return 0
 
 
