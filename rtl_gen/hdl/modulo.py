@@ -65,6 +65,11 @@ class Kind:
     # one reader, which sharing would undo); such a kind sets no II, and its operations start as
     # late as their readers allow, so that the value is held once at its source, not per copy
     shared: bool = True
+    # operand positions that a shared unit (II > 1, not chained) reads a cycle before the
+    # operation starts, multiplexed on the phase then and registered in the unit: a control bit
+    # that fans out across the unit's logic drives it from a register beside that logic, not
+    # from the multiplexer of the units that make it (schedule/modulo.py Op.ahead)
+    ahead: tuple = ()
 
 
 @dataclass
@@ -310,7 +315,10 @@ def ops_of(g: Graph, ii: int = 1, clock: float | None = None) -> tuple[list[Op],
             ops.append(Op(n.name, n.kind, 0, reads, k.delay(ws) + (dl.mux(ii) if ii > 1 else 0.0),
                           tuple(operands), key))
         else:
-            ops.append(Op(n.name, n.kind, latency(k, ii), reads, 0.0, tuple(operands), key))
+            ahead = k.ahead if ii > 1 else ()
+            early = frozenset(made.get(base(r), base(r)) for i, r in enumerate(n.reads)
+                              if i in ahead and r is not None and base(r) not in g.consts)
+            ops.append(Op(n.name, n.kind, latency(k, ii), reads, 0.0, tuple(operands), key, ahead, early))
     for _, v in g.outputs:
         if v not in vals:
             raise ValueError(f"output reads '{v}', which nothing makes")
@@ -433,9 +441,11 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         t_out = 1   # chained within the taking cycle: the outputs from registers in the next
     last = dict(ready)
     for n in g.nodes:
-        for r in n.reads:
+        k = g.kinds[n.kind]
+        for i, r in enumerate(n.reads):
             if r is not None and base(r) not in g.consts:
-                last[base(r)] = max(last[base(r)], s.start[n.name])
+                ahead = ii > 1 and not chained(k, clock) and i in k.ahead
+                last[base(r)] = max(last[base(r)], s.start[n.name] - ahead)
     for _, v in g.outputs:
         last[v] = max(last[v], t_out)
     ph = _Phase(ii)
@@ -526,14 +536,20 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
                 continue
             W = max(ws)
             U.read_widths[i] = ws
+            ahead = ii > 1 and not chained(kind, clock) and i in kind.ahead
             for p in sorted(sl):
                 r = sl[p].reads[i]
                 if r is None:
                     continue
-                v, e = vals[base(r)], use(r, s.start[sl[p].name])
+                v, e = vals[base(r)], use(r, s.start[sl[p].name] - ahead)
                 ext = e if v.width == W else (sext(e, v.width, W) if v.signed else zext(e, v.width, W))
-                alts.setdefault(ext, []).append(p)
-            mux(lines, U.arg(i), W, sg, alts, phase_of[(k, u)])
+                # read ahead: chosen in the cycle before the operation's phase
+                alts.setdefault(ext, []).append((p - 1) % ii if ahead else p)
+            if ahead:
+                mux(lines, U.t(f"e{i}"), W, sg, alts, phase_of[(k, u)])
+                U.inner(f"a{i}", W, U.t(f"e{i}"), sg)
+            else:
+                mux(lines, U.arg(i), W, sg, alts, phase_of[(k, u)])
         kind.build(U)
         if copies and any(phase_of[(k, u)].name in x for x in lines):
             phases_used.add((k, u))

@@ -31,6 +31,10 @@ then tend to be the same step of parallel chains (iteration j of several vectors
 one angle), which reads its operands from the same units, rather than consecutive steps of one
 chain, each with its own shift. Operations without operand information take the lowest free unit.
 
+Reading ahead (Op.ahead, Op.early): an operation may read some operands a cycle before it
+starts (a shared unit registers a multiplexed control bit beside the logic it drives); those
+sources must be ready a cycle earlier, and the binder counts their sources in that cycle.
+
 Chaining (clock given, in ns): an operation has a delay, the time of its logic from operands to
 result, besides its latency, the registers after that logic. One of latency 0 makes its result
 in the cycle it starts, delay ns after its last operand arrives there, so a reader may start in
@@ -55,6 +59,11 @@ class Op:
     # which of the source's results and in what form, bits), and the parameters as a key
     operands: tuple = ()
     params: str = ""
+    # operand positions read a cycle ahead of the start, into a register of the unit (a shared
+    # unit's multiplexed control bit, registered beside the logic it drives; for the binder),
+    # and their sources (in reads), which must be ready a cycle before the operation starts
+    ahead: tuple = ()
+    early: frozenset = frozenset()
 
 
 @dataclass
@@ -73,7 +82,7 @@ class Schedule:
         last = {v: self.ready[v] for v in self.ready}
         for o in ops:
             for r in o.reads:
-                last[r] = max(last[r], self.start[o.name])
+                last[r] = max(last[r], self.start[o.name] - (r in o.early))
         return {v: last[v] - self.ready[v] for v in last}
 
 
@@ -159,7 +168,7 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
             # before the DH graph's control-bit copies)
             return (0.5 * (sum(w for *_, w in o.operands) + max((w for *_, w in o.operands), default=1)), 1)
         c = sum(w for i, r, tag, w in o.operands
-                if alts.get((o.kind, u, i)) and source(r, tag, t) not in alts[(o.kind, u, i)])
+                if alts.get((o.kind, u, i)) and source(r, tag, t - (i in o.ahead)) not in alts[(o.kind, u, i)])
         if o.params not in psets[(o.kind, u)]:
             c += max((w for *_, w in o.operands), default=1)
         return (c, 0)
@@ -170,7 +179,7 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
     while pending:
         o = next(p for p in pending if all(r in ready for r in p.reads))
         pending.remove(o)
-        t = max((ready[r] for r in o.reads), default=0)
+        t = max((ready[r] + (r in o.early) for r in o.reads), default=0)
         # ns into cycle t at which the last operand is there
         at = max((arrival[r] for r in o.reads if ready[r] == t), default=0.0) if clock else 0.0
         if clock and at + o.delay > clock:
@@ -190,7 +199,7 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
         elif o.operands or o.params:
             u = min(free, key=lambda x: (cost(o, x, t), x))
             for i, r, tag, _ in o.operands:
-                alts.setdefault((o.kind, u, i), set()).add(source(r, tag, t))
+                alts.setdefault((o.kind, u, i), set()).add(source(r, tag, t - (i in o.ahead)))
             psets.setdefault((o.kind, u), set()).add(o.params)
         start[o.name], unit[o.name] = t, u
         slots[(o.kind, u, t % ii)] = o.name
@@ -201,7 +210,7 @@ def schedule(ops: list[Op], ii: int, units: dict[str, int] | None = None, inputs
             continue
         if units[o.kind] < count[o.kind] or o.latency < 1:
             raise ValueError(f"kind '{o.kind}' starts late only with a unit per operation and registered results")
-        t = min(start[u.name] for u in readers[o.name]) - o.latency
+        t = min(start[u.name] - (o.name in u.early) for u in readers[o.name]) - o.latency
         if t > start[o.name]:
             del slots[(o.kind, unit[o.name], start[o.name] % ii)]
             start[o.name], ready[o.name] = t, t + o.latency

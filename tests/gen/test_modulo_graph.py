@@ -269,7 +269,9 @@ def test_phase_copies_run_free_and_one_counter_waits_while_idle():
 
 def test_dh_control_bit_copies_are_made_one_latency_before_their_reader():
     """The joints' control-bit copies (sgc, a unit each) start as late as their readers allow,
-    so the bit is held once at its source instead of in every copy's chain."""
+    so the bit is held once at its source instead of in every copy's chain; a shared rotation
+    (II > 1) reads its direction bit a cycle ahead (Kind.ahead), so there its copy is ready a
+    cycle before the rotation starts."""
     from rtl_gen.kernels.dh import graph as dh_graph
     core = dict(_dh_cores())["sanchez5.yaml"]
     g = dh_graph.graph(core, "t")
@@ -277,6 +279,7 @@ def test_dh_control_bit_copies_are_made_one_latency_before_their_reader():
     for nd in g.nodes:
         for r in nd.reads:
             reads.setdefault(r, []).append(nd.name)
+    node = {nd.name: nd for nd in g.nodes}
     for ii in (1, 2, 3):
         b = emit_core(g, "m", "banner", ii)
         s = b.schedule
@@ -285,4 +288,43 @@ def test_dh_control_bit_copies_are_made_one_latency_before_their_reader():
         for nd in copies:
             readers = [r for o in nd.outs if o for r in reads.get(o.name, [])]
             assert readers, nd.name
-            assert s.ready[nd.name] == min(s.start[r] for r in readers), (ii, nd.name)
+            ahead = {r for r in readers if ii > 1 and g.kinds[node[r].kind].ahead}
+            assert s.ready[nd.name] == min(s.start[r] - (r in ahead) for r in readers), (ii, nd.name)
+
+
+def _ahead_graph() -> Graph:
+    """x + y with a control bit c that selects add or subtract, c from a copy of the input; two
+    such operations share one unit at II 2."""
+    def addsub(u):
+        u.reg(0, f"{u.arg(2)} ? {u.arg(0)} - {u.arg(1)} : {u.arg(0)} + {u.arg(1)}")
+
+    def copy(u):
+        u.reg(0, u.arg(0))
+    kinds = {"as": Kind("as", 1, (False, False, False), (False,), addsub, ahead=(2,)),
+             "cp": Kind("cp", 1, (False,), (False,), copy, shared=False)}
+    nodes = [Node("c0", "cp", ("p",), (Val("k0", 1),)), Node("c1", "cp", ("q",), (Val("k1", 1),)),
+             Node("n0", "as", ("a", "b", "k0"), (Val("s0", 8),)),
+             Node("n1", "as", ("s0", "b", "k1"), (Val("s1", 8),))]
+    return Graph([Val("a", 8), Val("b", 8), Val("p", 1), Val("q", 1)], nodes, [("y", "s1")], kinds)
+
+
+def test_an_operand_read_ahead_is_registered_in_the_unit_from_the_phase_before():
+    """Kind.ahead at II 2: the control operand is multiplexed on the phase one cycle before the
+    operation's (wire e2_..), registered in the unit (a2_..), and its copy is ready a cycle
+    before the operation starts; at II 1 the operand is a plain wire and nothing moves."""
+    g = _ahead_graph()
+    b1 = emit_core(g, "m", "banner", 1)
+    assert "e2_" not in b1.text and "wire [0:0] a2_asu0 = " in b1.text
+    b = emit_core(g, "m", "banner", 2)
+    s = b.schedule
+    assert b.units["as"] == 1
+    for op, cp in (("n0", "c0"), ("n1", "c1")):
+        assert s.ready[cp] == s.start[op] - 1, (op, s.start[op], s.ready[cp])
+    p0, p1 = s.start["n0"] % 2, s.start["n1"] % 2
+    assert p0 != p1
+    # n0 runs in phase p0: its bit is chosen when the phase is p0 - 1
+    m = re.search(r"wire \[0:0\] e2_asu0 = \(ph == 1'd(\d)\) \? (\w+) : (\w+);", b.text)
+    assert m, b.text
+    chosen = {int(m.group(1)): m.group(2), 1 - int(m.group(1)): m.group(3)}
+    assert chosen[(p0 - 1) % 2] == "y0_cpu0" and chosen[(p1 - 1) % 2] == "y0_cpu1"
+    assert re.search(r"reg \[0:0\] a2_asu0;", b.text) and "a2_asu0 <= e2_asu0;" in b.text

@@ -127,8 +127,12 @@ def _kinds(c: DhCore, tag: str) -> dict:
     # from one register across the die that was the d32 graph's critical path (sanchez5 at II 2,
     # 112.61 MHz: 3.91 ns of routing from the flag's register); a register per reader sits beside it
     K["sgc"] = Kind("sgc", 1, (False,), (False,), sgc, shared=False)
-    K["vit0"] = Kind("vit0", 1, (True, True, False, False), (True, True), lambda U: vit(U, True))
-    K["vit"] = Kind("vit", 1, (True, True, False), (True, True), lambda U: vit(U, False))
+    # shared, an iteration takes its direction bit (and vit0 its pre-rotation flag) a cycle
+    # ahead, into a register beside its adders: multiplexed in the cycle of use, the bit was the
+    # d32 graph's critical path once its copies were local (sanchez5 at II 2, 113.86 MHz: 6.43 ns
+    # of routing through the multiplexer to the 34-bit adder's subtract control)
+    K["vit0"] = Kind("vit0", 1, (True, True, False, False), (True, True), lambda U: vit(U, True), ahead=(2, 3))
+    K["vit"] = Kind("vit", 1, (True, True, False), (True, True), lambda U: vit(U, False), ahead=(2,))
 
     def gadd(U: Unit) -> None:
         ops = []
