@@ -19,24 +19,32 @@ from .units import FpFormat
 def _unit_kind(f: FpFormat, op: str, lat: int, blocks: int) -> gm.Kind:
     N = f.n
     core = f"kh_fp_{f.name}_{op}_core"
+    # a format for the clock (round_stages 2): a shared unit registers its multiplexed operands
+    # before its first stage, one cycle more (fp32p seed 002's kernel at II 9 without: 92.23 MHz,
+    # the phase counter through an operand multiplexer into the multiplier's unpacking)
+    staged = f.round_stages == 2
 
     def build(U: gm.Unit) -> None:
         vu = U.t("vu")
         U.wire(f"    wire {vu};")
+        args = [U.arg(i) for i in range(1 if op == "sincos" else 2)]
+        if staged and U.ii > 1:
+            args = [U.inner(f"r{i}", N, a) for i, a in enumerate(args)]
         if op == "sincos":
             s, c = U.net(0), U.net(1)
-            U.wire(f"    {core} {U.t('u')} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), .i_x({U.arg(0)}), "
+            U.wire(f"    {core} {U.t('u')} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), .i_x({args[0]}), "
                    f".o_valid({vu}), .o_s({s}), .o_c({c}));")
             # outside the domain: the unit's NaN
             U.wire(f"    assign {U.net(2)} = {s} == {_nan(f)};")
         else:
-            U.wire(f"    {core} {U.t('u')} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), .i_a({U.arg(0)}), "
-                   f".i_b({U.arg(1)}), .o_valid({vu}), .o_y({U.net(0)}));")
+            U.wire(f"    {core} {U.t('u')} (.clk(clk), .rst(rst), .en(en), .i_valid(1'b1), .i_a({args[0]}), "
+                   f".i_b({args[1]}), .o_valid({vu}), .o_y({U.net(0)}));")
 
     m18 = (lambda ws: blocks) if blocks else None  # noqa: E731  (a unit core's blocks, whatever it reads)
+    latency = (lambda ii: lat + (ii > 1)) if staged else lat
     if op == "sincos":
-        return gm.Kind(op, lat, (False,), (False, False, False), build, m18)
-    return gm.Kind(op, lat, (False, False), (False,), build, m18)
+        return gm.Kind(op, latency, (False,), (False, False, False), build, m18)
+    return gm.Kind(op, latency, (False, False), (False,), build, m18)
 
 
 def _nan(f: FpFormat) -> str:

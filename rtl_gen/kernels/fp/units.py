@@ -67,7 +67,7 @@ def from_file(path: str) -> FpFormat:
     cycle more each for a shorter path to the clock; with 2 and subnormals (ftz false), also
     the adder's leading zeros are registered before their test against the exponent (one
     cycle more), and sin/cos compute the shift below the normals a stage ahead of it (no cycle
-    more);
+    more); in the kernels at II > 1 a shared unit registers its operands (kernels/fp/modulo.py);
     sincos_sum_stages, optional, default 1: in sin/cos, a product made of several partial
     products (a Horner step's z acc, r S) is summed in the stage that uses the sum (1), or
     summed in a stage of its own (2), one cycle more for each such product;
