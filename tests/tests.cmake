@@ -60,9 +60,11 @@ if(KH_WITH_RTL)
     cosim_dh_ur5_d12_cfr cosim_dh_panda_d12_cfr cosim_dh_ur5_d12_serial cosim_dh_panda_d12_serial
     # seed 002's kernel in binary64: the fp64 operators and the kernel in four other formats stay
     cosim_fp_fp64_fk5_pipe cosim_fp_fp64_fk5_sched
-    # and in fp32p, binary32 on deeper units (their cosimulations stay): the builders are the
-    # other formats'; fp32p's atan is fp32's, line for line (round_stages leaves atan as it is)
-    cosim_fp_fp32p_fk5_pipe cosim_fp_fp32p_fk5_sched cosim_fp_fp32p_atan
+    # and in fp32p, binary32 on deeper units (the add, mul and sin cosimulations stay): the
+    # kernels' builders are the other formats'; its atan is fp32's line for line (round_stages
+    # leaves atan as it is), its sub the add with the sign flipped, and its cos the sin's core
+    cosim_fp_fp32p_fk5_pipe cosim_fp_fp32p_fk5_sched cosim_fp_fp32p_atan cosim_fp_fp32p_sub
+    cosim_fp_fp32p_cos
     # the floating-point DH chain: both test robots in fp24, seed 002's robot in fp32, and each
     # test robot at one of the shared-unit IIs
     cosim_fpdh_fpdh_std_fp32 cosim_fpdh_fpdh_mod_fp32 cosim_fpdh_fpdh_std_fp24_ii2
