@@ -69,7 +69,11 @@ def _kinds(c: DhCore, tag: str) -> dict:
         U.wire(f"    wire signed [{ZW - 1}:0] {ze} = {sext(U.arg(0), Wi, ZW)};")
         off = U.by_slot("off", ZW, lambda p: lit(ZW, p["offset"], signed=True), signed=True)
         U.reg(0, f"({ze} <<< {c.AG}) + {off}")
-    K["za"] = Kind("za", 1, (True,), (True,), za)
+    # the few units whose data operands stay multiplexed at II 2 take them a cycle ahead too:
+    # once the direction bits were registered, zpre's angle multiplexer into its two adders and
+    # select was the sanchez5 d32 graph's critical path (144.68 MHz). (vit0's data operands so
+    # gave the binder 25% more multiplexer bits at II 3: not done)
+    K["za"] = Kind("za", 1, (True,), (True,), za, ahead=(0,))
 
     def zred(U: Unit) -> None:
         z = U.arg(0)
@@ -93,7 +97,7 @@ def _kinds(c: DhCore, tag: str) -> dict:
         U.reg(0, f"{hi} | {lo}")
         U.reg(1, zk)
         U.reg(2, f"!{zk}[{ZW - 1}]")   # sigma_0 = (Z_0 >= 0)
-    K["zpre"] = Kind("zpre", 1, (True, False, False), (False, True, False), zpre)
+    K["zpre"] = Kind("zpre", 1, (True, False, False), (False, True, False), zpre, ahead=(0, 1, 2))
 
     def zit(U: Unit) -> None:
         z, sg = U.arg(0), U.arg(1)
@@ -148,7 +152,7 @@ def _kinds(c: DhCore, tag: str) -> dict:
 
     def tr(U: Unit) -> None:
         U.reg(0, f"{U.arg(0)} + {U.arg(1)}")
-    K["tr"] = Kind("tr", 1, (True, True), (True,), tr)
+    K["tr"] = Kind("tr", 1, (True, True), (True,), tr, ahead=(0, 1))
 
     def out(U: Unit) -> None:
         rn = U.t("rn")
