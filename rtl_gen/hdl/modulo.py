@@ -84,6 +84,9 @@ class Graph:
     # wiring applied to the value before the unit's multiplexer (a floating-point "-" flips the
     # sign bit)
     unary: dict = field(default_factory=dict)
+    # a phase-counter copy per unit (PHASE_COPY_UNITS): None, past that many units; True or
+    # False, whatever the count (a graph of few but large units spreads across the die too)
+    phase_copies: bool | None = None
 
 
 def base(r: str) -> str:
@@ -453,7 +456,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     slots_of: dict[tuple[str, int], dict[int, Node]] = {}
     for (k, u, p), nn in s.slots.items():
         slots_of.setdefault((k, u), {})[p] = node[nn]
-    copies = ii > 1 and len(slots_of) > PHASE_COPY_UNITS
+    copies = ii > 1 and (len(slots_of) > PHASE_COPY_UNITS if g.phase_copies is None else g.phase_copies)
     phase_of = {ku: (_Phase(ii, f"ph_{ku[0]}u{ku[1]}") if copies else ph) for ku in slots_of}
     phases_used: set = set()
     taken = {base(r) for n in g.nodes for r in n.reads if r is not None} | {v for _, v in g.outputs}

@@ -88,12 +88,16 @@ def graph(f: FpFormat, flow: Flow, lat: dict, blocks: dict | None = None) -> gm.
 
 
 def emit(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: int, what: str,
-         blocks: dict | None = None) -> tuple[dict[str, str], list[str], tuple[int, int], dict[str, int], int]:
+         blocks: dict | None = None, phase_copies: bool | None = None
+         ) -> tuple[dict[str, str], list[str], tuple[int, int], dict[str, int], int]:
     """`module` (flow.emit_top's top, its input taken in phase 0) and `module`_core at interval
     ii: ({file name: text}, the sources it needs, the unit cores kh_fp_<fmt>_<kind>_core.v of
     the kinds it uses among them, (the core's latency, the top's from the input handshake to
-    m_valid), units per kind, the cycles an idle core may hold an offered item: Built.take_wait)."""
-    core = gm.emit_core(graph(f, flow, lat, blocks), f"{module}_core", banner, ii)
+    m_valid), units per kind, the cycles an idle core may hold an offered item: Built.take_wait).
+    phase_copies: Graph.phase_copies."""
+    g = graph(f, flow, lat, blocks)
+    g.phase_copies = phase_copies
+    core = gm.emit_core(g, f"{module}_core", banner, ii)
     units = {k: n for k, n in core.units.items() if k != "out"}
     top, tl = emit_top(f, module, f"{module}_core", banner, flow, core.latency, what, take=True)
     files = {f"{module}.v": top, f"{module}_core.v": core.text, **core.files}

@@ -51,8 +51,11 @@ def _fpdh_modulo(f, prog: dict, tag: str, d: str, banner: str, ii: int, rtl: dic
     """The DH chain at interval ii on shared units (kernels/fp/modulo.py), into d, beside the
     pipeline rtl (whose unit cores it uses)."""
     module = f"kh_fpdh_{tag}_ii{ii}"
+    # a phase-counter copy per unit: PUMA 560's fp32p chain at II 6 (26 units, 45,669 logic
+    # cells) placed at 74.88 MHz with one counter, whose wait while idle and fan-out to every
+    # multiplexer crossed the die (11.83 ns of routing)
     files, sources, (_, tl), used, wait = modulo.emit(f, module, banner, program.dataflow(prog), rtl["unit_latency"], ii,
-                                           f"the robot's floating-point DH chain at II {ii}")
+                                           f"the robot's floating-point DH chain at II {ii}", phase_copies=True)
     emit.write_files(d, files)
     return manifest.Variant(module, sources, tl, ii, rtl["ports"], operators=used, layout=rtl["layout"],
                             take_wait=wait)
