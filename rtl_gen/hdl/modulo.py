@@ -318,7 +318,7 @@ def ops_of(g: Graph, ii: int = 1, clock: float | None = None) -> tuple[list[Op],
             ops.append(Op(n.name, n.kind, 0, reads, k.delay(ws) + (dl.mux(ii) if ii > 1 else 0.0),
                           tuple(operands), key))
         else:
-            ahead = k.ahead if ii > 1 else ()
+            ahead = ahead_of(k, ii)
             early = frozenset(made.get(base(r), base(r)) for i, r in enumerate(n.reads)
                               if i in ahead and r is not None and base(r) not in g.consts)
             ops.append(Op(n.name, n.kind, latency(k, ii), reads, 0.0, tuple(operands), key, ahead, early))
@@ -326,6 +326,12 @@ def ops_of(g: Graph, ii: int = 1, clock: float | None = None) -> tuple[list[Op],
         if v not in vals:
             raise ValueError(f"output reads '{v}', which nothing makes")
     return ops, vals, made
+
+
+def ahead_of(k: Kind, ii: int, clock: float | None = None) -> tuple:
+    """The operand positions a unit of kind k reads a cycle ahead at interval ii (Kind.ahead):
+    only a shared unit that is not chained."""
+    return k.ahead if ii > 1 and not chained(k, clock) else ()
 
 
 def kind_counts(g: Graph) -> dict[str, int]:
@@ -447,7 +453,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         k = g.kinds[n.kind]
         for i, r in enumerate(n.reads):
             if r is not None and base(r) not in g.consts:
-                ahead = ii > 1 and not chained(k, clock) and i in k.ahead
+                ahead = i in ahead_of(k, ii, clock)
                 last[base(r)] = max(last[base(r)], s.start[n.name] - ahead)
     for _, v in g.outputs:
         last[v] = max(last[v], t_out)
@@ -539,7 +545,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
                 continue
             W = max(ws)
             U.read_widths[i] = ws
-            ahead = ii > 1 and not chained(kind, clock) and i in kind.ahead
+            ahead = i in ahead_of(kind, ii, clock)
             for p in sorted(sl):
                 r = sl[p].reads[i]
                 if r is None:
