@@ -56,8 +56,17 @@ if(KH_WITH_RTL)
   # test-long`), as are the graph variants left out below. Each is one more model to build: with
   # them the fresh-clone `make test` took 23 to 25 minutes on 2 cores, past its 20.
   set(KH_COSIM_LONG_ONLY
-    # CFR-CORDIC and bit-serial DH: the PUMA 560's and sanchez5's stay (ur5's CFR core on AXI too)
+    # CFR-CORDIC and bit-serial DH: the PUMA 560's CFR core and sanchez5's both stay (ur5's CFR
+    # core on AXI too)
     cosim_dh_ur5_d12_cfr cosim_dh_panda_d12_cfr cosim_dh_ur5_d12_serial cosim_dh_panda_d12_serial
+    cosim_dh_puma560_d12_serial
+    # a subtractor is its format's adder with the sign flipped, a cosine its sine's core: fp24's
+    # and fp32's stay, as do the adders and sines of every format
+    cosim_fp_fp43_sub cosim_fp_fp43_cos cosim_fp_fp64_sub cosim_fp_fp64_cos
+    cosim_fp_fp32ftz_sub cosim_fp_fp32ftz_cos cosim_fp_fp32ftz_cos_mult18
+    # seed 002's scheduled kernel: fp24's, fp32's and the graph's II points stay; fp43 and
+    # fp32ftz are the same builder at another width or with subnormals flushed
+    cosim_fp_fp43_fk5_sched cosim_fp_fp32ftz_fk5_sched
     # seed 002's kernel in binary64: the fp64 operators and the kernel in four other formats stay
     cosim_fp_fp64_fk5_pipe cosim_fp_fp64_fk5_sched
     # and in fp32p, binary32 on deeper units (the add, mul and sin cosimulations stay): the
