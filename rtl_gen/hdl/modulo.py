@@ -70,6 +70,9 @@ class Kind:
     # that fans out across the unit's logic drives it from a register beside that logic, not
     # from the multiplexer of the units that make it (schedule/modulo.py Op.ahead)
     ahead: tuple = ()
+    # its registers sit in an always block that synthesis keeps: a copy of a value that another
+    # register also holds (Yosys merges equal flip-flops, which would undo the copy)
+    kept: bool = False
 
 
 @dataclass
@@ -104,12 +107,19 @@ class Unit:
         self.comb = comb   # chained: outputs are wires, valid in the cycle the operands are
         self._nets: set = set()
         self._inner: list = []
+        self._early: set = set()
         self._phase, self._lines, self._seq, self._cleared, self._used = phase, lines, seq, cleared, used
         self.ops = [slots[p] for p in sorted(slots)]
 
     def t(self, base: str) -> str:
         """A name private to this unit."""
         return f"{base}_{self.name}"
+
+    def early(self, i: int) -> str | None:
+        """The multiplexed operand i in the cycle before the operation's, when the unit reads
+        it ahead (Kind.ahead; its register is arg(i)): a kind may register more of it, such as a
+        second copy for a second group of readers."""
+        return self.t(f"e{i}") if i in self._early else None
 
     def in_width(self, i: int) -> int:
         return max(self.read_widths[i])
@@ -526,6 +536,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         L.append("    assign o_take = 1'b1;")
     once: dict = {}       # module-level lines the kinds share
     seq: list = []        # (condition, lines) under en
+    kept: list = []       # lines under en of the kinds whose registers synthesis keeps (Kind.kept)
     cleared: list = []    # registers also cleared on rst
     body: list = []
     decl: list = []
@@ -555,6 +566,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
                 # read ahead: chosen in the cycle before the operation's phase
                 alts.setdefault(ext, []).append((p - 1) % ii if ahead else p)
             if ahead:
+                U._early.add(i)
                 mux(lines, U.t(f"e{i}"), W, sg, alts, phase_of[(k, u)])
                 U.inner(f"a{i}", W, U.t(f"e{i}"), sg)
             else:
@@ -563,7 +575,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         if copies and any(phase_of[(k, u)].name in x for x in lines):
             phases_used.add((k, u))
         decl += [d for d, _ in U._inner]
-        seq += [a for _, a in U._inner]
+        (kept if kind.kept else seq).extend(a for _, a in U._inner)
         for j, sg in enumerate(kind.outs):
             if U.used(j) or j in U._nets:
                 decl.append(f"    {'wire' if j in U._nets else 'reg'} {'signed ' if sg else ''}"
@@ -571,7 +583,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         body += [f"    // {name}: " + ", ".join(f"{sl[p].name}" + (f" (phase {p})" if ii > 1 else "") for p in sorted(sl))]
         # the units sit in one UNUSEDSIGNAL region; a helper's own region would end it early
         body += [x for x in lines if "verilator lint_o" not in x]
-        seq += uq
+        (kept if kind.kept else seq).extend(uq)
         cleared += uc
     hold = []
     for x in sorted(last, key=lambda v: (ready[v], v)):
@@ -633,6 +645,13 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
             L.append("            end")
     L.append("        end")
     L.append("    end")
+    if kept:
+        L.append("    (* keep *)")
+        L.append("    always @(posedge clk) begin")
+        L.append("        if (en) begin")
+        L += [f"            {x}" for x in kept]
+        L.append("        end")
+        L.append("    end")
     L.append(f"    assign o_valid = v[{n - 1}];")
     L += [f"    assign o_{p} = {use(v, t_out)};" for p, v in g.outputs]
     L += end_module()

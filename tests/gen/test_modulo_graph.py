@@ -9,6 +9,8 @@ import glob
 import json
 import os
 import re
+import shutil
+import subprocess
 from math import ceil
 
 import pytest
@@ -328,3 +330,56 @@ def test_an_operand_read_ahead_is_registered_in_the_unit_from_the_phase_before()
     chosen = {int(m.group(1)): m.group(2), 1 - int(m.group(1)): m.group(3)}
     assert chosen[(p0 - 1) % 2] == "y0_cpu0" and chosen[(p1 - 1) % 2] == "y0_cpu1"
     assert re.search(r"reg \[0:0\] a2_asu0;", b.text) and "a2_asu0 <= e2_asu0;" in b.text
+
+
+def test_unit_early_names_the_operand_of_the_cycle_before_only_when_read_ahead():
+    """Unit.early(i): the multiplexed operand a cycle ahead (e<i>_..), for a kind to register a
+    second copy of (the DH rotation's complemented direction bit); None at II 1, where nothing
+    is read ahead, and for an operand the kind does not read ahead."""
+    g = _ahead_graph()
+    seen = {}
+    build = g.kinds["as"].build
+
+    def spy(u):
+        seen[u.ii] = (u.early(2), u.early(0))
+        build(u)
+    g.kinds["as"].build = spy
+    emit_core(g, "m", "banner", 1)
+    emit_core(g, "m", "banner", 2)
+    assert seen[1] == (None, None)
+    assert seen[2] == ("e2_asu0", None)
+
+
+def _copies_graph(kept: bool) -> Graph:
+    """Two copies (kind cp, a unit each) of input p, each the select of its own adder."""
+    def addsub(u):
+        u.reg(0, f"{u.arg(2)} ? {u.arg(0)} - {u.arg(1)} : {u.arg(0)} + {u.arg(1)}")
+
+    def copy(u):
+        u.reg(0, u.arg(0))
+    kinds = {"as": Kind("as", 1, (False, False, False), (False,), addsub),
+             "cp": Kind("cp", 1, (False,), (False,), copy, shared=False, kept=kept)}
+    nodes = [Node("c0", "cp", ("p",), (Val("k0", 1),)), Node("c1", "cp", ("p",), (Val("k1", 1),)),
+             Node("n0", "as", ("a", "b", "k0"), (Val("s0", 8),)),
+             Node("n1", "as", ("b", "a", "k1"), (Val("s1", 8),))]
+    return Graph([Val("a", 8), Val("b", 8), Val("p", 1)], nodes, [("x", "s0"), ("y", "s1")], kinds)
+
+
+@pytest.mark.skipif(shutil.which("yosys") is None, reason="yosys is not installed")
+def test_kept_copies_of_one_value_stay_two_flip_flops_through_yosys(tmp_path):
+    """Kind.kept: two copies of one input bit, each beside its own reader, are two flip-flops
+    after Yosys's synth -flatten (opt_merge merges equal flip-flops); the same graph without
+    kept comes out with one, so the check is known to see a merge."""
+    ffs = {}
+    for kept in (True, False):
+        text = emit_core(_copies_graph(kept), "m", "banner", 1).text
+        assert ("(* keep *)" in text) == kept
+        src = tmp_path / f"m_{kept}.v"
+        src.write_text(text)
+        nets = tmp_path / f"n_{kept}.json"
+        subprocess.run(["yosys", "-q", "-p", f"read_verilog {src}; synth -flatten -top m; write_json {nets}"],
+                       check=True)
+        net = json.loads(nets.read_text())["modules"]["m"]["netnames"]
+        # a merged copy keeps its name as an alias of the other's bits
+        ffs[kept] = len({tuple(net[n]["bits"]) for n in ("y0_cpu0", "y0_cpu1") if n in net})
+    assert ffs == {True: 2, False: 1}, ffs

@@ -121,16 +121,22 @@ def _kinds(c: DhCore, tag: str) -> dict:
         else:
             us = U.by_slot("us", IW, lambda p: f"{u} >>> {p['j']}", signed=True)
             vs = U.by_slot("vs", IW, lambda p: f"{v} >>> {p['j']}", signed=True)
-        U.wire(f"    wire {U.t('ns')} = !{sg};")
+        # read ahead, the direction bit's complement has a register of its own: each of the two
+        # adders' controls then comes from a register with half the loads, placed beside them
+        e = U.early(2)
+        ns = U.inner("n2", 1, f"!{e}") if e else U.t("ns")
+        if not e:
+            U.wire(f"    wire {ns} = !{sg};")
         U.reg(0, _asm(U, asm, u, vs, sg, IW, "nu"))
-        U.reg(1, _asm(U, asm, v, us, U.t("ns"), IW, "nv"))
+        U.reg(1, _asm(U, asm, v, us, ns, IW, "nv"))
     def sgc(U: Unit) -> None:
         U.reg(0, U.arg(0))
     # a copy of a joint angle's direction bit (or pre-rotation flag) for one turned vector: the
     # bit drives the add/subtract controls of both adders of every vector the joint turns, and
     # from one register across the die that was the d32 graph's critical path (sanchez5 at II 2,
-    # 112.61 MHz: 3.91 ns of routing from the flag's register); a register per reader sits beside it
-    K["sgc"] = Kind("sgc", 1, (False,), (False,), sgc, shared=False)
+    # 112.61 MHz: 3.91 ns of routing from the flag's register); a register per reader sits beside it,
+    # in a block synthesis keeps (Yosys merges equal flip-flops back into one)
+    K["sgc"] = Kind("sgc", 1, (False,), (False,), sgc, shared=False, kept=True)
     # shared, an iteration takes its direction bit (and vit0 its pre-rotation flag) a cycle
     # ahead, into a register beside its adders: multiplexed in the cycle of use, the bit was the
     # d32 graph's critical path once its copies were local (sanchez5 at II 2, 113.86 MHz: 6.43 ns
