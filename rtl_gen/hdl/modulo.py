@@ -70,6 +70,11 @@ class Kind:
     # that fans out across the unit's logic drives it from a register beside that logic, not
     # from the multiplexer of the units that make it (schedule/modulo.py Op.ahead)
     ahead: tuple = ()
+    # a read-ahead operand registered per source, before the multiplexer of the operation's
+    # cycle, rather than once after it: every source reaches the unit through a register of
+    # its own, which placement can put between them (a wide multiplexer of sources across the
+    # die is then two shorter hops)
+    ahead_before_mux: bool = False
     # its registers sit in an always block that synthesis keeps: a copy of a value that another
     # register also holds (Yosys merges equal flip-flops, which would undo the copy)
     kept: bool = False
@@ -557,15 +562,24 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
             W = max(ws)
             U.read_widths[i] = ws
             ahead = i in ahead_of(kind, ii, clock)
+            before = ahead and kind.ahead_before_mux
+            const = set()
             for p in sorted(sl):
                 r = sl[p].reads[i]
                 if r is None:
                     continue
                 v, e = vals[base(r)], use(r, s.start[sl[p].name] - ahead)
                 ext = e if v.width == W else (sext(e, v.width, W) if v.signed else zext(e, v.width, W))
+                if base(r) in g.consts:
+                    const.add(ext)
                 # read ahead: chosen in the cycle before the operation's phase
-                alts.setdefault(ext, []).append((p - 1) % ii if ahead else p)
-            if ahead:
+                alts.setdefault(ext, []).append((p - 1) % ii if ahead and not before else p)
+            if before:
+                # each source into a register of the unit's own, then the multiplexer
+                regs = {(x if x in const else U.inner(f"t{i}_{j}", W, x, sg)): ps
+                        for j, (x, ps) in enumerate(alts.items())}
+                mux(lines, U.arg(i), W, sg, regs, phase_of[(k, u)])
+            elif ahead:
                 U._early.add(i)
                 mux(lines, U.t(f"e{i}"), W, sg, alts, phase_of[(k, u)])
                 U.inner(f"a{i}", W, U.t(f"e{i}"), sg)

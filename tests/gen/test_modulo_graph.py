@@ -383,3 +383,24 @@ def test_kept_copies_of_one_value_stay_two_flip_flops_through_yosys(tmp_path):
         # a merged copy keeps its name as an alias of the other's bits
         ffs[kept] = len({tuple(net[n]["bits"]) for n in ("y0_cpu0", "y0_cpu1") if n in net})
     assert ffs == {True: 2, False: 1}, ffs
+
+
+def test_an_operand_read_ahead_before_the_multiplexer_has_a_register_per_source():
+    """Kind.ahead_before_mux at II 2: the two sources of the shared unit's operand each go into
+    a register of the unit's own (t2_..) in the cycle before the operation, and the multiplexer
+    picks among those registers on the operation's own phase; the sources are ready a cycle
+    before the operations start, as with the register after the multiplexer."""
+    g = _ahead_graph()
+    g.kinds["as"].ahead_before_mux = True
+    b = emit_core(g, "m", "banner", 2)
+    s = b.schedule
+    for op, cp in (("n0", "c0"), ("n1", "c1")):
+        assert s.ready[cp] == s.start[op] - 1, (op, s.start[op], s.ready[cp])
+    assert "e2_asu0" not in b.text
+    loads = dict(re.findall(r"(t2_\d_asu0) <= (\w+);", b.text))
+    assert sorted(loads.values()) == ["y0_cpu0", "y0_cpu1"], b.text
+    m = re.search(r"wire \[0:0\] a2_asu0 = \(ph == 1'd(\d)\) \? (\w+) : (\w+);", b.text)
+    assert m, b.text
+    chosen = {int(m.group(1)): m.group(2), 1 - int(m.group(1)): m.group(3)}
+    p0, p1 = s.start["n0"] % 2, s.start["n1"] % 2
+    assert loads[chosen[p0]] == "y0_cpu0" and loads[chosen[p1]] == "y0_cpu1"

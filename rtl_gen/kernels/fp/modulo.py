@@ -16,7 +16,7 @@ from .flow import Flow, emit_top
 from .units import FpFormat
 
 
-def _unit_kind(f: FpFormat, op: str, lat: int, blocks: int) -> gm.Kind:
+def _unit_kind(f: FpFormat, op: str, lat: int, blocks: int, transit: bool = False) -> gm.Kind:
     N = f.n
     core = f"kh_fp_{f.name}_{op}_core"
     # a format for the clock (round_stages 2): a shared unit registers its multiplexed operands
@@ -42,18 +42,22 @@ def _unit_kind(f: FpFormat, op: str, lat: int, blocks: int) -> gm.Kind:
 
     m18 = (lambda ws: blocks) if blocks else None  # noqa: E731  (a unit core's blocks, whatever it reads)
     latency = (lambda ii: lat + (ii > 1)) if staged else lat
+    # transit: each source reaches a shared unit through a register of the unit's own, read a
+    # cycle ahead, before its multiplexer (Kind.ahead_before_mux)
+    ahead = dict(ahead=(0,) if op == "sincos" else (0, 1), ahead_before_mux=True) if transit else {}
     if op == "sincos":
-        return gm.Kind(op, latency, (False,), (False, False, False), build, m18)
-    return gm.Kind(op, latency, (False, False), (False,), build, m18)
+        return gm.Kind(op, latency, (False,), (False, False, False), build, m18, **ahead)
+    return gm.Kind(op, latency, (False, False), (False,), build, m18, **ahead)
 
 
 def _nan(f: FpFormat) -> str:
     return f"{{1'b0, {{{f.e}{{1'b1}}}}, 1'b1, {f.m - 1}'d0}}"
 
 
-def graph(f: FpFormat, flow: Flow, lat: dict, blocks: dict | None = None) -> gm.Graph:
+def graph(f: FpFormat, flow: Flow, lat: dict, blocks: dict | None = None, transit: bool = False) -> gm.Graph:
     """flow as a graph of the format's unit cores: lat, their latencies by kind; blocks, the
-    MULT18X18D instances in each (what a budget's max_mult18 counts; none: not counted)."""
+    MULT18X18D instances in each (what a budget's max_mult18 counts; none: not counted);
+    transit: a register per source before each shared unit's multiplexers (_unit_kind)."""
     N = f.n
     n_out = len(flow.outs)
     trig = [res for res, op, _, _ in flow.nodes if op == "sincos"]
@@ -65,7 +69,7 @@ def graph(f: FpFormat, flow: Flow, lat: dict, blocks: dict | None = None) -> gm.
             U.reg(j, f"{U.t('dom')} ? {_nan(f)} : {U.arg(j)}")
         U.reg(n_out, U.t("dom"))
 
-    kinds = {k: _unit_kind(f, k, lat[k], (blocks or {}).get(k, 0)) for k in ("mul", "add", "sincos")}
+    kinds = {k: _unit_kind(f, k, lat[k], (blocks or {}).get(k, 0), transit) for k in ("mul", "add", "sincos")}
     kinds["out"] = gm.Kind("out", 1, (False,) * (n_out + len(trig)), (False,) * (n_out + 1), out)
     consts = {k: (gm.Val(k, N), v) for k, v in flow.consts.items()}
     nodes = []
@@ -88,14 +92,14 @@ def graph(f: FpFormat, flow: Flow, lat: dict, blocks: dict | None = None) -> gm.
 
 
 def emit(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: int, what: str,
-         blocks: dict | None = None, phase_copies: bool | None = None
+         blocks: dict | None = None, phase_copies: bool | None = None, transit: bool = False
          ) -> tuple[dict[str, str], list[str], tuple[int, int], dict[str, int], int]:
     """`module` (flow.emit_top's top, its input taken in phase 0) and `module`_core at interval
     ii: ({file name: text}, the sources it needs, the unit cores kh_fp_<fmt>_<kind>_core.v of
     the kinds it uses among them, (the core's latency, the top's from the input handshake to
     m_valid), units per kind, the cycles an idle core may hold an offered item: Built.take_wait).
-    phase_copies: Graph.phase_copies."""
-    g = graph(f, flow, lat, blocks)
+    phase_copies: Graph.phase_copies; transit: graph's."""
+    g = graph(f, flow, lat, blocks, transit)
     g.phase_copies = phase_copies
     core = gm.emit_core(g, f"{module}_core", banner, ii)
     units = {k: n for k, n in core.units.items() if k != "out"}

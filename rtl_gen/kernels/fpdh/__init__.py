@@ -53,9 +53,13 @@ def _fpdh_modulo(f, prog: dict, tag: str, d: str, banner: str, ii: int, rtl: dic
     module = f"kh_fpdh_{tag}_ii{ii}"
     # a phase-counter copy per unit: PUMA 560's fp32p chain at II 6 (26 units, 45,669 logic
     # cells) placed at 74.88 MHz with one counter, whose wait while idle and fan-out to every
-    # multiplexer crossed the die (11.83 ns of routing)
+    # multiplexer crossed the die (11.83 ns of routing). A register per source before each
+    # unit's multiplexers (transit): with the copies, the critical path was a shared
+    # multiplier's six-way operand multiplexer, its sources across the die (87.09 MHz: 1.12 ns
+    # of logic, 10.37 ns of routing)
     files, sources, (_, tl), used, wait = modulo.emit(f, module, banner, program.dataflow(prog), rtl["unit_latency"], ii,
-                                           f"the robot's floating-point DH chain at II {ii}", phase_copies=True)
+                                           f"the robot's floating-point DH chain at II {ii}", phase_copies=True,
+                                           transit=True)
     emit.write_files(d, files)
     return manifest.Variant(module, sources, tl, ii, rtl["ports"], operators=used, layout=rtl["layout"],
                             take_wait=wait)
