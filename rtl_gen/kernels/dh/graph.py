@@ -48,7 +48,11 @@ def _kinds(c: DhCore, tag: str) -> dict:
             q = U.arg(j)
             bits.append(f"({q} < {lit(Wi, jt['lo'], signed=True)}) | ({q} > {lit(Wi, jt['hi'], signed=True)})")
         U.reg(0, "{" + ", ".join(reversed(bits)) + "}")
-    K["lim"] = Kind("lim", 1, (True,) * n, (False,), lim)
+    # shared (II > 1), the comparisons take the joint values a cycle ahead, into registers of
+    # their own: straight from the input, the PUMA 560 d32 graph at II 2 placed at 134.39 MHz,
+    # its longest path an input register 47 columns away through the comparisons (2.93 ns of
+    # logic, 4.51 of routing)
+    K["lim"] = Kind("lim", 1, (True,) * n, (False,), lim, ahead=tuple(range(n)))
 
     def lany(U: Unit) -> None:
         # the OR of the registered mask, a cycle after the comparisons: with both in one cycle
