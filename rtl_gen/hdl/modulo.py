@@ -95,6 +95,8 @@ class Graph:
     # a phase-counter copy per unit (PHASE_COPY_UNITS): None, past that many units; True or
     # False, whatever the count (a graph of few but large units spreads across the die too)
     phase_copies: bool | None = None
+    # with phase copies, each holding chain on copies of its own (HOLD_COPY_STAGES)
+    hold_copies: bool = False
 
 
 def base(r: str) -> str:
@@ -259,6 +261,12 @@ class _Phase:
 # II - 1 cycles late. The smaller graphs (a CORDIC core, seed 002's kernel: up to 40 units) keep
 # one counter that waits.
 PHASE_COPY_UNITS = 64
+# With copies and Graph.hold_copies, a chain holding a value for later readers is loaded on
+# copies of its own, one per this many of its registers, not on the copy of the unit that makes
+# the value (beside which it starts): an output's
+# chain (34 bits, dozens of stages, toward the output) dragged that unit's copy 87 columns from
+# the unit's multiplexers in the sanchez5 d32 graph at II 2 (4.47 ns of routing, 133.6 MHz)
+HOLD_COPY_STAGES = 8
 
 
 def phase_module(name: str, banner: str, width: int, ii: int) -> str:
@@ -480,6 +488,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     copies = ii > 1 and (len(slots_of) > PHASE_COPY_UNITS if g.phase_copies is None else g.phase_copies)
     phase_of = {ku: (_Phase(ii, f"ph_{ku[0]}u{ku[1]}") if copies else ph) for ku in slots_of}
     phases_used: set = set()
+    hold_copies: list = []   # the holding chains' own phase copies (HOLD_COPY_STAGES)
     taken = {base(r) for n in g.nodes for r in n.reads if r is not None} | {v for _, v in g.outputs}
     used_of: dict[tuple[str, int], set] = {}
     for (k, u), sl in slots_of.items():
@@ -607,12 +616,20 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         w = vals[x].width
         decl.append(f"    reg {'signed ' if vals[x].signed else ''}{f'[{w - 1}:0] ' if w > 1 else ''}"
                     + ", ".join(f"h_{x}_{j}" for j in range(K)) + ";")
+        regs = [f"h_{x}_0 <= {src[x]};"] + [f"h_{x}_{j} <= h_{x}_{j - 1};" for j in range(1, K)]
+        if copies and g.hold_copies:
+            # a chain on copies of its own, one per HOLD_COPY_STAGES registers of it
+            for g0 in range(0, K, HOLD_COPY_STAGES):
+                hp = _Phase(ii, f"ph_h_{x}_{g0 // HOLD_COPY_STAGES}")
+                hold_copies.append(hp.name)
+                hold.append((hp(ready[x] % ii), regs[g0:g0 + HOLD_COPY_STAGES]))
+            continue
         # loaded on the phase copy of the unit that makes the value (beside it), an input's on ph
         ku = (node[made[x]].kind, s.unit[made[x]]) if x in made else None
         hp = phase_of[ku] if ku is not None else ph
         if hp is not ph and ii > 1:
             phases_used.add(ku)
-        hold.append((hp(ready[x] % ii), [f"h_{x}_0 <= {src[x]};"] + [f"h_{x}_{j} <= h_{x}_{j - 1};" for j in range(1, K)]))
+        hold.append((hp(ready[x] % ii), regs))
     n = t_out
     take = "i_valid && o_take" if ii > 1 else "i_valid"
     nxt = f"{{v[{n - 2}:0], {take}}}" if n > 1 else take
@@ -621,8 +638,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         files[f"{module}_ph.v"] = phase_module(f"{module}_ph", banner, ph.width, ii)
         body += ["    // the phase counter's copies, one beside each unit that reads it, all running free"
                  " (PHASE_COPY_UNITS)"]
-        for ku in sorted(phases_used):
-            pn = phase_of[ku].name
+        for pn in [phase_of[ku].name for ku in sorted(phases_used)] + hold_copies:
             body += [f"    wire [{ph.width - 1}:0] {pn};",
                      f"    {module}_ph {pn}_i (.clk(clk), .rst(rst), .en(en), .ph({pn}));"]
     L += decl

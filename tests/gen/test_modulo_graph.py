@@ -404,3 +404,28 @@ def test_an_operand_read_ahead_before_the_multiplexer_has_a_register_per_source(
     chosen = {int(m.group(1)): m.group(2), 1 - int(m.group(1)): m.group(3)}
     p0, p1 = s.start["n0"] % 2, s.start["n1"] % 2
     assert loads[chosen[p0]] == "y0_cpu0" and loads[chosen[p1]] == "y0_cpu1"
+
+
+def test_hold_copies_give_a_holding_chain_a_phase_copy_per_eight_of_its_registers():
+    """Graph.hold_copies with phase copies: input b, read by 40 additions in turn, is held in a
+    chain of registers loaded once per II; the chain's loads are on phase copies of its own,
+    one per HOLD_COPY_STAGES registers, so no unit's copy drives them; without hold_copies the
+    chain is loaded on the main counter's copy (ph) and no such copy exists."""
+    from rtl_gen.hdl import modulo as gm
+    g = chain(40)
+    g.phase_copies = True
+    plain = emit_core(g, "m", "banner", 2).text
+    assert "ph_h_" not in plain
+    g.hold_copies = True
+    text = emit_core(g, "m", "banner", 2).text
+    K = len(re.findall(r"\bh_b_(\d+) <= ", text))
+    assert K > 2 * gm.HOLD_COPY_STAGES, K
+    copies = sorted(set(re.findall(r"\bph_h_b_\d+\b", text)))
+    assert len(copies) == -(-K // gm.HOLD_COPY_STAGES), (K, copies)
+    for c in copies:
+        assert f"m_ph {c}_i (" in text, c
+    # each register of the chain is loaded under exactly one of those copies
+    blocks = re.findall(r"if \((ph_h_b_\d+) == 1'd\d\) begin\n((?:\s+h_b_\d+ <= \w+;\n)+)", text)
+    loaded = [int(j) for _, body in blocks for j in re.findall(r"h_b_(\d+) <= ", body)]
+    assert sorted(loaded) == list(range(K))
+    assert all(len(re.findall(r"h_b_\d+ <= ", body)) <= gm.HOLD_COPY_STAGES for _, body in blocks)

@@ -321,5 +321,7 @@ def graph(c: DhCore, tag: str) -> Graph:
         else:
             res.append(node("out", (read(val), anyoor), (("o", c.Wo, True),))[0])
     names = [nm[2:] for nm, _ in outs]
+    # each holding chain on phase copies of its own (hdl/modulo.py HOLD_COPY_STAGES): an output's
+    # chain dragged its unit's copy across the die
     return Graph(inputs, nodes, list(zip(names, res + [anyoor, mask])), kinds, f"DH {c.robot.name} {c.name}",
-                 consts)
+                 consts, hold_copies=True)
