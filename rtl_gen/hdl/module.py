@@ -60,3 +60,8 @@ def priority_function(fname: str, W: int, of_bits=None) -> list[str]:
 def clz_function(fname: str, W: int) -> list[str]:
     """Leading zeros of a W-bit word (W when it is zero)."""
     return priority_function(fname, W, lambda b: W - b)
+
+
+def enabled_block(assigns: list[str]) -> list[str]:
+    """An always block whose nonblocking assignments (indented as its body) take effect under en."""
+    return ["    always @(posedge clk) begin", "        if (en) begin", *assigns, "        end", "    end"]

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from ..schedule.modulo import Op, Schedule, schedule as modulo_schedule
-from .module import end_module, module_header, port
+from .module import enabled_block, end_module, module_header, port
 from .signal import clog2, lit, sext, zext
 
 
@@ -263,9 +263,9 @@ class _Phase:
 PHASE_COPY_UNITS = 64
 # With copies and Graph.hold_copies, a chain holding a value for later readers is loaded on
 # copies of its own, one per this many of its registers, not on the copy of the unit that makes
-# the value (beside which it starts): an output's
-# chain (34 bits, dozens of stages, toward the output) dragged that unit's copy 87 columns from
-# the unit's multiplexers in the sanchez5 d32 graph at II 2 (4.47 ns of routing, 133.6 MHz)
+# the value (beside which it starts): an output's chain (34 bits, dozens of stages, toward the
+# output) dragged that unit's copy 87 columns from the unit's multiplexers in the sanchez5 d32
+# graph at II 2 (4.47 ns of routing, 133.6 MHz)
 HOLD_COPY_STAGES = 8
 
 
@@ -597,8 +597,9 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         kind.build(U)
         if copies and any(phase_of[(k, u)].name in x for x in lines):
             phases_used.add((k, u))
+        regs_to = kept if kind.kept else seq
         decl += [d for d, _ in U._inner]
-        (kept if kind.kept else seq).extend(a for _, a in U._inner)
+        regs_to.extend(a for _, a in U._inner)
         for j, sg in enumerate(kind.outs):
             if U.used(j) or j in U._nets:
                 decl.append(f"    {'wire' if j in U._nets else 'reg'} {'signed ' if sg else ''}"
@@ -606,7 +607,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
         body += [f"    // {name}: " + ", ".join(f"{sl[p].name}" + (f" (phase {p})" if ii > 1 else "") for p in sorted(sl))]
         # the units sit in one UNUSEDSIGNAL region; a helper's own region would end it early
         body += [x for x in lines if "verilator lint_o" not in x]
-        (kept if kind.kept else seq).extend(uq)
+        regs_to.extend(uq)
         cleared += uc
     hold = []
     for x in sorted(last, key=lambda v: (ready[v], v)):
@@ -676,12 +677,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
     L.append("        end")
     L.append("    end")
     if kept:
-        L.append("    (* keep *)")
-        L.append("    always @(posedge clk) begin")
-        L.append("        if (en) begin")
-        L += [f"            {x}" for x in kept]
-        L.append("        end")
-        L.append("    end")
+        L += ["    (* keep *)"] + enabled_block([f"            {x}" for x in kept])
     L.append(f"    assign o_valid = v[{n - 1}];")
     L += [f"    assign o_{p} = {use(v, t_out)};" for p, v in g.outputs]
     L += end_module()

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-from .module import core_ports, end_module, module_header
+from .module import core_ports, enabled_block, end_module, module_header
 from .mul import MULT18_DEFINE, MULT18_W, mult18
 from .signal import clog2
 
@@ -177,20 +177,15 @@ class StallPipe:
             out += ["        if (rst) begin", *(f"            {n} <= 1'b0;" for n in self.cleared), "        end"]
         out.append("    end")
         if self.kept:
-            out += ["    (* keep *)"] + _enabled_block(self.kept)
+            out += ["    (* keep *)"] + enabled_block(self.kept)
         if self.prods:
             out.append(f"`ifdef {MULT18_DEFINE}")
             for p in self.prods:
                 out += mult18(*p)
             out.append("`else")
-            out += _enabled_block([f"            {name} <= {a} * {b};" for name, _, a, _, b, _ in self.prods])
+            out += enabled_block([f"            {name} <= {a} * {b};" for name, _, a, _, b, _ in self.prods])
             out.append("`endif")
         return out
-
-
-def _enabled_block(assigns: list[str]) -> list[str]:
-    """An always block whose nonblocking assignments take effect under en."""
-    return ["    always @(posedge clk) begin", "        if (en) begin", *assigns, "        end", "    end"]
 
 
 def valid_chain(n: int, src: str = "i_valid", name: str = "v", en: str | None = "en") -> list[str]:
