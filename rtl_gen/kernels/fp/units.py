@@ -421,15 +421,28 @@ def _mul_core(f: FpFormat, U: StallPipe) -> str:
     if f.ftz:
         W(f"wire [{LW - 1}:0] lz = {{{LW - 1}'d0, !r3_p[{PW - 1}]}};  // normal operands only")
         R("r4_n", PW, f"r3_p[{PW - 1}] ? r3_p : {{r3_p[{PW - 2}:0], 1'b0}}")
+        src, lz = "r3", "lz"
     else:
         U.funcs += clz_function(f"clz{PW}", PW)
         W(f"wire [{LW - 1}:0] lz = clz{PW}(r3_p);")
-        R("r4_p", PW, "r3_p")
-        R("r4_lz", LW, "lz")
-    W(f"wire signed [{EW - 1}:0] e_n = r3_e - {{{EW - LW}'d0, lz}};")
+        if f.round_stages == 2:
+            # for the clock: the leading zeros registered, then the exponent's subtraction of
+            # them (the clz tree and the subtractor's carry chain do not fit one ECP5 cycle at
+            # 100 MHz once placed apart)
+            R("q4_lz", LW, "lz")
+            for n, w, sg in (("p", PW, False), ("e", EW, True), ("s", 1, False), ("sp", 1, False),
+                             ("sv", N, False)):
+                R(f"q4_{n}", w, f"r3_{n}", signed=sg)
+            U.next_stage()
+            src, lz = "q4", "q4_lz"
+        else:
+            src, lz = "r3", "lz"
+        R("r4_p", PW, f"{src}_p")
+        R("r4_lz", LW, lz)
+    W(f"wire signed [{EW - 1}:0] e_n = {src}_e - {{{EW - LW}'d0, {lz}}};")
     R("r4_e", EW, "e_n", signed=True)
     for n, w in (("s", 1), ("sp", 1), ("sv", N)):
-        R(f"r4_{n}", w, f"r3_{n}")
+        R(f"r4_{n}", w, f"{src}_{n}")
     U.next_stage()
     if not f.ftz:
         # st5: normalize; a result below the smallest normal shifts right by 1 - e (sticky), to
