@@ -226,18 +226,22 @@ def graph_variants(d: str, g, prefix: str, banner_: str, ins, outs, iis, what: s
                    extra: dict | None = None) -> dict:
     """The graph g built at each II of iis (ii_list) as <prefix>_ii<N> (the streaming top) and
     <prefix>_ii<N>_core, written into d with the files extra ({name: text}) they need; returns
-    {"ii<N>": manifest.Variant} with the units of each kind as its operators."""
+    {"ii<N>": manifest.Variant} with the units of each kind as its operators. g may be a
+    function of the II, the graph to build at that II (g(None): the one budgets resolve on)."""
     from .hdl import delay, modulo
+    at = g if callable(g) else (lambda ii: g)
+    base = at(None) if iis else None
     out = {}
-    for ii, mhz in sorted({resolve_point(g, x) for x in iis}):
+    for ii, mhz in sorted({resolve_point(base, x) for x in iis}):
         v = point_variant(ii, mhz)
         mod = f"{prefix}_{v}"
+        gi = at(ii)
         try:
             clock = delay.budget_ns(mhz) if mhz else None
-            core = modulo.emit_core(g, f"{mod}_core", banner_, ii, clock=clock)
+            core = modulo.emit_core(gi, f"{mod}_core", banner_, ii, clock=clock)
         except ValueError as e:
             raise GenError(f"{what}, II {ii}{f' at {mhz:g} MHz' if mhz else ''}: {e}") from None
-        top, latency = modulo.emit_top(mod, f"{mod}_core", banner_, ins, outs, g, core.latency,
+        top, latency = modulo.emit_top(mod, f"{mod}_core", banner_, ins, outs, gi, core.latency,
                                        f"{what} at II {ii}" + (f", chained for {mhz:g} MHz" if mhz else "")
                                        + ": units " + ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
         files = {f"{mod}.v": top, f"{mod}_core.v": core.text, **core.files, **(extra or {})}

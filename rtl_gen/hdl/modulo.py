@@ -99,6 +99,12 @@ class Graph:
     hold_copies: bool = False
 
 
+def copy_kind(name: str) -> Kind:
+    """A one-bit register copy for one reader: every operation has a unit of its own (shared
+    False) beside its reader, in a block synthesis keeps (Yosys merges equal flip-flops)."""
+    return Kind(name, 1, (False,), (False,), lambda U: U.reg(0, U.arg(0)), shared=False, kept=True)
+
+
 def base(r: str) -> str:
     """A read "~x" is the ones' complement of x (wiring: -x - 1); other prefixes: Graph.unary."""
     return r[1:] if r[:1] in ("~", "-") else r

@@ -429,3 +429,53 @@ def test_hold_copies_give_a_holding_chain_a_phase_copy_per_eight_of_its_register
     loaded = [int(j) for _, body in blocks for j in re.findall(r"h_b_(\d+) <= ", body)]
     assert sorted(loaded) == list(range(K))
     assert all(len(re.findall(r"h_b_\d+ <= ", body)) <= gm.HOLD_COPY_STAGES for _, body in blocks)
+
+
+def _z_copy_graph(c) -> Graph:
+    inputs = [Val(n[2:], w, True) for n, w in cordic_verilog.Ports.inputs(c)]
+    nodes, res = cordic_graph.subgraph(c, "", tuple(v.name for v in inputs), z_copy=True)
+    outs = [n[2:] for n, _ in cordic_verilog.Ports.outputs(c)]
+    return Graph(inputs, nodes, list(zip(outs, res)), cordic_graph.kinds(c, z_copy=True))
+
+
+@pytest.mark.parametrize("name", ["cv8", "cv32"])
+def test_z_copy_puts_each_angle_update_a_cycle_behind_on_a_kept_copy_of_its_direction(name):
+    """subgraph z_copy at II 1: iteration j's x/y (it<j>) and its angle update (iz<j>) are
+    nodes of their own; the angle update reads a copy (dz<j>, a unit each, in a kept block) of
+    the x control that it<j> reads, made in it<j>'s cycle, so it starts one cycle later; the
+    copies are one per iteration."""
+    c = cordic_spec.from_file(os.path.join(genhdr.ROOT, "specs", "cordic", f"{name}.json"))
+    g = _z_copy_graph(c)
+    node = {nd.name: nd for nd in g.nodes}
+    b = emit_core(g, "m", "banner", 1)
+    s = b.schedule
+    assert b.units["zcp"] == b.units["itz"] == b.units["itxy"] == c.N
+    for j in range(c.N):
+        it, dz, iz = node[f"it{j}"], node[f"dz{j}"], node[f"iz{j}"]
+        assert dz.reads == (it.reads[2],) and iz.reads[1] == f"dz{j}", j
+        assert s.start[dz.name] == s.start[it.name] and s.start[iz.name] == s.start[it.name] + 1, j
+    assert "(* keep *)" in b.text
+    # the angle lags by one cycle; the magnitude's gain tree is longer than that, so the
+    # rounding waits no longer than in the plain graph
+    assert b.latency == emit_core(cordic_graph.graph(c), "m", "banner", 1).latency
+
+
+@pytest.mark.parametrize("name", ["cr32", "cv16"])
+def test_z_copy_is_refused_where_the_angle_is_not_a_follower_of_one_iteration(name):
+    """Rotation takes its direction from z, and two iterations per stage chain z inside one
+    unit: neither has an angle update to split off."""
+    c = cordic_spec.from_file(os.path.join(genhdr.ROOT, "specs", "cordic", f"{name}.json"))
+    assert not cordic_graph.z_copy_supported(c)
+    with pytest.raises(cordic_graph.SpecError):
+        cordic_graph.subgraph(c, "", ("x", "y", "z")[:2 if c.mode == "cv" else 3], z_copy=True)
+
+
+def test_biped_graph_copies_direction_bits_at_ii_1_only():
+    """The biped's vectorings split their angle updates off at II 1, where every iteration is
+    a unit of its own; shared (II > 1) and for budgets (ii None) the graph is the plain one."""
+    from rtl_gen.kernels.biped import arith as biped_arith
+    from rtl_gen.kernels.biped import graph as biped_graph
+    b = biped_arith.from_file(os.path.join(genhdr.ROOT, "specs", "biped", "ik8.json"))
+    count = lambda g: sum(nd.kind == "zcp" for nd in g.nodes)  # noqa: E731
+    assert count(biped_graph.graph(b, 1)) == 8 * b.cv_angle.N
+    assert count(biped_graph.graph(b, 2)) == count(biped_graph.graph(b)) == 0

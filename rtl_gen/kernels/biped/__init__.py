@@ -24,7 +24,7 @@ def build(b: arith.Biped, d: str, banner: str) -> manifest.CoreDesc:
     ports, lay = manifest.layout_ports(verilog.LAYOUT, verilog.layout_params(b)), verilog.LAYOUT.name
     variants = {"pipe": manifest.Variant(f"kh_biped_{b.name}_pipe", sorted(pipe), lat, 1, ports, layout=lay),
                 "fold": manifest.Variant(f"kh_biped_{b.name}_fold", sorted(fold), cyc, cyc, ports, layout=lay)}
-    variants.update(emit.graph_variants(d, graph.graph(b) if b.ii else None, f"kh_biped_{b.name}", banner,
+    variants.update(emit.graph_variants(d, (lambda ii: graph.graph(b, ii)) if b.ii else None, f"kh_biped_{b.name}", banner,
                                         verilog.top_inputs(b), verilog.top_outputs(b), b.ii,
                                         f"biped IK {b.name}", {"ports": ports, "layout": lay}))
     return manifest.CoreDesc(

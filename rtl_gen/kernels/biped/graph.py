@@ -228,11 +228,17 @@ def _kinds(b: Biped) -> dict:
     return K, omax, emin
 
 
-def graph(b: Biped) -> Graph:
+def graph(b: Biped, ii: int | None = None) -> Graph:
+    """The kernel's graph, as built at II ii (None: the form that resource budgets count). At
+    II 1 every operation has a unit of its own and the vectorings' angle chains are placed
+    apart from their x/y chains: their angle updates take kept copies of the direction bits
+    (cordic/graph.py subgraph, z_copy). Shared (II > 1), a unit holds both, and a copy per
+    iteration would only add flip-flops."""
     w = _Widths(b)
     WI, WL, H = b.WI, b.WL, w.R // 2
     kinds, omax, emin = _kinds(b)
-    cv = cordic_graph.kinds(b.cv_angle)
+    z_copy = ii == 1 and cordic_graph.z_copy_supported(b.cv_angle)
+    cv = cordic_graph.kinds(b.cv_angle, z_copy)
     assert not set(cv) & set(kinds)
     kinds.update(cv)
     inputs = [Val(n[2:], wd, n[2] in "xyz") for n, wd in top_inputs(b)]
@@ -292,7 +298,7 @@ def graph(b: Biped) -> Graph:
             roots[k] = T(f"s{k}")
         for tag, ins in (("c1", (T("vas"), T("vbs"))), ("cx", (T("xas"), T("xbs"))),
                          ("c5", (roots["5"], T("c5s"))), ("c6", (T("c6s"), roots["6"]))):
-            cn, (_, ang) = cordic_graph.subgraph(b.cv_angle, T(tag + "_"), ins)
+            cn, (_, ang) = cordic_graph.subgraph(b.cv_angle, T(tag + "_"), ins, z_copy)
             nodes += cn
             res[(s, tag)] = ang
         nodes.append(Node(T("final"), "final", (res[(s, "c1")], res[(s, "cx")], res[(s, "c5")], res[(s, "c6")],

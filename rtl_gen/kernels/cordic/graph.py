@@ -20,7 +20,7 @@ hyperbolic core and the multiplier gain are built by verilog.py only.
 from __future__ import annotations
 
 from ...hdl import delay
-from ...hdl.modulo import Graph, Kind, Node, Unit, Val, emit_core
+from ...hdl.modulo import Graph, Kind, Node, Unit, Val, copy_kind, emit_core
 from ...hdl.signal import clog2, lit, place, round_shift, sext
 from .spec import Cordic
 from .verilog import Ports
@@ -115,6 +115,17 @@ def _kind_pre(c: Cordic) -> Kind:
     return Kind("pre", 1, ins, outs, build, delay=_delay)
 
 
+def _binomial_step(U: Unit, c: Cordic, k: int, v: str, base: str, out: str) -> None:
+    """out = v, less v >>> (2 s + 1) in the phases whose k-th iteration has a binomial step."""
+    IW = c.IW
+    e = v
+    if any(p.params["b"][k] for p in U.ops):
+        bt = U.by_slot(base, IW, lambda p: f"{v} >>> {2 * p['s'][k] + 1}" if p["b"][k] else f"{IW}'sd0",
+                       signed=True)
+        e = f"{v} - {bt}"
+    U.wire(f"    wire signed [{IW - 1}:0] {out} = {e};")
+
+
 def _kind_it(c: Cordic, k_iters: int) -> Kind:
     """k_iters chained iterations; operands x, y, z and the first one's controls sx, sy, sz;
     outputs the same for the next. Parameters: s (shifts), a (arctangents), b (binomial steps)."""
@@ -143,12 +154,8 @@ def _kind_it(c: Cordic, k_iters: int) -> Kind:
                 _addsub(U, f"{tag}_Z", Z, at, sub["z"], ZW)
                 oZ = f"{tag}_Z"
             for v, o in (("x", f"{tag}_X"), ("y", oY)):
-                if o is None:
-                    continue
-                bt = U.by_slot(f"i{k}b{v}", IW, lambda p: f"{tag}_{v} >>> {2 * p['s'][k] + 1}" if p["b"][k]
-                               else f"{IW}'sd0", signed=True) if any(p.params["b"][k] for p in U.ops) else None
-                e = f"{tag}_{v}" if not any(p.params["b"][k] for p in U.ops) else f"{tag}_{v} - {bt}"
-                U.wire(f"    wire signed [{IW - 1}:0] {o} = {e};")
+                if o is not None:
+                    _binomial_step(U, c, k, f"{tag}_{v}", f"i{k}b{v}", o)
             X, Y, Z = f"{tag}_X", oY, oZ
         U.reg(0, X)
         if U.used(1):
@@ -164,6 +171,42 @@ def _kind_it(c: Cordic, k_iters: int) -> Kind:
 
     return Kind(f"it{k_iters}", 1, (True, True, True, False, False, False),
                 (True, True, True, False, False, False), build, delay=_delay)
+
+
+def _kind_itxy(c: Cordic) -> Kind:
+    """A vectoring iteration's x and y only (z_copy): operands x, y and their controls sx, sy;
+    outputs the same for the next iteration. In vectoring the z adder's control equals x's
+    (_controls), so the z update (_kind_itz) takes a copy of sx."""
+    IW = c.IW
+
+    def build(U: Unit) -> None:
+        X, Y, tag = U.arg(0), U.arg(1), U.t("i0")
+        need_y = any(U.used(j) for j in (1, 2, 3))   # the last iteration makes x only
+        _addsub(U, f"{tag}_x", X, _shifted(U, c, "i0ys", Y, 0), U.arg(2), IW)
+        _binomial_step(U, c, 0, f"{tag}_x", "i0bx", f"{tag}_X")
+        U.reg(0, f"{tag}_X")
+        if need_y:
+            _addsub(U, f"{tag}_y", Y, _shifted(U, c, "i0xs", X, 0), U.arg(3), IW)
+            _binomial_step(U, c, 0, f"{tag}_y", "i0by", f"{tag}_Y")
+            U.reg(1, f"{tag}_Y")
+            ctl = _controls(c, f"!{tag}_Y[{IW - 1}]")
+            U.reg(2, ctl["x"])
+            U.reg(3, ctl["y"])
+
+    return Kind("itxy", 1, (True, True, False, False), (True, True, False, False), build, delay=_delay)
+
+
+def _kind_itz(c: Cordic) -> Kind:
+    """A vectoring iteration's z: z +/- its arctangent, on the copy of the iteration's x
+    control (z_copy). Parameter a (the arctangent)."""
+    ZW = c.ZW
+
+    def build(U: Unit) -> None:
+        at = U.by_slot("at", ZW, lambda p: lit(ZW, p["a"][0], signed=True), signed=True)
+        _addsub(U, U.t("nz"), U.arg(0), at, U.arg(1), ZW)
+        U.reg(0, U.t("nz"))
+
+    return Kind("itz", 1, (True, False), (True,), build, delay=_delay)
 
 
 def _kind_gadd(c: Cordic) -> Kind:
@@ -214,21 +257,37 @@ def _kind_round(c: Cordic, mw: int) -> Kind:
     return Kind("round", 1, (True, True), (True, True), build, delay=_delay)
 
 
-def kinds(c: Cordic) -> dict:
-    """The unit kinds of a CORDIC graph of this spec, by name."""
+def z_copy_supported(c: Cordic) -> bool:
+    """Whether subgraph can split the angle update off the iterations (z_copy): vectoring (the
+    direction comes from y, z only follows), one iteration per stage."""
+    return c.mode == "cv" and c.ips == 1
+
+
+def kinds(c: Cordic, z_copy: bool = False) -> dict:
+    """The unit kinds of a CORDIC graph of this spec, by name (with z_copy, also the kinds of
+    subgraph's z_copy form)."""
     if not supported(c):
         raise SpecError(f"{c.name}: a {c.mode} core with gain '{c.gain}' has no dataflow description")
     ks = {"pre": _kind_pre(c), "gadd": _kind_gadd(c)}
+    if z_copy:
+        ks.update(itxy=_kind_itxy(c), itz=_kind_itz(c), zcp=copy_kind("zcp"))
     for k in {min(c.ips, c.N - j) for j in range(0, c.N, c.ips)}:
         ks[f"it{k}"] = _kind_it(c, k)
     ks["round"] = _kind_round(c, _tree_width(c) if c.gain in ("csd", "binomial") else c.IW)
     return ks
 
 
-def subgraph(c: Cordic, tag: str, ins: tuple) -> tuple[list, tuple]:
+def subgraph(c: Cordic, tag: str, ins: tuple, z_copy: bool = False) -> tuple[list, tuple]:
     """The nodes of one CORDIC operation on the values ins ((x, y) for vectoring, (x, y, theta)
     for rotation, of the core's input widths), every name prefixed with tag; and the names of
-    its results ((magnitude, angle) or (x, y))."""
+    its results ((magnitude, angle) or (x, y)).
+
+    z_copy (z_copy_supported; the kinds of kinds(c, z_copy=True)): each iteration's angle
+    update is a node of its own, a cycle behind its x and y, on a kept copy of the direction bit
+    (zcp). In a pipeline whose angles leave for other logic, the z chain is placed apart from
+    the x/y chain; a direction bit's one register between them was then the critical path (ik8
+    at II 1, 136.43 MHz: 4.25 ns of routing to the z adder 92 columns away). The copy makes it
+    two hops, and the arithmetic is the same."""
     IW, ZW = c.IW, c.ZW
     T = lambda n: f"{tag}{n}"  # noqa: E731
     nodes = []
@@ -237,6 +296,20 @@ def subgraph(c: Cordic, tag: str, ins: tuple) -> tuple[list, tuple]:
     nodes.append(Node(T("pre"), "pre", tuple(ins), tuple(pre_outs)))
     j, st = 0, 0
     x, y, z, sx, sy, sz = T("x0"), T("y0"), T("z0"), T("sx0"), T("sy0"), T("sz0")
+    if z_copy and not z_copy_supported(c):
+        raise SpecError(f"{c.name}: the angle update splits off a vectoring core of one iteration per stage only")
+    while z_copy and j < c.N:
+        last = j + 1 == c.N
+        outs = (Val(T(f"x{j + 1}"), IW, True),) + \
+            ((None, None, None) if last else (Val(T(f"y{j + 1}"), IW, True), Val(T(f"sx{j + 1}"), 1),
+                                              Val(T(f"sy{j + 1}"), 1)))
+        nodes.append(Node(T(f"it{j}"), "itxy", (x, y, sx, sy), outs,
+                          {"s": (c.shifts[j],), "b": (c.binom[j],)}))
+        nodes.append(Node(T(f"dz{j}"), "zcp", (sx,), (Val(T(f"dz{j}"), 1),)))
+        nodes.append(Node(T(f"iz{j}"), "itz", (z, T(f"dz{j}")), (Val(T(f"z{j + 1}"), ZW, True),),
+                          {"a": (c.atan[j],)}))
+        x, y, z, sx, sy = (T(f"{v}{j + 1}") for v in ("x", "y", "z", "sx", "sy"))
+        j += 1
     while j < c.N:
         k = min(c.ips, c.N - j)
         st += 1

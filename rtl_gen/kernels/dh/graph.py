@@ -24,7 +24,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ...hdl.addsub import addsub_module_name
-from ...hdl.modulo import Graph, Kind, Node, Unit, Val
+from ...hdl.modulo import Graph, Kind, Node, Unit, Val, copy_kind
 from ...hdl.signal import floor_shift, lit, rne, round_shift, sext
 from .arith import DhCore, OP_ADD_CONST, OP_ROT_JOINT, OP_ROT_QUARTER, program_steps, quarter_turn
 from .verilog_pipe import ports
@@ -133,14 +133,12 @@ def _kinds(c: DhCore, tag: str) -> dict:
             U.wire(f"    wire {ns} = !{sg};")
         U.reg(0, _asm(U, asm, u, vs, sg, IW, "nu"))
         U.reg(1, _asm(U, asm, v, us, ns, IW, "nv"))
-    def sgc(U: Unit) -> None:
-        U.reg(0, U.arg(0))
     # a copy of a joint angle's direction bit (or pre-rotation flag) for one turned vector: the
     # bit drives the add/subtract controls of both adders of every vector the joint turns, and
     # from one register across the die that was the d32 graph's critical path (sanchez5 at II 2,
     # 112.61 MHz: 3.91 ns of routing from the flag's register); a register per reader sits beside it,
     # in a block synthesis keeps (Yosys merges equal flip-flops back into one)
-    K["sgc"] = Kind("sgc", 1, (False,), (False,), sgc, shared=False, kept=True)
+    K["sgc"] = copy_kind("sgc")
     # shared, an iteration takes its direction bit (and vit0 its pre-rotation flag) a cycle
     # ahead, into a register beside its adders: multiplexed in the cycle of use, the bit was the
     # d32 graph's critical path once its copies were local (sanchez5 at II 2, 113.86 MHz: 6.43 ns
