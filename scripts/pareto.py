@@ -141,7 +141,8 @@ def summary(res, variant):
 
 def synth_argv(args):
     """synth.py's options for these (the fingerprint's options, and how to run)."""
-    a = ["--freq", str(args.freq), "--seed", str(args.seed), "--speed", str(args.speed), "--router", args.router]
+    a = ["--freq", str(args.freq), "--seed", str(args.seed), "--speed", str(args.speed), "--router", args.router,
+         "--wrap", args.wrap]
     a += [f for f, on in (("--no-generic", args.no_generic), ("--no-ecp5", args.no_ecp5),
                           ("--fit-first", args.fit_first), ("--one-yosys", args.one_yosys)) if on]
     return a + (["--tag", f"_s{args.seed}"] if args.seed != 1 else [])
@@ -360,6 +361,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1, help="placer seed")
     ap.add_argument("--speed", type=int, choices=(6, 7, 8), default=8, help="ECP5 speed grade")
     ap.add_argument("--router", choices=("router1", "router2"), default="router1")
+    ap.add_argument("--wrap", choices=synth.WRAPS, default="tree", help="synth.py --wrap for each point")
     ap.add_argument("--no-generic", action="store_true", help="no Yosys generic gate count (no GE)")
     ap.add_argument("--no-ecp5", action="store_true",
                     help="gate counts only (no LUT4, Fmax or front: a quick look at each point's size)")

@@ -130,9 +130,18 @@ def generic(verilog, top, d):
             "logic_depth_gates": int(m.group(1)) if m else None, "seconds": round(secs, 1)}
 
 
-def wrapper(meta, top):
-    """Out-of-context wrapper (its Verilog text): shift-register inputs, registered XOR-reduced
-    outputs."""
+WRAPS = ("tree", "xor")
+
+
+def wrapper(meta, top, wrap="xor"):
+    """Out-of-context wrapper (its Verilog text): shift-register inputs, the outputs registered
+    and XOR-reduced to one pin. wrap "xor": the reduction in one cycle (the results kept before
+    "tree" existed, whose options name no wrap); "tree": a registered tree of 4-input XORs, one
+    LUT4 per register, so that the wrapper is never the critical path (the one-cycle reduction
+    of a DH core's 390 output bits was, at 143.2 MHz: 5.5 ns of routing gathering bits from
+    across the die)."""
+    if wrap not in WRAPS:
+        raise ValueError(f"wrapper: no wrap '{wrap}' (one of {', '.join(WRAPS)})")
     ins, outs = meta["inputs"], meta["outputs"]  # or one module's, for a floating-point core
     ni = sum(w for _, w in ins) + 2  # + s_valid, m_ready
     no = sum(w for _, w in outs) + 2  # + s_ready, m_valid
@@ -153,13 +162,23 @@ def wrapper(meta, top):
     L.append("    always @(posedge clk) begin")
     L.append(f"        si <= {{si[{ni - 2}:0], din}};")
     L.append(f"        so <= {{s_ready, m_valid, {', '.join(ocat)}}};")
-    L.append("        dout <= ^so;")
-    L.append("    end")
+    if wrap == "xor":
+        L.append("        dout <= ^so;")
+        L.append("    end")
+    else:
+        # level k: xt<k>[i] = XOR of 4 bits of the level below, registered
+        src, w, k, tree = "so", no, 0, []
+        while w > 1:
+            n = -(-w // 4)
+            L.insert(5, f"    reg [{n - 1}:0] xt{k};")
+            tree += [f"        xt{k}[{i}] <= ^{src}[{min(4 * i + 3, w - 1)}:{4 * i}];" for i in range(n)]
+            src, w, k = f"xt{k}", n, k + 1
+        L += tree + [f"        dout <= {src}[0];", "    end"]
     L.append("endmodule")
     return "\n".join(L) + "\n"
 
 
-def netlist_current(verilog, d, meta, top):
+def netlist_current(verilog, d, meta, top, wrap_kind="xor"):
     """Whether the netlists of an earlier run in d were made from the sources as they are now:
     both Yosys outputs newer than every Verilog source, and the same wrapper. A kernel's two
     synth_ecp5 runs take about 35 minutes, and place and route can then be repeated on them."""
@@ -169,7 +188,7 @@ def netlist_current(verilog, d, meta, top):
     newest = max(os.path.getmtime(f) for f in verilog.split())
     if min(os.path.getmtime(js), os.path.getmtime(stat)) <= newest:
         return False, "a Verilog source is newer than the netlist"
-    return (True, "") if wrapper(meta, top) == open(wrap).read() else (False, "the wrapper has changed")
+    return (True, "") if wrapper(meta, top, wrap_kind) == open(wrap).read() else (False, "the wrapper has changed")
 
 
 NEXTPNR_DEVICE = ["--85k", "--package", "CABGA381"]
@@ -213,7 +232,7 @@ def yosys_overflow(c, cap):
     return {t: {"used": n, "available": cap[t]} for t, n in need.items() if n > cap[t]}
 
 
-def ecp5_netlist(verilog, top, d, build, freq, seed, meta, speed, reuse, router, fit_first, one_yosys):
+def ecp5_netlist(verilog, top, d, build, freq, seed, meta, speed, reuse, router, fit_first, one_yosys, wrap_kind="xor"):
     """The two synth_ecp5 runs (bare core: its cell counts; wrapped: the netlist nextpnr places):
     (None, their seconds), or (the result, seconds) of a --fit-first core that cannot fit."""
     js = os.path.join(d, "ecp5.json")
@@ -234,7 +253,7 @@ def ecp5_netlist(verilog, top, d, build, freq, seed, meta, speed, reuse, router,
             s0 = 0.0
         else:
             with open(wrap, "w") as f:
-                f.write(wrapper(meta, top))
+                f.write(wrapper(meta, top, wrap_kind))
             s0 = run_all([bare], d)[0]
         c = cells(open(stat).read())
         over = yosys_overflow(c, device_capacity(build, d))
@@ -247,7 +266,7 @@ def ecp5_netlist(verilog, top, d, build, freq, seed, meta, speed, reuse, router,
     else:
         bare_done = False
     if reuse:
-        ok, why = netlist_current(verilog, d, meta, top)
+        ok, why = netlist_current(verilog, d, meta, top, wrap_kind)
         if not ok:
             sys.exit(f"synth: --reuse-netlist: {why} in {d}; run without it")
         s0 = s1 = 0.0
@@ -255,7 +274,7 @@ def ecp5_netlist(verilog, top, d, build, freq, seed, meta, speed, reuse, router,
     else:
         # the bare core's statistics and the wrapped netlist are independent: run side by side
         with open(wrap, "w") as f:
-            f.write(wrapper(meta, top))
+            f.write(wrapper(meta, top, wrap_kind))
         wrapped = (["yosys", "-q", "-p", f"read_verilog {ECP5_READ} {verilog} {wrap}; synth_ecp5 -top kh_ooc_wrap -json {js}"],
                    os.path.join(d, "synth_ecp5.log"))
         if bare_done:
@@ -273,13 +292,13 @@ def _no_step(what):
 
 
 def ecp5(verilog, top, d, build, freq, seed, meta, speed, reuse=False, router="router1", fit_first=False,
-         one_yosys=False, step=_no_step):
+         one_yosys=False, step=_no_step, wrap="xor"):
     """synth_ecp5 and nextpnr of one core; step(name) is the context of each (progress.Progress.step)."""
     js = os.path.join(d, "ecp5.json")
     stat = os.path.join(d, "ecp5_stat.txt")
     with (_no_step if reuse else step)("yosys ecp5"):
         early, s01 = ecp5_netlist(verilog, top, d, build, freq, seed, meta, speed, reuse, router, fit_first,
-                                  one_yosys)
+                                  one_yosys, wrap)
     if early:
         return early
     c = cells(open(stat).read())
@@ -348,7 +367,7 @@ def fingerprint(verilog, meta, top, options):
     for c in code:
         h.update(c.encode())
         h.update(b"\0")
-    h.update(wrapper(meta, top).encode())
+    h.update(wrapper(meta, top, options.get("wrap", "xor")).encode())
     # the macros that the sources test (a core without `ifdef keeps its fingerprint)
     for m in re.findall(r"-D(\w+)", ECP5_READ):
         if any(m in c for c in code):
@@ -377,8 +396,11 @@ def tools(build):
 
 
 def options(args, build):
+    # the wrap is named only when it is not the one-cycle XOR, so the results kept before the
+    # tree existed keep their fingerprints
     return {"generic": not args.no_generic, "ecp5": not args.no_ecp5, "freq": args.freq, "seed": args.seed,
-            "speed": args.speed, "router": args.router, **tools(build)}
+            "speed": args.speed, "router": args.router, **({} if args.wrap == "xor" else {"wrap": args.wrap}),
+            **tools(build)}
 
 
 def core_manifest(build, core):
@@ -466,7 +488,8 @@ def one(core, variant, args):
             res["generic"] = generic(verilog, top, d)
     if not args.no_ecp5:
         res["ecp5"] = ecp5(verilog, top, d, os.path.abspath(args.build), args.freq, args.seed, meta,
-                           args.speed, args.reuse_netlist, args.router, args.fit_first, args.one_yosys, prog.step)
+                           args.speed, args.reuse_netlist, args.router, args.fit_first, args.one_yosys, prog.step,
+                           args.wrap)
         if args.reuse_netlist:
             res["ecp5"]["netlist_reused"] = True  # its "seconds" are then place and route only
     res["measured"] = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")  # when it ended
@@ -499,6 +522,9 @@ def main():
                     help="nextpnr's router (router2: the newer one, which routes all nets at once and then "
                          "resolves the overuse)")
     ap.add_argument("--tag", default="", help="suffix of the result name (e.g. _s6)")
+    ap.add_argument("--wrap", choices=WRAPS, default="tree",
+                    help="the out-of-context wrapper's output reduction: tree (registered, the default) "
+                         "or xor (one cycle, as the results kept before the tree were placed)")
     ap.add_argument("--no-generic", action="store_true")
     ap.add_argument("--no-ecp5", action="store_true")
     ap.add_argument("--reuse-netlist", action="store_true",
@@ -544,7 +570,7 @@ def main():
         if args.stamp and "fingerprint" not in res:
             meta, top, verilog = sources(args.build, args.core, args.variant)
             d = os.path.join(args.build, "synth", name)
-            ok, why = netlist_current(verilog, d, meta, top)
+            ok, why = netlist_current(verilog, d, meta, top, args.wrap)
             if not ok:
                 sys.exit(f"synth: --stamp: {why} in {d}")
             opts = options(args, os.path.abspath(args.build))

@@ -512,7 +512,8 @@ foreach(t IN ITEMS "pareto_front_is_the_points_no_other_beats_on_lut4_and_result
                    "synth_ii_takes_the_variant_of_that_ii_and_exits_2_without_one:SelectTest"
                    "pareto_rerun_with_unchanged_fingerprints_synthesizes_nothing:CacheTest"
                    "pareto_report_shows_kept_points_only_while_fingerprints_match:ReportTest"
-                   "pareto_points_run_as_tasks_of_a_dask_localcluster:DaskTest")
+                   "pareto_points_run_as_tasks_of_a_dask_localcluster:DaskTest"
+                   "synth_wrapper_tree_is_the_xor_of_every_output_bit:WrapperTest")
   string(REPLACE ":" ";" t "${t}")
   list(GET t 0 name)
   list(GET t 1 case)

@@ -286,3 +286,31 @@ class DaskTest(Tree):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class WrapperTest(unittest.TestCase):
+    """synth.py's out-of-context wrapper: the tree reduction gives dout the XOR of every output
+    bit (as the one-cycle reduction does), through registers of at most four inputs each."""
+
+    def test_tree_wrapper_is_the_xor_of_every_output_bit_four_inputs_per_register(self):
+        import random
+        import re
+        rnd = random.Random(5)
+        for width in (1, 3, 4, 5, 16, 17, 390):
+            meta = {"inputs": [("s_a", 3)], "outputs": [("m_y", width)]}
+            text = synth.wrapper(meta, "core", "tree")
+            self.assertNotIn("^so;", text)
+            steps = re.findall(r"(xt\d+)\[(\d+)\] <= \^(\w+)\[(\d+):(\d+)\];", text)
+            last = re.search(r"dout <= (\w+)\[0\];", text).group(1)
+            for _ in range(20):
+                vals = {"so": [rnd.randint(0, 1) for _ in range(width + 2)]}
+                for dst, i, src, hi, lo in steps:
+                    self.assertLessEqual(int(hi) - int(lo), 3)
+                    vals.setdefault(dst, {})[int(i)] = sum(vals[src][b] for b in range(int(lo), int(hi) + 1)) % 2
+                self.assertEqual(vals[last][0], sum(vals["so"]) % 2, width)
+
+    def test_xor_wrapper_is_the_default_of_the_function_and_refuses_other_names(self):
+        meta = {"inputs": [("s_a", 3)], "outputs": [("m_y", 8)]}
+        self.assertIn("dout <= ^so;", synth.wrapper(meta, "core"))
+        with self.assertRaises(ValueError):
+            synth.wrapper(meta, "core", "ring")
