@@ -433,27 +433,48 @@ def _mul_core(f: FpFormat, U: StallPipe) -> str:
             for n, w, sg in (("p", PW, False), ("e", EW, True), ("s", 1, False), ("sp", 1, False),
                              ("sv", N, False)):
                 R(f"q4_{n}", w, f"r3_{n}", signed=sg)
+            # e - 1 and e + PW, for the tests below on e - lz made from e and lz side by side
+            R("q4_em1", EW + 1, f"{{r3_e[{EW - 1}], r3_e}} - {EW + 1}'sd1", signed=True)
+            R("q4_epw", EW + 1, f"{{r3_e[{EW - 1}], r3_e}} + {EW + 1}'sd{PW}", signed=True)
             U.next_stage()
             src, lz = "q4", "q4_lz"
         else:
             src, lz = "r3", "lz"
         R("r4_p", PW, f"{src}_p")
         R("r4_lz", LW, lz)
+    RW = clog2(PW + 2)
     W(f"wire signed [{EW - 1}:0] e_n = {src}_e - {{{EW - LW}'d0, {lz}}};")
     R("r4_e", EW, "e_n", signed=True)
+    split = src == "q4"
+    if split:
+        # the subnormal shift's tests of st5 on e_n = e - lz, each one carry chain from e and lz
+        # beside e_n's (in one stage after e_n they were the critical path: PUMA 560 fp32p at
+        # II 6, 88.25 MHz): e_n < 1 iff e <= lz; 1 - e_n > PW + 1 iff e + PW < lz; 1 - e_n =
+        # lz - (e - 1)
+        lzw = f"$signed({{{EW + 1 - LW}'d0, {lz}}})"
+        R("r4_any", 1, f"$signed({{q4_e[{EW - 1}], q4_e}}) <= {lzw}")
+        R("r4_big", 1, f"q4_epw < {lzw}")
+        W(f"wire signed [{EW}:0] rs_d = {lzw} - q4_em1;")
+        W("/* verilator lint_off UNUSEDSIGNAL */  // 1 - e_n < 2^RW when it is used")
+        W(f"wire [{EW}:0] rs_w = rs_d;")
+        W("/* verilator lint_on UNUSEDSIGNAL */")
+        R("r4_rs", RW, f"rs_w[{RW - 1}:0]")
     for n, w in (("s", 1), ("sp", 1), ("sv", N)):
         R(f"r4_{n}", w, f"{src}_{n}")
     U.next_stage()
     if not f.ftz:
         # st5: normalize; a result below the smallest normal shifts right by 1 - e (sticky), to
         # the exponent 1 of the subnormals
-        RW = clog2(PW + 2)
         R("r5_n", PW, "r4_p << r4_lz")
-        W(f"wire signed [{EW - 1}:0] rs_e = {EW}'sd1 - r4_e;")
-        W(f"wire rs_any = r4_e < {EW}'sd1;")
-        W(f"wire rs_big = rs_e > {EW}'sd{PW + 1};")
-        R("r5_rs", RW, f"!rs_any ? {RW}'d0 : rs_big ? {RW}'d{PW + 1} : rs_e[{RW - 1}:0]")
-        R("r5_e", EW, f"rs_any ? {EW}'sd1 : r4_e", signed=True)
+        if split:
+            rs_any, rs_big, rs = "r4_any", "r4_big", "r4_rs"
+        else:
+            W(f"wire signed [{EW - 1}:0] rs_e = {EW}'sd1 - r4_e;")
+            W(f"wire rs_any = r4_e < {EW}'sd1;")
+            W(f"wire rs_big = rs_e > {EW}'sd{PW + 1};")
+            rs_any, rs_big, rs = "rs_any", "rs_big", f"rs_e[{RW - 1}:0]"
+        R("r5_rs", RW, f"!{rs_any} ? {RW}'d0 : {rs_big} ? {RW}'d{PW + 1} : {rs}")
+        R("r5_e", EW, f"{rs_any} ? {EW}'sd1 : r4_e", signed=True)
         for n, w in (("s", 1), ("sp", 1), ("sv", N)):
             R(f"r5_{n}", w, f"r4_{n}")
         U.next_stage()
