@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The generator's floating-point spec (rtl_gen/kernels/fp/units.py from_file): a bad value is refused
 # with exit status 2 and a message naming the key, and nothing is written; round_stages = 2 makes
-# each of add, sub and mul one cycle longer than round_stages = 1, add and sub one more with
-# subnormals (their leading zeros registered before the exponent's test), and leaves sin, cos
+# each of add, sub and mul one cycle longer than round_stages = 1, each one more with subnormals
+# (their leading zeros registered before the exponent's test or subtraction), and leaves sin, cos
 # and atan as they are (the latencies the generator records for the kernels' schedules);
 # sincos_sum_stages = 2 makes sin and cos of (8,23) four cycles longer and leaves the rest; the
 # shipped fp32 specs' pipelined seed-002 kernels take at most the seed's 67 cycles
@@ -60,8 +60,7 @@ longer() {
 # round_stages, in a format with subnormals and in one without
 option round_stages 1 6 9 false
 option round_stages 2 6 9 false
-longer round_stages 2 add sub
-longer round_stages 1 mul
+longer round_stages 2 add sub mul
 longer round_stages 0 sin cos atan
 option round_stages 1 6 9 true _ftz
 option round_stages 2 6 9 true _ftz
