@@ -243,7 +243,8 @@ def graph_variants(d: str, g, prefix: str, banner_: str, ins, outs, iis, what: s
             raise GenError(f"{what}, II {ii}{f' at {mhz:g} MHz' if mhz else ''}: {e}") from None
         top, latency = modulo.emit_top(mod, f"{mod}_core", banner_, ins, outs, gi, core.latency,
                                        f"{what} at II {ii}" + (f", chained for {mhz:g} MHz" if mhz else "")
-                                       + ": units " + ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())))
+                                       + ": units " + ", ".join(f"{n} {k}" for k, n in sorted(core.units.items())),
+                                       ii)
         files = {f"{mod}.v": top, f"{mod}_core.v": core.text, **core.files, **(extra or {})}
         write_files(d, files)
         out[v] = manifest.Variant(mod, list(files), latency, ii, operators=dict(core.units), clock_mhz=mhz,

@@ -691,11 +691,11 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
 
 
 def emit_top(module: str, core: str, banner: str, ins: list, outs: list, g: Graph, core_latency: int,
-             what: str) -> tuple[str, int]:
-    """`module`: the core running free behind the output FIFO with credits (full backpressure),
-    taking an input only while its o_take is high. ins, outs: the streaming ports (name, width),
-    s_<input> and m_<output> of the graph's names. Returns (text, latency from the input
-    handshake to m_valid)."""
+             what: str, ii: int = 1) -> tuple[str, int]:
+    """`module`: the core built at interval ii running free behind the output FIFO with credits
+    (full backpressure, depth for one result every ii cycles), taking an input only while its
+    o_take is high. ins, outs: the streaming ports (name, width), s_<input> and m_<output> of
+    the graph's names. Returns (text, latency from the input handshake to m_valid)."""
     from .module import stream_ports
     from .pipeline import credit_fifo
     assert [n for n, _ in ins] == [f"s_{v.name}" for v in g.inputs], (ins, g.inputs)
@@ -703,7 +703,8 @@ def emit_top(module: str, core: str, banner: str, ins: list, outs: list, g: Grap
     L = module_header(module, banner, stream_ports(ins, outs))
     L.append(f"    // {what}")
     W = sum(w for _, w in outs)
-    fifo, latency = credit_fifo(W, core_latency, "c_valid", "c_data", "{" + ", ".join(n for n, _ in outs) + "}", "c_take")
+    fifo, latency = credit_fifo(W, core_latency, "c_valid", "c_data", "{" + ", ".join(n for n, _ in outs) + "}", "c_take",
+                                ii)
     L += ["    wire c_take;"] + fifo
     L += ["    wire c_valid;"] + [f"    wire {f'[{w - 1}:0] ' if w > 1 else ''}c_{n[2:]};" for n, w in outs]
     L.append(f"    wire [{W - 1}:0] c_data = {{" + ", ".join(f"c_{n[2:]}" for n, _ in outs) + "};")

@@ -198,7 +198,7 @@ def valid_chain(n: int, src: str = "i_valid", name: str = "v", en: str | None = 
 
 
 def credit_fifo(width: int, stages: int, last_valid: str, last_data: str, out_concat: str,
-                gate: str | None = None) -> tuple[list[str], int]:
+                gate: str | None = None, ii: int = 1) -> tuple[list[str], int]:
     """Output side of a free-running pipeline with full backpressure.
 
     The stages have no enable: a stall never reaches them, so no signal fans out to every
@@ -208,12 +208,17 @@ def credit_fifo(width: int, stages: int, last_valid: str, last_data: str, out_co
 
     stages: cycles from the accepting cycle (acc) to the cycle in which last_valid is high.
     Returns (lines, latency): latency from the accepting cycle to m_valid, stages + 2 (one
-    cycle to write the FIFO, one to read it). The FIFO depth is the power of two >= latency + 1,
-    the number of credits a result holds at one result per clock, so II = 1 while m_ready is
-    high. The caller feeds `acc` (s_valid && s_ready) into the first stage. gate: a signal that
-    must be high too for an input to be taken (a core that takes one every II cycles)."""
+    cycle to write the FIFO, one to read it). The caller feeds `acc` (s_valid && s_ready) into
+    the first stage. gate: a signal that must be high too for an input to be taken (a core that
+    takes one every ii cycles).
+
+    The FIFO depth is the power of two >= ceil(latency / ii) + 1. A result holds its credit for
+    latency cycles (from the cycle it is accepted until the cycle it is taken, m_ready high), and
+    one is accepted every ii cycles, so up to ceil(latency / ii) credits are held just after an
+    accept; s_ready_r then stays high while m_ready is, and the core keeps its rate. (At ii = 1:
+    latency + 1.)"""
     latency = stages + 2
-    depth = 1 << clog2(latency + 1)
+    depth = 1 << clog2(-(-latency // ii) + 1)
     aw = clog2(depth)
     one_a, one_c = f"{{{{{aw - 1}{{1'b0}}}}, 1'b1}}", f"{{{{{aw}{{1'b0}}}}, 1'b1}}"
     L = [f"    // output FIFO, {depth} x {width}: written when {last_valid}, read first-word-fall-through",

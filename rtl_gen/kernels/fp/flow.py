@@ -178,17 +178,18 @@ def stream_data(flow: Flow, f: FpFormat) -> tuple[list, list]:
 
 
 def emit_top(f: FpFormat, module: str, core: str, banner: str, flow: Flow, core_latency: int,
-             what: str, take: bool = False) -> tuple[str, int]:
+             what: str, take: bool = False, ii: int = 1) -> tuple[str, int]:
     """`module`: the pipeline `core` running free behind the output FIFO with credits (full
     backpressure): inputs s_<input>, outputs m_<out> and m_status. take: the core takes an input
-    only while its o_take is high (modulo.py's, once every II cycles). Returns (text, latency)."""
+    only while its o_take is high (modulo.py's, once every ii cycles; the FIFO holds the results
+    of that rate, credit_fifo). Returns (text, latency)."""
     N = f.n
     L = module_header(module, banner, stream_ports(*stream_data(flow, f)))
     L.append(f"    // {what}")
     outs = [o for o, _ in flow.outs]
     W = len(outs) * N + 1
     fifo, latency = credit_fifo(W, core_latency, "c_valid", "c_y", "{" + ", ".join(f"m_{o}" for o in outs) + ", m_status}",
-                                "c_take" if take else None)
+                                "c_take" if take else None, ii)
     L += ["    wire c_take;"] if take else []
     L += fifo
     L += ["    wire c_valid;", f"    wire [{N - 1}:0] " + ", ".join(f"c_{o}" for o in outs) + ";", "    wire c_status;",

@@ -103,7 +103,7 @@ def emit(f: FpFormat, module: str, banner: str, flow: Flow, lat: dict, ii: int, 
     g.phase_copies = phase_copies
     core = gm.emit_core(g, f"{module}_core", banner, ii)
     units = {k: n for k, n in core.units.items() if k != "out"}
-    top, tl = emit_top(f, module, f"{module}_core", banner, flow, core.latency, what, take=True)
+    top, tl = emit_top(f, module, f"{module}_core", banner, flow, core.latency, what, take=True, ii=ii)
     files = {f"{module}.v": top, f"{module}_core.v": core.text, **core.files}
     return (files, list(files) + [f"kh_fp_{f.name}_{k}_core.v" for k in sorted(units)], (core.latency, tl), units,
             core.take_wait)
