@@ -271,8 +271,11 @@ PHASE_COPY_UNITS = 64
 # copies of its own, one per this many of its registers, not on the copy of the unit that makes
 # the value (beside which it starts): an output's chain (34 bits, dozens of stages, toward the
 # output) dragged that unit's copy 87 columns from the unit's multiplexers in the sanchez5 d32
-# graph at II 2 (4.47 ns of routing, 133.6 MHz)
-HOLD_COPY_STAGES = 8
+# graph at II 2 (4.47 ns of routing, 133.6 MHz). With a copy per 8 registers, the UR5's d32
+# graph at II 2 placed one copy 113 columns from the last register of its 8, the chain running
+# across the die (6.57 ns of routing, 143.55 MHz); a copy per 2 keeps each beside its two (at
+# II 2 a copy is one flip-flop, at II 3 two, against a chain register's 32 or more)
+HOLD_COPY_STAGES = 2
 
 
 def phase_module(name: str, banner: str, width: int, ii: int) -> str:

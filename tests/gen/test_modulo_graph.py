@@ -406,7 +406,7 @@ def test_an_operand_read_ahead_before_the_multiplexer_has_a_register_per_source(
     assert loads[chosen[p0]] == "y0_cpu0" and loads[chosen[p1]] == "y0_cpu1"
 
 
-def test_hold_copies_give_a_holding_chain_a_phase_copy_per_eight_of_its_registers():
+def test_hold_copies_give_a_holding_chain_a_phase_copy_per_hold_copy_stages_registers():
     """Graph.hold_copies with phase copies: input b, read by 40 additions in turn, is held in a
     chain of registers loaded once per II; the chain's loads are on phase copies of its own,
     one per HOLD_COPY_STAGES registers, so no unit's copy drives them; without hold_copies the
