@@ -238,26 +238,41 @@ if(KH_WITH_RTL)
         string(REPLACE "pipe" "Pipe" vn ${vn})
         set(tn CosimBiped${K}${vn})
       endif()
-      add_executable(${t} ${CMAKE_SOURCE_DIR}/tests/cosim/test_biped_cosim.cpp)
-      target_compile_definitions(${t} PRIVATE
-        KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_CFG=${KH_CORE_${k}_SYMBOL} KH_CFG_H="${KH_CORE_${k}_HEADER}"
-        KH_PIPE=${pipe} KH_CYCLES=${cycles} KH_II=${KH_CORE_${k}_${variant}_II}
-        KH_TAKE_WAIT=${KH_CORE_${k}_${variant}_TAKE_WAIT} KH_TEST_NAME=${tn})
-      target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
-      target_link_libraries(${t} PRIVATE kh_hls GTest::gtest)
-      set(args "")
-      set(cost 0)
-      if(KH_CORE_${k}_${variant}_II GREATER 100)
-        # a solution every II > 100 clocks: ik8 at II 240 took 68 s for 10^5 solutions (2.4 x 10^7
-        # clocks), too much of `make test`'s 20 minutes; 2 x 10^4 take 10 s of CPU. Started first.
-        set(args --vectors 20000)
-        set(cost 300)
+      # the graph's block products also in the branch that ECP5 synthesis reads (KH_FP_VARGS_mult18
+      # below): for ik8, whose products all fit one MULT18X18D, at II 2 in `make test` and at
+      # II 1, the placed point, with KH_COSIM_ALL
+      set(branches plain)
+      if(k STREQUAL "ik8" AND variant MATCHES "^ii[12]$")
+        set(branches plain mult18)
       endif()
-      kh_cosim(${t} TOP ${top} SOURCES ${vsrc} ARGS ${args} COST ${cost})
-      if(variant STREQUAL "fold")
-        # -O3, not kh_cosim's -O1: 800 clocks a pose; ik16's took 33 s at -O1, 21 s at -O3
-        target_compile_options(${t} PRIVATE -O3)
-      endif()
+      foreach(b ${branches})
+        set(m "")
+        set(vargs "")
+        if(b STREQUAL "mult18")
+          set(m _mult18)
+          set(vargs -DKH_ECP5_MULT18 -y ${CMAKE_SOURCE_DIR}/tests/cosim/ecp5)
+        endif()
+        add_executable(${t}${m} ${CMAKE_SOURCE_DIR}/tests/cosim/test_biped_cosim.cpp)
+        target_compile_definitions(${t}${m} PRIVATE
+          KH_VTOP=V${top} KH_VTOP_H="V${top}.h" KH_CFG=${KH_CORE_${k}_SYMBOL} KH_CFG_H="${KH_CORE_${k}_HEADER}"
+          KH_PIPE=${pipe} KH_CYCLES=${cycles} KH_II=${KH_CORE_${k}_${variant}_II}
+          KH_TAKE_WAIT=${KH_CORE_${k}_${variant}_TAKE_WAIT} KH_TEST_NAME=${tn}${m})
+        target_include_directories(${t}${m} PRIVATE ${CMAKE_SOURCE_DIR}/tests/cosim ${d})
+        target_link_libraries(${t}${m} PRIVATE kh_hls GTest::gtest)
+        set(args "")
+        set(cost 0)
+        if(KH_CORE_${k}_${variant}_II GREATER 100)
+          # a solution every II > 100 clocks: ik8 at II 240 took 68 s for 10^5 solutions (2.4 x 10^7
+          # clocks), too much of `make test`'s 20 minutes; 2 x 10^4 take 10 s of CPU. Started first.
+          set(args --vectors 20000)
+          set(cost 300)
+        endif()
+        kh_cosim(${t}${m} TOP ${top} SOURCES ${vsrc} ARGS ${args} COST ${cost} VARGS ${vargs})
+        if(variant STREQUAL "fold")
+          # -O3, not kh_cosim's -O1: 800 clocks a pose; ik16's took 33 s at -O1, 21 s at -O3
+          target_compile_options(${t}${m} PRIVATE -O3)
+        endif()
+      endforeach()
     endforeach()
   endforeach()
   # The branch that ECP5 synthesis reads (-DKH_ECP5_MULT18: block products in MULT18X18Ds'

@@ -615,7 +615,7 @@ def emit_core(g: Graph, module: str, banner: str, ii: int, units: dict | None = 
                             f"[{U.out_width(j) - 1}:0] {U.out(j)};")
         body += [f"    // {name}: " + ", ".join(f"{sl[p].name}" + (f" (phase {p})" if ii > 1 else "") for p in sorted(sl))]
         # the units sit in one UNUSEDSIGNAL region; a helper's own region would end it early
-        body += [x for x in lines if "verilator lint_o" not in x]
+        body += [x for x in lines if "UNUSEDSIGNAL */" not in x]
         regs_to.extend(uq)
         cleared += uc
     hold = []

@@ -13,6 +13,8 @@ wholly below the bits it keeps are not formed, and the C model leaves out the sa
 """
 from __future__ import annotations
 
+from .module import enabled_block
+
 DSP_W = 18   # unsigned operand bits of one MULT18X18D
 # Defined for ECP5 synthesis only (scripts/synth.py): registered block products become MULT18X18D
 # instances whose output register holds the product (pipeline.StallPipe.product).
@@ -128,15 +130,20 @@ def inferred_mult18(aw: int, bw: int) -> int:
     return n(aw) * n(bw)
 
 
-def mult18(name: str, width: int, a: str, aw: int, b: str, bw: int) -> list[str]:
-    """One MULT18X18D, unsigned, product in its output register (TN1267's REG_OUTPUT on CLK0,
+def mult18(name: str, width: int, a: str, aw: int, b: str, bw: int, signed: bool = False) -> list[str]:
+    """One MULT18X18D, product in its output register (TN1267's REG_OUTPUT on CLK0,
     CE0; no reset, like the fabric register it stands for; GSR off for the same reason). The
     outputs other than P (cascade and register read-back) stay open, and so do the inputs of the
     other clocks and the cascade inputs SRIA/SRIB: those have no route from the fabric, so
     nextpnr cannot tie them to 0 (a run with them tied failed to route $PACKER_GND_NET, as in
-    nextpnr bug report 208), and Yosys's own ECP5 multiplier map leaves them open too."""
+    nextpnr bug report 208), and Yosys's own ECP5 multiplier map leaves them open too.
+    Unsigned operands, or signed ones (two's complement, sign-extended to 18 bits; SIGNEDA and
+    SIGNEDB high, a 36-bit two's-complement product, TN1267)."""
     def pad(x, w):
-        return f"{{{MULT18_W - w}'d0, {x}}}" if w < MULT18_W else x
+        if w >= MULT18_W:
+            return x
+        return f"{{{{{MULT18_W - w}{{{x}[{w - 1}]}}}}, {x}}}" if signed else f"{{{MULT18_W - w}'d0, {x}}}"
+    sg = "1'b1" if signed else "1'b0"
     L = [f"    wire [{MULT18_W - 1}:0] {name}_ma = {pad(a, aw)};",
          f"    wire [{MULT18_W - 1}:0] {name}_mb = {pad(b, bw)};",
          "    /* verilator lint_off UNUSEDSIGNAL */  // above the product's width: zero",
@@ -149,13 +156,27 @@ def mult18(name: str, width: int, a: str, aw: int, b: str, bw: int) -> list[str]
     pins = [f".A{i}({name}_ma[{i}])" for i in range(MULT18_W)] + \
            [f".B{i}({name}_mb[{i}])" for i in range(MULT18_W)] + \
            [f".C{i}(1'b0)" for i in range(MULT18_W)] + \
-           [".SIGNEDA(1'b0)", ".SIGNEDB(1'b0)", ".SOURCEA(1'b0)", ".SOURCEB(1'b0)",
+           [f".SIGNEDA({sg})", f".SIGNEDB({sg})", ".SOURCEA(1'b0)", ".SOURCEB(1'b0)",
             ".CLK0(clk)", ".CE0(en)", ".RST0(1'b0)"] + \
            [f".P{i}({name}_mp[{i}])" for i in range(2 * MULT18_W)]
     for i in range(0, len(pins), 9):
         L.append("        " + ", ".join(pins[i:i + 9]) + ("," if i + 9 < len(pins) else ");"))
     L.append("    /* verilator lint_on PINMISSING */")
     return L
+
+
+def block_product(name: str, a: str, aw: int, b: str, bw: int, signed: bool = False) -> list[str]:
+    """Lines that declare name, aw + bw bits, and hold a * b in it, loaded under en (a and b at
+    most 18 bits, both signed or both unsigned): under KH_ECP5_MULT18 in the output register of
+    one MULT18X18D (mult18), so that the block's delay ends at its own register instead of
+    running on through the fabric to one; else a register after a plain multiplier."""
+    assert aw <= MULT18_W and bw <= MULT18_W, (name, aw, bw)
+    w = aw + bw
+    s = "signed " if signed else ""
+    return [f"`ifdef {MULT18_DEFINE}", f"    wire {s}[{w - 1}:0] {name};",
+            *mult18(name, w, a, aw, b, bw, signed),
+            "`else", f"    reg {s}[{w - 1}:0] {name};",
+            *enabled_block([f"            {name} <= {a} * {b};"]), "`endif"]
 
 
 def mul_pieces(P: Stages, name: str, a: str, aw: int, b: str, bw: int, a_off: int = 0,

@@ -15,7 +15,7 @@ from math import ceil
 
 import pytest
 
-from rtl_gen.hdl.modulo import Graph, Kind, Node, Val, emit_core
+from rtl_gen.hdl.modulo import Graph, Kind, Node, Val, emit_core, resources
 from rtl_gen.kernels.cordic import graph as cordic_graph
 from rtl_gen.kernels.cordic import spec as cordic_spec
 from rtl_gen.kernels.cordic import verilog as cordic_verilog
@@ -479,3 +479,22 @@ def test_biped_graph_copies_direction_bits_at_ii_1_only():
     count = lambda g: sum(nd.kind == "zcp" for nd in g.nodes)  # noqa: E731
     assert count(biped_graph.graph(b, 1)) == 8 * b.cv_angle.N
     assert count(biped_graph.graph(b, 2)) == count(biped_graph.graph(b)) == 0
+
+
+@pytest.mark.parametrize("ii", [1, 2, 8])
+def test_biped_ik8_products_are_one_block_each_with_the_product_in_its_own_register(ii):
+    """ik8's products all fit one MULT18X18D (18 x 18 bits at most): for ECP5 each mul unit is
+    one block instance whose output register holds the product (signed for the squares), so
+    the instances are as many as the budget's count of blocks (resources), and the plain branch
+    keeps one register per product loaded under en."""
+    from rtl_gen.kernels.biped import arith as biped_arith
+    from rtl_gen.kernels.biped import graph as biped_graph
+    b = biped_arith.from_file(os.path.join(genhdr.ROOT, "specs", "biped", "ik8.json"))
+    g = biped_graph.graph(b, ii)
+    text = emit_core(g, "m", "banner", ii).text
+    blocks = re.findall(r"MULT18X18D #\(.*?\) (p_(\w+mul)u\d+)_m \(", text, re.S)
+    assert len(blocks) == resources(g, ii)["mult18"] > 0
+    for inst, kind in blocks:
+        sg = re.search(rf"\.SIGNEDA\((1'b[01])\), \.SIGNEDB\((1'b[01])\)[^;]*\b{inst}_mp\[0\]", text, re.S)
+        assert sg and sg.group(1) == sg.group(2) == ("1'b1" if kind == "smul" else "1'b0"), inst
+        assert re.search(rf"^\s+{inst} <= \w+ \* \w+;$", text, re.M), inst

@@ -23,7 +23,7 @@ operation), at II 2 each unit serves both legs, and further up one unit serves s
 from __future__ import annotations
 
 from ...hdl.modulo import Graph, Kind, Node, Unit, Val
-from ...hdl.mul import inferred_mult18
+from ...hdl.mul import MULT18_W, block_product, inferred_mult18
 from ...hdl.module import priority_function
 from ...hdl.signal import clog2, sext, zext
 from ..cordic import graph as cordic_graph
@@ -51,9 +51,16 @@ def _kinds(b: Biped) -> dict:
             # that the block's delay is not added to theirs (78 MHz on ECP5 without)
             a = U.inner("ra", U.in_width(0), a, sg)
             b = U.inner("rb", U.in_width(1), b, sg)
-        P = U.in_width(0) + U.in_width(1)
+        wa, wb = U.in_width(0), U.in_width(1)
         p = U.t("p")
-        U.wire(f"    wire {'signed ' if sg else ''}[{P - 1}:0] {p} = {a} * {b};")
+        if max(wa, wb) <= MULT18_W:
+            # the product in one block's own output register on ECP5 (block_product): from
+            # there to the fabric register it was the II 1 core's critical path (136.6 MHz)
+            for x in block_product(p, a, wa, b, wb, sg):
+                U.wire(x)
+            U.wire(f"    assign {U.net(0)} = {p}[{U.out_width(0) - 1}:0];")
+            return
+        U.wire(f"    wire {'signed ' if sg else ''}[{wa + wb - 1}:0] {p} = {a} * {b};")
         U.reg(0, f"{p}[{U.out_width(0) - 1}:0]")
     lat = lambda ii: 1 if ii == 1 else 2  # noqa: E731
     # the signed squares x^2, z^2; the unsigned products of lengths (at most 18 x 18 bits for

@@ -1,12 +1,13 @@
 // Simulation model of the one MULT18X18D configuration that rtl_gen writes under KH_ECP5_MULT18
-// (rtl_gen/hdl/pipeline.py, _mult18), for the cosimulations of that branch: A and B unsigned (SIGNEDA,
-// SIGNEDB low), no input or pipeline register, the 36-bit product held in the output register,
+// (rtl_gen/hdl/mul.py, mult18), for the cosimulations of that branch: A and B both unsigned
+// (SIGNEDA, SIGNEDB low) or both two's complement (both high), no input or pipeline register, the
+// 36-bit product (two's complement when signed) held in the output register,
 // clocked by CLK0, loaded when CE0 is high and cleared when RST0 is (synchronous reset; the
 // generator ties RST0 low). That is the block in this mode as Lattice's TN1267 (ECP5 and ECP5-5G
 // sysDSP Usage Guide) describes it. Yosys ships the primitive only as a black box, so the model
 // is the project's own: it checks the generator's wiring (operand padding, bit order, the
-// product's slice, the enable), not the silicon. Any other configuration, or a signed operand,
-// stops the simulation.
+// product's slice, the enable), not the silicon. Any other configuration, one operand signed and
+// the other not, or a shift-register source, stops the simulation.
 `default_nettype none
 module MULT18X18D #(
     parameter REG_INPUTA_CLK = "NONE",
@@ -41,10 +42,12 @@ module MULT18X18D #(
     wire [17:0] b = {B17, B16, B15, B14, B13, B12, B11, B10, B9, B8, B7, B6, B5, B4, B3, B2, B1, B0};
     reg [35:0] p;
     always @(posedge CLK0) begin
-        if (SIGNEDA || SIGNEDB || SOURCEA || SOURCEB)
-            $fatal(1, "MULT18X18D model: signed operands or shift-register sources are not modelled");
+        if (SIGNEDA != SIGNEDB || SOURCEA || SOURCEB)
+            $fatal(1, "MULT18X18D model: mixed signedness or shift-register sources are not modelled");
         if (RST0)
             p <= 36'd0;
+        else if (CE0 && SIGNEDA)  // apart: in one ?: the unsigned branch would make both unsigned
+            p <= $signed(a) * $signed(b);
         else if (CE0)
             p <= a * b;
     end
