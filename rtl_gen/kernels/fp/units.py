@@ -303,22 +303,45 @@ def _add_core(f: FpFormat, U: StallPipe, sub: bool) -> str:
     ka = f"{{a_ez ? {M}'d0 : a_f}}" if f.ftz else "a_f"
     kb = f"{{b_ez ? {M}'d0 : b_f}}" if f.ftz else "b_f"
     W(f"wire swap = {{b_be, {kb}}} > {{a_be, {ka}}};")
+    clamp = (lambda d: f"{d} > {E}'d{WA} ? {DW}'d{WA} : {d}[{DW - 1}:0]") if (1 << E) - 1 > WA else \
+        (lambda d: f"{{{DW - E}'d0, {d}}}" if DW > E else d)
+    # for the clock (IEEE formats with round_stages 2): the alignment's shift amount and the
+    # smaller operand's trailing zeros made here, beside the comparison (both orders, then the
+    # choice), so that the next stage is the shift alone and its sticky bit one comparison
+    early = not f.ftz and f.round_stages == 2
+    if early:
+        TW = clog2(P + 1)
+        U.funcs += clz_function(f"clz{P}", P)
+        for x, y in (("a", "b"), ("b", "a")):
+            W(f"wire [{E - 1}:0] d_{x}{y} = {x}_e - {y}_e;")
+            W(f"wire [{TW - 1}:0] {x}_tz = clz{P}({{{', '.join(f'{x}_g[{i}]' for i in range(P))}}});")
+        R("r1_dc", DW, f"swap ? {clamp('d_ba')} : {clamp('d_ab')}")
+        R("r1_tz", TW, "swap ? a_tz : b_tz")
     R("r1_sx", 1, "swap ? b_s : a_s")
     R("r1_ex", E, "swap ? b_e : a_e")
     R("r1_gx", P, "swap ? b_g : a_g")
-    R("r1_ey", E, "swap ? a_e : b_e")
+    if not early:
+        R("r1_ey", E, "swap ? a_e : b_e")
     R("r1_gy", P, "swap ? a_g : b_g")
     R("r1_sub", 1, "a_s ^ b_s")
     R("r1_sp", 1, "x0_sp")
     R("r1_sv", N, "x0_sv")
     U.next_stage()
     # st2: align y to x: shift right by ex - ey (clamped: beyond WA only the sticky bit remains)
-    W(f"wire [{E - 1}:0] d_e = r1_ex - r1_ey;")
-    W(f"wire [{DW - 1}:0] d_c = d_e > {E}'d{WA} ? {DW}'d{WA} : d_e[{DW - 1}:0];" if (1 << E) - 1 > WA else
-      f"wire [{DW - 1}:0] d_c = {{{DW - E}'d0, d_e}};" if DW > E else f"wire [{DW - 1}:0] d_c = d_e;")
-    W(f"wire [{2 * WA - 1}:0] y_t = {{r1_gy, {WA - P}'d0, {WA}'d0}} >> d_c;")
-    R("r2_x", WA, f"{{r1_gx, {WA - P}'d0}}")
-    R("r2_y", WA, f"{{y_t[{2 * WA - 1}:{WA + 1}], y_t[{WA}] || (|y_t[{WA - 1}:0])}}")
+    if early:
+        # a bit of gy at i lands below the kept WA bits when i < d - (WA - P): the sticky bit
+        # is tz + WA - P < d (DW bits hold it: tz <= P)
+        W(f"wire [{WA - 1}:0] y_t = {{r1_gy, {WA - P}'d0}} >> r1_dc;")
+        W(f"wire y_st = {{{DW - TW}'d0, r1_tz}} + {DW}'d{WA - P} < r1_dc;" if DW > TW else
+          f"wire y_st = r1_tz + {DW}'d{WA - P} < r1_dc;")
+        R("r2_x", WA, f"{{r1_gx, {WA - P}'d0}}")
+        R("r2_y", WA, f"{{y_t[{WA - 1}:1], y_t[0] || y_st}}")
+    else:
+        W(f"wire [{E - 1}:0] d_e = r1_ex - r1_ey;")
+        W(f"wire [{DW - 1}:0] d_c = {clamp('d_e')};")
+        W(f"wire [{2 * WA - 1}:0] y_t = {{r1_gy, {WA - P}'d0, {WA}'d0}} >> d_c;")
+        R("r2_x", WA, f"{{r1_gx, {WA - P}'d0}}")
+        R("r2_y", WA, f"{{y_t[{2 * WA - 1}:{WA + 1}], y_t[{WA}] || (|y_t[{WA - 1}:0])}}")
     for n, w in (("sx", 1), ("ex", E), ("sub", 1), ("sp", 1), ("sv", N)):
         R(f"r2_{n}", w, f"r1_{n}")
     U.next_stage()

@@ -331,8 +331,16 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
         P.drop("z")
 
     # r S in pieces
+    # round_stages = 2 (for the clock): the shift below the normals, 1 - e for either value of
+    # the product's top bit, from er alone, registered here; the product's stage only picks one
+    ahead = not f.ftz and f.round_stages == 2
     P.begin()
     parts = mul_pieces(P, "rS", v("rs"), q + 1, v("aS"), q + 1)
+    if ahead:
+        er = v("er")
+        for t, k in (("1", 1), ("0", 2)):
+            S("rsa" + t, clog2(2 * q + 3),
+              _below_amount(P, 2 * q + 1, f"{lit(SW, k - bias, signed=True)} - {er}", t))
     P.drop("rs", "aS")
     P.end()
 
@@ -357,15 +365,10 @@ def emit_sincos_core(f: FpFormat, banner: str) -> tuple[str, int]:
     S("ns", 2 * q + 1, f"{p}[{2 * q}] ? {p}[{2 * q}:0] : {{{p}[{2 * q - 1}:0], 1'b0}}")
     es_next = f"{v('er')} + {lit(SW, bias, signed=True)} - ({p}[{2 * q}] ? {lit(SW, 0, signed=True)} : {lit(SW, 1, signed=True)})"
     S("es", SW, es_next, signed=True)
-    # round_stages = 2 (for the clock): the shift below the normals is computed here, a stage
-    # ahead of the shift itself
-    ahead = not f.ftz and f.round_stages == 2
+    # round_stages = 2: the shift below the normals chosen here, a stage ahead of the shift
     if ahead:
-        # 1 - e for either value of the product's top bit, from er alone; the bit picks one
-        er = v("er")
-        r1 = _below_amount(P, 2 * q + 1, f"{lit(SW, 1 - bias, signed=True)} - {er}", "1")
-        r0 = _below_amount(P, 2 * q + 1, f"{lit(SW, 2 - bias, signed=True)} - {er}", "0")
-        S("rsa", clog2(2 * q + 3), f"{p}[{2 * q}] ? {r1} : {r0}")
+        S("rsa", clog2(2 * q + 3), f"{p}[{2 * q}] ? {v('rsa1')} : {v('rsa0')}")
+        P.drop("rsa1", "rsa0")
     aC = v("aC")
     S("nc", q + 1, f"{aC}[{q}] ? {aC} : {{{aC}[{q - 1}:0], 1'b0}}")
     S("ec", SW, f"{lit(SW, bias, signed=True)} - ({aC}[{q}] ? {lit(SW, 0, signed=True)} : {lit(SW, 1, signed=True)})", signed=True)
