@@ -7,7 +7,7 @@ Runs each cosim_* of BIN_DIR on a few tests and checks that the report's one par
 its output what the report's tables show: for a streaming core, the vectors of its random run
 (asked for on the command line, so the expected count is known here), no mismatch, the
 measured latency, and an II of 1 for a pipelined core, above 1 for a folded, serial or
-scheduled one, and the II in the name of a modulo-scheduled one (_ii<II>, _ii<II>_c<MHz>); for a bus wrapper program, the results read back. A program whose printed
+scheduled one, and the II in the name of a modulo-scheduled one (_ii<II>, _ii<II>_c<MHz>, either with _mult18); for a bus wrapper program, the results read back. A program whose printed
 lines drift from the parser fails here rather than showing "-" in the report.
 """
 import glob
@@ -44,8 +44,9 @@ def check(exe):
         bad.append(f"{name}: the random run's {VECTORS} vectors not found ({c})")
     if c["latency"] is None or c["latency"] <= 0:
         bad.append(f"{name}: no latency ({c})")
-    # a modulo-scheduled kernel names its II (and the clock it is chained for: _ii<II>_c<MHz>)
-    modulo = re.search(r"_ii(\d+)(_c[0-9p]+)?$", name)
+    # a modulo-scheduled kernel names its II (and the clock it is chained for: _ii<II>_c<MHz>;
+    # and _mult18 for the branch that ECP5 synthesis reads)
+    modulo = re.search(r"_ii(\d+)(_c[0-9p]+)?(_mult18)?$", name)
     pipelined = not modulo and not {"fold", "serial", "sched"} & set(name.split("_"))
     if modulo:
         if c["ii"] != float(modulo.group(1)):
